@@ -1,0 +1,33 @@
+cmake_minimum_required(VERSION 3.25)
+project(benthic VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Offline photogrammetry for underwater stereo surveys")
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(BENTHIC_BUILD_TESTS "Build the test suite" ON)
+option(BENTHIC_WERROR "Treat warnings as errors" OFF)
+
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+include(BenthicDependencies)
+include(BenthicModule)
+
+configure_file(include/benthic/core/version.h.in
+               "${CMAKE_CURRENT_BINARY_DIR}/generated/benthic/core/version.h" @ONLY)
+
+# Modules, from the bottom up. A module may link only modules above it in this list.
+add_subdirectory(src/core)
+add_subdirectory(src/camera)
+add_subdirectory(src/image)
+add_subdirectory(src/init)
+add_subdirectory(tools)
+
+if(BENTHIC_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,35 @@
+#pragma once
+// Reading a stereo calibration written by OpenCV's FileStorage (YAML or XML).
+//
+// Keys (one file, or several whose keys are merged, e.g. OpenCV's sample writes intrinsics.yml
+// and extrinsics.yml):
+//   K1 or M1, K2 or M2   3x3 camera matrices (OpenCV pixel convention), no skew
+//   D1, D2               distortion: 4, 5 or 8 coefficients (k1 k2 p1 p2 [k3 [k4 k5 k6]]);
+//                        12 or 14 are accepted when the thin-prism/tilt terms are zero
+//   R                    3x3 rotation (or a 3-vector in Rodrigues form), right_from_left
+//   T                    3-vector translation, right_from_left, in --translation-unit
+//   image_width, image_height  (or image_size / imageSize: [width, height]) for both cameras
+// Every value is checked: positive focal lengths, finite distortion, R a rotation, a non-zero
+// baseline; a bad value throws BadInput naming the file and key.
+#include <string>
+#include <vector>
+
+#include "benthic/camera/rig.h"
+
+namespace benthic {
+
+// Metres per unit of T: "m" 1, "cm" 0.01, "mm" 0.001. Throws BadInput for another unit.
+double MetresPerUnit(const std::string& unit);
+
+StereoRig ReadStereoCalibration(const std::vector<std::string>& files,
+                                const std::string& translation_unit);
+
+// One camera's calibration, for mono projects: the camera matrix under K, K1, M1 or
+// camera_matrix, the distortion under D, D1 or distortion_coefficients (the names OpenCV's
+// calibration sample writes), and the image size keys above.
+Camera ReadCameraCalibration(const std::vector<std::string>& files);
+
+// Writes `rig` in the same format (YAML; T in metres, image size keys), atomically.
+void WriteStereoCalibration(const StereoRig& rig, const std::string& path);
+
+}  // namespace benthic

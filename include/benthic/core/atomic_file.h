@@ -1,0 +1,27 @@
+#pragma once
+// Atomic file writes: write to a temporary file beside the target, flush it to disk, then
+// rename it over the target. A reader (or a rerun after a crash) sees either the old file or
+// the complete new one, never a half-written file.
+#include <string>
+#include <string_view>
+
+namespace benthic {
+
+// Writes `contents` to `path` atomically. Throws BadInput naming the path when the directory
+// is missing or not writable.
+void WriteFileAtomic(const std::string& path, std::string_view contents);
+
+// A temporary path next to `path` (same directory, so rename is atomic), unique to this process:
+// "<dir>/.<name>.tmp-<pid>-<n>". RemoveStaleTemporaries() deletes leftovers of killed runs.
+std::string TemporaryPathFor(const std::string& path);
+void RemoveStaleTemporaries(const std::string& path);
+
+// Flushes `temporary` to disk and renames it over `path`, then flushes the directory entry.
+void CommitTemporary(const std::string& temporary, const std::string& path);
+
+// Throws BadInput naming `dir` when it could not be created or written to: it exists and is not
+// a folder, a parent of it is a file, or the nearest existing folder refuses a new file. Creates
+// nothing (a probe file is made and removed).
+void CheckDirectoryCanBeWritten(const std::string& dir);
+
+}  // namespace benthic

@@ -1,0 +1,184 @@
+#pragma once
+// The project database (database.db, SQLite): the single source of truth of a benthic project.
+//
+// COLMAP 3.8 tables, column for column (so the `colmap` program reads and extends our projects
+// and we read its databases):
+//   cameras(camera_id, model, width, height, params BLOB, prior_focal_length)
+//       params: float64 array in the model's order, e.g. OPENCV (model 4): fx fy cx cy k1 k2 p1 p2;
+//       principal point in COLMAP's convention (centre of the top-left pixel at 0.5, 0.5).
+//   images(image_id, name UNIQUE, camera_id, prior_qw..prior_tz)
+//       name: path relative to the project's image root, '/'-separated.
+//   keypoints(image_id, rows, cols, data)     data: float32 rows x cols (cols 2, 4 or 6)
+//   descriptors(image_id, rows, cols, data)   data: uint8 rows x 128
+//   matches(pair_id, rows, cols, data)        data: uint32 rows x 2 (image_id1's, image_id2's)
+//   two_view_geometries(pair_id, rows, cols, data, config, F, E, H, qvec, tvec)
+//       pair_id = 2147483647 * min(id1, id2) + max(id1, id2); matrices are float64 row-major.
+//
+// benthic's own tables (COLMAP ignores them):
+//   benthic_meta(key PRIMARY KEY, value)      format_version, mode (stereo|mono), image_root
+//   rigs(rig_id, name, baseline_m)            one rig per stereo camera
+//   rig_cameras(rig_id, camera_id, role, sensor_from_rig_qw..qz, sensor_from_rig_tx..tz)
+//       role "left" (the rig frame: identity) or "right" (OpenCV's R, T: right_from_left)
+//   frames(frame_id, name, timestamp, rig_id, left_image_id, right_image_id)
+//       one row per stereo pair; a mono project has one row per image with rig_id and
+//       right_image_id NULL. `name` is the pairing key (e.g. "07" for left07/right07).
+//   stage_runs(run_id, stage, started_at, ended_at, outcome, options_json, inputs_digest,
+//              benthic_version, message)
+//       outcome: running (a run that was killed stays so), success, failed, bad-input.
+//
+// Format versions: 0 is a plain COLMAP database (no benthic_meta); 1 is the current one.
+// Database::Open migrates older versions through MigrateToCurrentVersion() and refuses a newer
+// version with BadInput.
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "benthic/core/ids.h"
+
+struct sqlite3;
+
+namespace benthic {
+
+inline constexpr int kDatabaseFormatVersion = 1;
+inline constexpr std::int64_t kMaxNumImages = 2147483647;  // COLMAP's pair_id factor
+
+// COLMAP's rule: the smaller image id first.
+std::int64_t PairIdFromImageIds(ImageId a, ImageId b);
+std::pair<ImageId, ImageId> ImageIdsFromPairId(std::int64_t pair_id);
+
+struct CameraRow {
+  CameraId camera_id;          // assigned by AddCamera
+  int model_id = 0;            // COLMAP camera model id (PINHOLE = 1, OPENCV = 4, ...)
+  int width = 0;
+  int height = 0;
+  std::vector<double> params;  // in the model's order, COLMAP's pixel convention
+  bool prior_focal_length = false;
+};
+
+struct ImageRow {
+  ImageId image_id;  // assigned by AddImage
+  std::string name;  // relative to the image root, '/'-separated
+  CameraId camera_id;
+};
+
+struct RigRow {
+  RigId rig_id;
+  std::string name;
+  double baseline_m = 0;  // distance between the two camera centres, metres
+};
+
+struct RigCameraRow {
+  RigId rig_id;
+  CameraId camera_id;
+  std::string role;                                     // "left" or "right"
+  std::array<double, 4> sensor_from_rig_q{1, 0, 0, 0};  // unit quaternion w, x, y, z
+  std::array<double, 3> sensor_from_rig_t{0, 0, 0};     // metres
+};
+
+struct FrameRow {
+  FrameId frame_id;
+  std::string name;                 // the pairing key
+  std::optional<double> timestamp;  // seconds, when known
+  RigId rig_id;                     // invalid in mono projects
+  ImageId left_image_id;            // the single image in mono projects
+  ImageId right_image_id;           // invalid in mono projects
+};
+
+struct StageRunRow {
+  StageRunId run_id;
+  std::string stage;
+  std::string started_at;  // ISO 8601 UTC
+  std::string ended_at;    // empty while running
+  std::string outcome;     // running, success, failed, bad-input
+  std::string options_json;
+  std::string inputs_digest;
+  std::string benthic_version;
+  std::string message;
+};
+
+struct FeatureMatrix {  // rows x cols, row-major
+  int rows = 0;
+  int cols = 0;
+};
+struct Keypoints : FeatureMatrix {
+  std::vector<float> data;
+};
+struct Descriptors : FeatureMatrix {
+  std::vector<std::uint8_t> data;
+};
+
+class Database {
+ public:
+  // Creates a new database file with every table (the file must not exist).
+  static Database Create(const std::string& path);
+  // Opens an existing database; migrates an older format, refuses a newer one (BadInput).
+  static Database Open(const std::string& path);
+  // The format version of a database file, read without changing it (0: plain COLMAP).
+  static int PeekFormatVersion(const std::string& path);
+
+  Database(Database&& other) noexcept;
+  Database& operator=(Database&& other) noexcept;
+  ~Database();
+
+  // RAII transaction: rolled back unless Commit() is called.
+  class Transaction {
+   public:
+    explicit Transaction(Database& db);
+    ~Transaction();
+    void Commit();
+
+   private:
+    Database* db_;
+    bool done_ = false;
+  };
+
+  const std::string& Path() const { return path_; }
+  int FormatVersion() const;
+  void Close();
+
+  void SetMeta(const std::string& key, const std::string& value);
+  std::optional<std::string> Meta(const std::string& key) const;
+
+  CameraId AddCamera(const CameraRow& camera);
+  std::vector<CameraRow> ReadCameras() const;
+  ImageId AddImage(const ImageRow& image);
+  std::vector<ImageRow> ReadImages() const;
+  RigId AddRig(const RigRow& rig);
+  void AddRigCamera(const RigCameraRow& row);
+  std::vector<RigRow> ReadRigs() const;
+  std::vector<RigCameraRow> ReadRigCameras() const;
+  FrameId AddFrame(const FrameRow& frame);
+  std::vector<FrameRow> ReadFrames() const;
+
+  void WriteKeypoints(ImageId image_id, const Keypoints& keypoints);
+  std::optional<Keypoints> ReadKeypoints(ImageId image_id) const;
+  void WriteDescriptors(ImageId image_id, const Descriptors& descriptors);
+  std::optional<Descriptors> ReadDescriptors(ImageId image_id) const;
+  // Matches as (index in a's keypoints, index in b's); stored in COLMAP's order (smaller id first).
+  void WriteMatches(ImageId a, ImageId b,
+                    const std::vector<std::pair<std::uint32_t, std::uint32_t>>& matches);
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> ReadMatches(ImageId a, ImageId b) const;
+
+  StageRunId BeginStageRun(const StageRunRow& row);
+  void EndStageRun(StageRunId run_id, const std::string& outcome, const std::string& message);
+  std::vector<StageRunRow> ReadStageRuns() const;
+
+  std::int64_t CountRows(const std::string& table) const;
+  // SQLite's own integrity check ("ok" when the file is sound).
+  std::string IntegrityCheck() const;
+
+  // Runs SQL that returns nothing; throws InternalError naming the database on failure.
+  void Execute(const std::string& sql) const;
+
+ private:
+  Database(sqlite3* handle, std::string path);
+  void MigrateToCurrentVersion(int from_version);
+
+  sqlite3* handle_ = nullptr;
+  std::string path_;
+};
+
+}  // namespace benthic

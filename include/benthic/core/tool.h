@@ -1,0 +1,93 @@
+#pragma once
+// What every benthic executable shares: the common options, option parsing (flags, then the
+// YAML config, with flags winning), logging, the thread limit, the progress renderer, exit codes
+// and the record of the run in stage_runs.
+//
+// A tool's main is a few lines:
+//
+//   int main(int argc, char** argv) {
+//     benthic::InitOptions options;
+//     return benthic::RunTool(argc, argv, {"benthic-init", "init", "Creates a project..."},
+//                             options, [&](benthic::ToolContext& ctx) {
+//                               benthic::CreateProject(options, ctx);
+//                             });
+//   }
+#include <functional>
+#include <string>
+
+#include "benthic/core/database.h"
+#include "benthic/core/options.h"
+#include "benthic/core/progress.h"
+
+namespace benthic {
+
+struct CommonOptions {
+  std::string project;         // the project directory
+  std::string config;          // a YAML file whose keys are the long option names
+  int threads = 0;             // worker threads; 0 = one per core
+  bool force = false;          // overwrite or redo what already exists
+  std::string progress = "auto";   // auto, bar, jsonl, none
+  std::string log_level = "info";  // trace, debug, info, warn, error, off
+  bool dump_config = false;    // print the effective options as YAML and exit
+
+  void Register(OptionRegistry& registry);
+  void Check() const;
+};
+
+struct ToolInfo {
+  std::string executable;  // "benthic-init"
+  std::string stage;       // "init": the name recorded in stage_runs
+  std::string summary;     // one paragraph for --help
+};
+
+// What a run knows about itself: recorded in stage_runs.
+struct RunInfo {
+  std::string stage;
+  std::string started_at;    // ISO 8601 UTC
+  std::string options_json;  // effective options (common + stage)
+};
+
+struct ToolContext {
+  const CommonOptions& common;
+  ProgressSink& progress;
+  RunInfo run;
+};
+
+// Parses, checks and runs; returns the process exit code (0, 1 or 2). `check` validates the
+// stage's options (throwing BadInput), `run` does the work.
+int RunToolWithRegistry(int argc, char** argv, const ToolInfo& info, OptionRegistry& registry,
+                        CommonOptions& common, const std::function<void()>& check,
+                        const std::function<void(ToolContext&)>& run);
+
+template <typename StageOptions>
+int RunTool(int argc, char** argv, const ToolInfo& info, StageOptions& options,
+            const std::function<void(ToolContext&)>& run) {
+  OptionRegistry registry;
+  CommonOptions common;
+  common.Register(registry);
+  registry.SetGroup(info.stage + " options");
+  options.Register(registry);
+  return RunToolWithRegistry(argc, argv, info, registry, common, [&] { options.Check(); }, run);
+}
+
+// Records one stage run in the project database: a 'running' row now, its outcome on Finish().
+// A run that is destroyed without Finish() (an exception) is recorded as failed; a killed run
+// stays 'running' with no end time.
+class StageRunRecord {
+ public:
+  StageRunRecord(Database& db, const RunInfo& run, const std::string& inputs_digest);
+  ~StageRunRecord();
+  void Finish(const std::string& outcome, const std::string& message = "");
+
+ private:
+  Database& db_;
+  StageRunId id_;
+  bool finished_ = false;
+};
+
+// The row that a stage writes when it records itself inside its own transaction (benthic-init
+// writes its record into the new database before it is put in place).
+StageRunRow CompletedStageRun(const RunInfo& run, const std::string& inputs_digest,
+                              const std::string& message);
+
+}  // namespace benthic

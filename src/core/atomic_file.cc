@@ -1,0 +1,103 @@
+#include "benthic/core/atomic_file.h"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+
+#include "benthic/core/error.h"
+
+namespace fs = std::filesystem;
+
+namespace benthic {
+namespace {
+
+std::string ErrnoText() { return std::strerror(errno); }
+
+void SyncPath(const std::string& path, int flags) {
+  const int fd = ::open(path.c_str(), flags);
+  if (fd < 0) return;  // syncing is best effort on file systems that refuse it
+  ::fsync(fd);
+  ::close(fd);
+}
+
+std::string TemporaryPrefix(const std::string& path) {
+  const fs::path p(path);
+  return "." + p.filename().string() + ".tmp-";
+}
+
+}  // namespace
+
+std::string TemporaryPathFor(const std::string& path) {
+  static std::atomic<int> counter{0};
+  const fs::path p(path);
+  return (p.parent_path() / (TemporaryPrefix(path) + std::to_string(::getpid()) + "-" +
+                             std::to_string(counter++)))
+      .string();
+}
+
+void RemoveStaleTemporaries(const std::string& path) {
+  const fs::path p(path);
+  const fs::path dir = p.parent_path().empty() ? fs::path(".") : p.parent_path();
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) return;
+  const std::string prefix = TemporaryPrefix(path);
+  for (const auto& entry : fs::directory_iterator(dir, ec)) {
+    const std::string name = entry.path().filename().string();
+    if (name.rfind(prefix, 0) == 0) fs::remove(entry.path(), ec);
+  }
+}
+
+void CommitTemporary(const std::string& temporary, const std::string& path) {
+  SyncPath(temporary, O_RDONLY);
+  if (std::rename(temporary.c_str(), path.c_str()) != 0) {
+    throw BadInput(path + ": cannot replace the file: " + ErrnoText());
+  }
+  const fs::path dir = fs::path(path).parent_path();
+  SyncPath(dir.empty() ? "." : dir.string(), O_RDONLY | O_DIRECTORY);
+}
+
+void WriteFileAtomic(const std::string& path, std::string_view contents) {
+  const std::string temporary = TemporaryPathFor(path);
+  const int fd = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) throw BadInput(path + ": cannot write: " + ErrnoText());
+  std::size_t written = 0;
+  while (written < contents.size()) {
+    const ssize_t n = ::write(fd, contents.data() + written, contents.size() - written);
+    if (n < 0) {
+      const std::string reason = ErrnoText();
+      ::close(fd);
+      ::unlink(temporary.c_str());
+      throw BadInput(path + ": cannot write: " + reason);
+    }
+    written += static_cast<std::size_t>(n);
+  }
+  ::fsync(fd);
+  ::close(fd);
+  CommitTemporary(temporary, path);
+}
+
+void CheckDirectoryCanBeWritten(const std::string& dir) {
+  std::error_code ec;
+  fs::path existing = fs::absolute(dir, ec).lexically_normal();
+  while (!existing.empty() && !fs::exists(existing, ec)) {
+    if (existing == existing.parent_path()) break;
+    existing = existing.parent_path();
+  }
+  if (!fs::is_directory(existing, ec)) {
+    throw BadInput(dir + ": cannot be a folder: " + existing.string() + " is not a directory");
+  }
+  // access(W_OK) says yes to root even where writing fails: try a real file instead.
+  const std::string probe = TemporaryPathFor((existing / "write-probe").string());
+  const int fd = ::open(probe.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
+  if (fd < 0) {
+    throw BadInput(dir + ": cannot write there (" + existing.string() + ": " + ErrnoText() + ")");
+  }
+  ::close(fd);
+  ::unlink(probe.c_str());
+}
+
+}  // namespace benthic

@@ -1,0 +1,152 @@
+#include "benthic/core/tool.h"
+
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <iostream>
+
+#include "benthic/core/error.h"
+#include "benthic/core/logging.h"
+#include "benthic/core/threads.h"
+#include "benthic/core/version.h"
+
+namespace benthic {
+
+void CommonOptions::Register(OptionRegistry& r) {
+  r.SetGroup("Common options");
+  r.Add("project", &project, "the project directory");
+  r.Add("config", &config, "YAML file of options; its keys are the long option names")
+      .config_key = false;
+  r.Add("threads", &threads, "worker threads; 0 uses one per core");
+  r.Add("force", &force, "overwrite or redo what already exists");
+  r.AddChoice("progress", &progress, {"auto", "bar", "jsonl", "none"},
+              "progress display: auto (a bar on a terminal), bar, jsonl (JSON lines on stdout), "
+              "none");
+  r.AddChoice("log-level", &log_level, {"trace", "debug", "info", "warn", "error", "off"},
+              "how much to log on stderr");
+  r.Add("dump-config", &dump_config, "print the effective options as YAML and exit")
+      .config_key = false;
+}
+
+void CommonOptions::Check() const {
+  if (project.empty()) throw BadInput("--project is required: the project directory");
+  ResolveThreadCount(threads);
+}
+
+namespace {
+
+void AddToCli(CLI::App& app, OptionSpec& spec) {
+  const std::string flag = "--" + spec.name;
+  CLI::Option* option = std::visit(
+      [&](auto* target) -> CLI::Option* {
+        using T = std::remove_pointer_t<decltype(target)>;
+        if constexpr (std::is_same_v<T, bool>) {
+          return app.add_flag(flag, *target, spec.help);
+        } else {
+          return app.add_option(flag, *target, spec.help);
+        }
+      },
+      spec.target);
+  option->group(spec.group);
+  option->default_str(OptionValueText(spec.target));
+  if (!spec.choices.empty()) option->check(CLI::IsMember(spec.choices));
+}
+
+int Fail(const ToolInfo& info, int code, const std::string& message) {
+  std::fprintf(stderr, "%s: error: %s\n", info.executable.c_str(), message.c_str());
+  return code;
+}
+
+}  // namespace
+
+int RunToolWithRegistry(int argc, char** argv, const ToolInfo& info, OptionRegistry& registry,
+                        CommonOptions& common, const std::function<void()>& check,
+                        const std::function<void(ToolContext&)>& run) {
+  CLI::App app(info.summary, info.executable);
+  app.set_version_flag("--version", std::string(info.executable) + " " + kVersion);
+  app.get_formatter()->column_width(34);
+  for (auto& spec : registry.Options()) AddToCli(app, spec);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp&) {
+    std::cout << app.help();
+    return kExitSuccess;
+  } catch (const CLI::CallForVersion&) {
+    std::cout << app.version() << "\n";
+    return kExitSuccess;
+  } catch (const CLI::ParseError& e) {
+    return Fail(info, kExitBadInput, std::string(e.what()) + " (see --help)");
+  }
+  for (auto& spec : registry.Options()) {
+    spec.given_on_cli = app.get_option("--" + spec.name)->count() > 0;
+  }
+
+  RunInfo run_info{info.stage, UtcNowIso8601(), ""};
+  try {
+    if (!common.config.empty()) registry.ApplyYamlFile(common.config);
+    registry.CheckChoices();
+    SetUpLogging(common.log_level);
+    if (common.dump_config) {
+      std::cout << registry.ToYaml();
+      return kExitSuccess;
+    }
+    common.Check();
+    check();
+    run_info.options_json = registry.ToJson();
+
+    ThreadLimit threads(common.threads);
+    const ProgressStyle style = ResolveProgressStyle(common.progress, stderr);
+    auto sink = MakeProgressSink(style, style == ProgressStyle::kJsonLines ? stdout : stderr);
+    ToolContext context{common, *sink, run_info};
+    spdlog::debug("{} {} with {} threads", info.executable, kVersion, threads.Count());
+    run(context);
+    return kExitSuccess;
+  } catch (const BadInput& e) {
+    return Fail(info, kExitBadInput, e.what());
+  } catch (const InternalError& e) {
+    return Fail(info, kExitFailure, std::string("internal error: ") + e.what());
+  } catch (const std::exception& e) {
+    return Fail(info, kExitFailure, e.what());
+  }
+}
+
+StageRunRecord::StageRunRecord(Database& db, const RunInfo& run, const std::string& inputs_digest)
+    : db_(db) {
+  StageRunRow row;
+  row.stage = run.stage;
+  row.started_at = run.started_at;
+  row.outcome = "running";
+  row.options_json = run.options_json;
+  row.inputs_digest = inputs_digest;
+  row.benthic_version = kVersion;
+  id_ = db_.BeginStageRun(row);
+}
+
+StageRunRecord::~StageRunRecord() {
+  if (finished_) return;
+  try {
+    db_.EndStageRun(id_, "failed", "ended by an error");
+  } catch (...) {
+  }
+}
+
+void StageRunRecord::Finish(const std::string& outcome, const std::string& message) {
+  db_.EndStageRun(id_, outcome, message);
+  finished_ = true;
+}
+
+StageRunRow CompletedStageRun(const RunInfo& run, const std::string& inputs_digest,
+                              const std::string& message) {
+  StageRunRow row;
+  row.stage = run.stage;
+  row.started_at = run.started_at;
+  row.ended_at = UtcNowIso8601();
+  row.outcome = "success";
+  row.options_json = run.options_json;
+  row.inputs_digest = inputs_digest;
+  row.benthic_version = kVersion;
+  row.message = message;
+  return row;
+}
+
+}  // namespace benthic

@@ -1,0 +1,4 @@
+benthic_module(image
+  SOURCES image_probe.cc
+  PUBLIC_DEPS benthic::core
+  PRIVATE_DEPS OpenImageIO::OpenImageIO)

@@ -1,0 +1,65 @@
+#include "benthic/image/image_probe.h"
+
+#include <OpenImageIO/imageio.h>
+
+#include <algorithm>
+#include <cctype>
+#include <filesystem>
+#include <vector>
+
+#include "benthic/core/error.h"
+
+namespace benthic {
+namespace {
+
+std::string LastError(const OIIO::ImageInput* in) {
+  std::string message = in ? in->geterror() : OIIO::geterror();
+  while (!message.empty() && (message.back() == '\n' || message.back() == ' ')) message.pop_back();
+  return message.empty() ? "unknown error" : message;
+}
+
+}  // namespace
+
+bool HasImageExtension(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  static const char* kExtensions[] = {".jpg", ".jpeg", ".png", ".tif", ".tiff",
+                                      ".bmp", ".pgm",  ".ppm", ".pnm", ".exr"};
+  return std::any_of(std::begin(kExtensions), std::end(kExtensions),
+                     [&](const char* e) { return ext == e; });
+}
+
+ImageInfo ProbeImage(const std::string& path, VerifyLevel level) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) throw BadInput(path + ": no such image file");
+  auto in = OIIO::ImageInput::open(path);
+  if (!in) {
+    throw BadInput(path + ": not a readable image (" + LastError(nullptr) + ")");
+  }
+  const OIIO::ImageSpec& spec = in->spec();
+  ImageInfo info;
+  info.width = spec.width;
+  info.height = spec.height;
+  info.channels = spec.nchannels;
+  info.format = in->format_name();
+  info.bits_per_sample = static_cast<int>(spec.format.size() * 8);
+  if (info.width <= 0 || info.height <= 0 || info.channels <= 0) {
+    throw BadInput(path + ": the image header gives an empty image (" +
+                   std::to_string(info.width) + "x" + std::to_string(info.height) + ")");
+  }
+  if (level == VerifyLevel::kFull) {
+    std::vector<unsigned char> pixels(static_cast<std::size_t>(spec.width) * spec.height *
+                                      spec.nchannels);
+    const bool ok = in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::UINT8, pixels.data());
+    // Decoders report damaged data (e.g. libjpeg's "premature end of data") as errors even when
+    // they fill the rest of the image with grey, so any pending error fails the check.
+    if (!ok || in->has_error()) {
+      throw BadInput(path + ": the image data is damaged or truncated (" + LastError(in.get()) +
+                     ")");
+    }
+  }
+  in->close();
+  return info;
+}
+
+}  // namespace benthic

@@ -1,0 +1,25 @@
+# One gtest executable per <unit>_test.cc; its ctest name is <module>/<unit>.
+add_library(benthic_testing STATIC testing/testing.cc)
+target_include_directories(benthic_testing PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(benthic_testing PUBLIC GTest::gtest benthic::core
+                      PRIVATE opencv_core opencv_imgcodecs)
+target_compile_definitions(benthic_testing PUBLIC
+  BENTHIC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  BENTHIC_TOOLS_DIR="$<TARGET_FILE_DIR:benthic-init>"
+  BENTHIC_COLMAP="${BENTHIC_COLMAP_EXECUTABLE}")
+
+function(benthic_test module unit)
+  cmake_parse_arguments(ARG "" "" "DEPS" ${ARGN})
+  set(target test_${module}_${unit})
+  add_executable(${target} ${module}/${unit}_test.cc)
+  target_link_libraries(${target} PRIVATE benthic_testing GTest::gtest_main ${ARG_DEPS})
+  benthic_warnings(${target})
+  add_test(NAME ${module}/${unit} COMMAND ${target})
+  set_tests_properties(${module}/${unit} PROPERTIES SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
+endfunction()
+
+include(core/tests.cmake OPTIONAL)
+include(camera/tests.cmake OPTIONAL)
+include(image/tests.cmake OPTIONAL)
+include(init/tests.cmake OPTIONAL)
+include(e2e/tests.cmake OPTIONAL)

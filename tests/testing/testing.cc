@@ -1,0 +1,80 @@
+#include "testing/testing.h"
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <sstream>
+
+namespace fs = std::filesystem;
+
+namespace benthic::testing {
+
+ScratchDir::ScratchDir() {
+  std::string pattern = (fs::temp_directory_path() / "benthic-test-XXXXXX").string();
+  if (mkdtemp(pattern.data()) == nullptr) throw std::runtime_error("mkdtemp failed");
+  path_ = pattern;
+}
+
+ScratchDir::~ScratchDir() {
+  std::error_code ec;
+  fs::remove_all(path_, ec);
+}
+
+std::string SharedData(const std::string& name) {
+  const fs::path path = fs::path(BENTHIC_SOURCE_DIR) / ".." / "shared" / "data" / name;
+  std::error_code ec;
+  return fs::exists(path, ec) ? fs::weakly_canonical(path).string() : "";
+}
+
+void WriteTestImage(const std::string& path, int width, int height, int seed) {
+  fs::create_directories(fs::path(path).parent_path());
+  cv::Mat image(height, width, CV_8UC3);
+  cv::RNG rng(static_cast<uint64_t>(seed) + 1);
+  rng.fill(image, cv::RNG::UNIFORM, 0, 256);
+  if (!cv::imwrite(path, image)) throw std::runtime_error("cannot write " + path);
+}
+
+void WriteTextFile(const std::string& path, const std::string& text) {
+  fs::create_directories(fs::path(path).parent_path());
+  std::ofstream(path, std::ios::binary) << text;
+}
+
+std::string ReadTextFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+CommandResult Run(const std::string& command) {
+  ScratchDir scratch;
+  const std::string out = scratch / "out", err = scratch / "err";
+  const int status = std::system((command + " >" + Quote(out) + " 2>" + Quote(err)).c_str());
+  CommandResult result;
+  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  result.out = ReadTextFile(out);
+  result.err = ReadTextFile(err);
+  return result;
+}
+
+std::string Tool(const std::string& name) { return std::string(BENTHIC_TOOLS_DIR) + "/" + name; }
+
+std::string Colmap() { return BENTHIC_COLMAP; }
+
+std::string Quote(const std::string& text) {
+  std::string out = "'";
+  for (const char c : text) {
+    if (c == '\'') {
+      out += "'\\''";
+    } else {
+      out += c;
+    }
+  }
+  return out + "'";
+}
+
+}  // namespace benthic::testing

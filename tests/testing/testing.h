@@ -1,0 +1,50 @@
+#pragma once
+// Helpers shared by benthic's tests: scratch folders, the real data in ../shared/data, writing
+// small images, and running the executables.
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+namespace benthic::testing {
+
+// A fresh folder under the build's temporary area, removed when the object goes.
+class ScratchDir {
+ public:
+  ScratchDir();
+  ~ScratchDir();
+  const std::string& Path() const { return path_; }
+  std::string operator/(const std::string& name) const { return path_ + "/" + name; }
+
+ private:
+  std::string path_;
+};
+
+// ../shared/data/<name> beside the source tree, or "" when that folder is absent.
+std::string SharedData(const std::string& name);
+// Skips the current test with a message when ../shared/data/<name> is absent.
+#define BENTHIC_REQUIRE_SHARED_DATA(var, name)                                           \
+  const std::string var = ::benthic::testing::SharedData(name);                          \
+  if (var.empty()) GTEST_SKIP() << "../shared/data/" << name << " is absent: skipping"
+
+// Writes a width x height 8-bit image with a deterministic texture (PNG, JPEG, TIFF by
+// extension); creates the parent folder.
+void WriteTestImage(const std::string& path, int width, int height, int seed = 0);
+void WriteTextFile(const std::string& path, const std::string& text);
+std::string ReadTextFile(const std::string& path);
+
+struct CommandResult {
+  int exit_code = -1;
+  std::string out;  // stdout
+  std::string err;  // stderr
+};
+// Runs `command` through /bin/sh, capturing stdout and stderr.
+CommandResult Run(const std::string& command);
+// The path of a built benthic executable, e.g. Tool("benthic-init").
+std::string Tool(const std::string& name);
+// The real colmap program, or "" when it is not installed.
+std::string Colmap();
+// Single-quotes for the shell.
+std::string Quote(const std::string& text);
+
+}  // namespace benthic::testing

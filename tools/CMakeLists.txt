@@ -1,0 +1,9 @@
+# One thin main per executable: parse options, call the library, return an exit code.
+function(benthic_tool name)
+  cmake_parse_arguments(ARG "" "" "DEPS" ${ARGN})
+  add_executable(${name} ${name}.cc)
+  target_link_libraries(${name} PRIVATE ${ARG_DEPS})
+  benthic_warnings(${name})
+endfunction()
+
+benthic_tool(benthic-init DEPS benthic::init)
