@@ -2,7 +2,7 @@ cmake_minimum_required(VERSION 3.25)
 project(benthic VERSION 0.1.0 LANGUAGES CXX
         DESCRIPTION "Offline photogrammetry for underwater stereo surveys")
 
-set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)

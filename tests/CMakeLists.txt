@@ -1,5 +1,5 @@
 # One gtest executable per <unit>_test.cc; its ctest name is <module>/<unit>.
-add_library(benthic_testing STATIC testing/testing.cc)
+add_library(benthic_testing STATIC testing/testing.cc e2e/survey.cc)
 target_include_directories(benthic_testing PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(benthic_testing PUBLIC GTest::gtest benthic::core
                       PRIVATE opencv_core opencv_imgcodecs)

@@ -25,8 +25,11 @@ void SyncPath(const std::string& path, int flags) {
 }
 
 std::string TemporaryPrefix(const std::string& path) {
-  const fs::path p(path);
-  return "." + p.filename().string() + ".tmp-";
+  // Built by appending: GCC 12 warns falsely (-Wrestrict) on "." + std::string&&.
+  std::string prefix = ".";
+  prefix += fs::path(path).filename().string();
+  prefix += ".tmp-";
+  return prefix;
 }
 
 }  // namespace

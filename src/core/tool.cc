@@ -40,9 +40,13 @@ void AddToCli(CLI::App& app, OptionSpec& spec) {
       [&](auto* target) -> CLI::Option* {
         using T = std::remove_pointer_t<decltype(target)>;
         if constexpr (std::is_same_v<T, bool>) {
-          return app.add_flag(flag, *target, spec.help);
-        } else {
-          return app.add_option(flag, *target, spec.help);
+          return app.add_flag(flag, *target, spec.help)
+              ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
+        } else if constexpr (std::is_same_v<T, std::vector<std::string>>) {
+          return app.add_option(flag, *target, spec.help);  // repeated flags accumulate
+        } else {  // a repeated flag: the last one wins, as in most Unix tools
+          return app.add_option(flag, *target, spec.help)
+              ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
         }
       },
       spec.target);

@@ -172,7 +172,9 @@ InitSummary CreateProject(const InitOptions& options, const ToolContext& context
     }
   } else {
     for (const auto& path : ListImages(options.images, "--images")) {
-      pairs.push_back({PairKey(path, options.pair_regex), path, ""});
+      std::string key = PairKey(path, options.pair_regex);
+      if (key.empty()) key = fs::path(path).stem().string();
+      pairs.push_back({key, path, ""});
       images.push_back({path, 0, {}});
     }
   }

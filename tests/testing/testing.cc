@@ -50,7 +50,7 @@ std::string ReadTextFile(const std::string& path) {
   return s.str();
 }
 
-CommandResult Run(const std::string& command) {
+CommandResult RunCommand(const std::string& command) {
   ScratchDir scratch;
   const std::string out = scratch / "out", err = scratch / "err";
   const int status = std::system((command + " >" + Quote(out) + " 2>" + Quote(err)).c_str());

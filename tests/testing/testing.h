@@ -39,7 +39,7 @@ struct CommandResult {
   std::string err;  // stderr
 };
 // Runs `command` through /bin/sh, capturing stdout and stderr.
-CommandResult Run(const std::string& command);
+CommandResult RunCommand(const std::string& command);
 // The path of a built benthic executable, e.g. Tool("benthic-init").
 std::string Tool(const std::string& name);
 // The real colmap program, or "" when it is not installed.

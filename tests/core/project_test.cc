@@ -1,0 +1,168 @@
+#include "benthic/core/project.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <functional>
+#include <set>
+#include <string>
+
+#include "benthic/core/error.h"
+#include "testing/testing.h"
+
+namespace fs = std::filesystem;
+
+namespace benthic {
+namespace {
+
+using testing::ScratchDir;
+using testing::WriteTextFile;
+
+std::set<std::string> FileNames(const std::string& dir) {
+  std::set<std::string> names;
+  for (const auto& entry : fs::directory_iterator(dir)) {
+    names.insert(entry.path().filename().string());
+  }
+  return names;
+}
+
+std::string BadInputMessage(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const BadInput& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << "no BadInput";
+  return "";
+}
+
+// Writes a committed project whose only image is `image_name`.
+void MakeProject(const std::string& dir, const std::string& image_name) {
+  PendingDatabase pending(dir);
+  pending.Db().SetMeta("image_root", "/images");
+  pending.Db().SetMeta("mode", "mono");
+  CameraRow camera;
+  camera.model_id = 1;
+  camera.width = 10;
+  camera.height = 10;
+  camera.params = {10, 10, 5, 5};
+  const CameraId id = pending.Db().AddCamera(camera);
+  pending.Db().AddImage({ImageId(), image_name, id});
+  pending.Commit();
+}
+
+std::string OnlyImageName(const std::string& dir) {
+  Project project = Project::Open(dir);
+  const auto images = project.Db().ReadImages();
+  return images.size() == 1 ? images[0].name : "<" + std::to_string(images.size()) + " images>";
+}
+
+TEST(Project, DatabasePathOf) {
+  EXPECT_EQ(DatabasePathOf("/a/b"), "/a/b/database.db");
+  EXPECT_EQ(fs::path(DatabasePathOf("rel")).filename(), "database.db");
+}
+
+TEST(Project, OpenMissingDirNamesIt) {
+  ScratchDir dir;
+  const std::string project = dir / "absent";
+  const std::string message = BadInputMessage([&] { Project::Open(project); });
+  EXPECT_NE(message.find(project), std::string::npos) << message;
+  EXPECT_FALSE(fs::exists(project));
+}
+
+TEST(Project, OpenDirWithoutDatabaseNamesIt) {
+  ScratchDir dir;
+  const std::string message = BadInputMessage([&] { Project::Open(dir.Path()); });
+  EXPECT_NE(message.find(dir.Path()), std::string::npos) << message;
+  EXPECT_NE(message.find("database.db"), std::string::npos) << message;
+  EXPECT_FALSE(ProjectExists(dir.Path()));
+}
+
+TEST(Project, OpenReadsMetaAndImagePaths) {
+  ScratchDir dir;
+  MakeProject(dir.Path(), "sub/a.jpg");
+  ASSERT_TRUE(ProjectExists(dir.Path()));
+  Project project = Project::Open(dir.Path());
+  EXPECT_EQ(project.Dir(), dir.Path());
+  EXPECT_EQ(project.ImageRoot(), "/images");
+  EXPECT_EQ(project.Mode(), "mono");
+  EXPECT_EQ(project.ImagePath(project.Db().ReadImages().at(0)), "/images/sub/a.jpg");
+}
+
+TEST(Project, MissingImageRootIsBadInput) {
+  ScratchDir dir;
+  {
+    PendingDatabase pending(dir.Path());
+    pending.Commit();
+  }
+  Project project = Project::Open(dir.Path());
+  EXPECT_THROW(project.ImageRoot(), BadInput);
+  EXPECT_EQ(project.Mode(), "mono");
+}
+
+TEST(PendingDatabase, DatabaseAppearsOnlyAtCommit) {
+  ScratchDir dir;
+  const std::string final_path = DatabasePathOf(dir.Path());
+  PendingDatabase pending(dir.Path());
+  pending.Db().SetMeta("image_root", "/somewhere");
+  EXPECT_FALSE(fs::exists(final_path));
+  EXPECT_EQ(FileNames(dir.Path()).size(), 1u);  // the temporary
+  pending.Commit();
+  EXPECT_TRUE(fs::exists(final_path));
+  EXPECT_EQ(FileNames(dir.Path()), std::set<std::string>{"database.db"});
+  Project project = Project::Open(dir.Path());
+  EXPECT_EQ(project.ImageRoot(), "/somewhere");
+  EXPECT_EQ(project.Db().FormatVersion(), kDatabaseFormatVersion);
+}
+
+TEST(PendingDatabase, DestroyedWithoutCommitLeavesNothing) {
+  ScratchDir dir;
+  {
+    PendingDatabase pending(dir.Path());
+    pending.Db().SetMeta("image_root", "/somewhere");
+    pending.Db().Execute("BEGIN");
+    pending.Db().SetMeta("mode", "stereo");  // a transaction open: a journal file exists
+  }
+  EXPECT_TRUE(FileNames(dir.Path()).empty());
+  EXPECT_FALSE(ProjectExists(dir.Path()));
+}
+
+TEST(PendingDatabase, RemovesStaleTemporariesOfKilledRuns) {
+  ScratchDir dir;
+  WriteTextFile(dir / ".database.db.tmp-12345-0", "left by a killed run");
+  WriteTextFile(dir / ".database.db.tmp-12345-0-journal", "left by a killed run");
+  {
+    PendingDatabase pending(dir.Path());
+    pending.Commit();
+  }
+  EXPECT_EQ(FileNames(dir.Path()), std::set<std::string>{"database.db"});
+}
+
+TEST(PendingDatabase, SecondReplacesFirstOnlyAtCommit) {
+  ScratchDir dir;
+  MakeProject(dir.Path(), "old.jpg");
+  ASSERT_EQ(OnlyImageName(dir.Path()), "old.jpg");
+
+  PendingDatabase second(dir.Path());
+  CameraRow camera;
+  camera.model_id = 1;
+  camera.width = 10;
+  camera.height = 10;
+  camera.params = {10, 10, 5, 5};
+  second.Db().AddImage({ImageId(), "new.jpg", second.Db().AddCamera(camera)});
+  EXPECT_EQ(OnlyImageName(dir.Path()), "old.jpg");  // the old project is intact until Commit
+  second.Commit();
+  EXPECT_EQ(OnlyImageName(dir.Path()), "new.jpg");
+  EXPECT_EQ(FileNames(dir.Path()), std::set<std::string>{"database.db"});
+}
+
+TEST(PendingDatabase, UncommittedSecondKeepsTheFirst) {
+  ScratchDir dir;
+  MakeProject(dir.Path(), "old.jpg");
+  { PendingDatabase second(dir.Path()); }
+  EXPECT_EQ(OnlyImageName(dir.Path()), "old.jpg");
+  EXPECT_EQ(FileNames(dir.Path()), std::set<std::string>{"database.db"});
+}
+
+}  // namespace
+}  // namespace benthic

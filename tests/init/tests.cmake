@@ -1,0 +1,2 @@
+benthic_test(init pairing DEPS benthic::init)
+benthic_test(init image_list DEPS benthic::init)
