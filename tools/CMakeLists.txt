@@ -7,3 +7,6 @@ function(benthic_tool name)
 endfunction()
 
 benthic_tool(benthic-init DEPS benthic::init)
+
+# Every executable, for tools/demo.sh (which needs no tests).
+add_custom_target(benthic-tools DEPENDS benthic-init)

@@ -4,6 +4,7 @@
 #include <sqlite3.h>
 
 #include <cstring>
+#include <filesystem>
 #include <functional>
 #include <limits>
 #include <string>
@@ -447,7 +448,7 @@ class ColmapDatabase : public ::testing::Test {
   void SetUp() override {
     if (testing::Colmap().empty()) GTEST_SKIP() << "colmap is not installed: skipping";
     colmap_path_ = dir_ / "colmap.db";
-    const auto result = testing::Run(testing::Quote(testing::Colmap()) +
+    const auto result = testing::RunCommand(testing::Quote(testing::Colmap()) +
                                      " database_creator --database_path " +
                                      testing::Quote(colmap_path_));
     ASSERT_EQ(result.exit_code, 0) << result.out << result.err;

@@ -1,0 +1,7 @@
+benthic_test(core options DEPS benthic::core yaml-cpp nlohmann_json::nlohmann_json)
+benthic_test(core progress DEPS benthic::core nlohmann_json::nlohmann_json)
+benthic_test(core atomic_file DEPS benthic::core)
+benthic_test(core digest DEPS benthic::core)
+benthic_test(core database DEPS benthic::core SQLite::SQLite3)
+benthic_test(core project DEPS benthic::core)
+benthic_test(core tool DEPS benthic::core yaml-cpp nlohmann_json::nlohmann_json)
