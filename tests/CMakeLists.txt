@@ -14,12 +14,14 @@ function(benthic_test module unit)
   add_executable(${target} ${module}/${unit}_test.cc)
   target_link_libraries(${target} PRIVATE benthic_testing GTest::gtest_main ${ARG_DEPS})
   benthic_warnings(${target})
+  # One ctest per file. No SKIP_REGULAR_EXPRESSION: one skipped test would mark the whole file
+  # skipped and hide the failures beside it; gtest prints each skip with its reason.
   add_test(NAME ${module}/${unit} COMMAND ${target})
-  set_tests_properties(${module}/${unit} PROPERTIES SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
 endfunction()
 
 include(core/tests.cmake OPTIONAL)
 include(camera/tests.cmake OPTIONAL)
+include(water/tests.cmake OPTIONAL)
 include(image/tests.cmake OPTIONAL)
 include(init/tests.cmake OPTIONAL)
 include(e2e/tests.cmake OPTIONAL)

@@ -24,9 +24,9 @@ class CalibrationFiles {
       }
       try {
         storages_.emplace_back(path, cv::FileStorage::READ);
-      } catch (const cv::Exception& e) {
-        throw BadInput(path + ": not a readable OpenCV YAML/XML calibration file (" +
-                       std::string(e.err) + ")");
+      } catch (const cv::Exception&) {
+        throw BadInput(path + ": not a readable OpenCV YAML/XML calibration file (the parser "
+                       "stopped; check the syntax, e.g. with a YAML linter)");
       }
       if (!storages_.back().isOpened()) {
         throw BadInput(path + ": not a readable OpenCV YAML/XML calibration file");

@@ -1,10 +1,12 @@
 #include "benthic/core/atomic_file.h"
 
 #include <fcntl.h>
+#include <signal.h>
 #include <unistd.h>
 
 #include <atomic>
 #include <cerrno>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 
@@ -24,10 +26,12 @@ void SyncPath(const std::string& path, int flags) {
   ::close(fd);
 }
 
+// ".<stem>.tmp-" and "<extension>": a temporary keeps the target's extension, so that writers
+// that pick the format by extension (OpenImageIO, OpenMesh) write the right one.
+// Built by appending: GCC 12 warns falsely (-Wrestrict) on "." + std::string&&.
 std::string TemporaryPrefix(const std::string& path) {
-  // Built by appending: GCC 12 warns falsely (-Wrestrict) on "." + std::string&&.
   std::string prefix = ".";
-  prefix += fs::path(path).filename().string();
+  prefix += fs::path(path).stem().string();
   prefix += ".tmp-";
   return prefix;
 }
@@ -37,9 +41,10 @@ std::string TemporaryPrefix(const std::string& path) {
 std::string TemporaryPathFor(const std::string& path) {
   static std::atomic<int> counter{0};
   const fs::path p(path);
-  return (p.parent_path() / (TemporaryPrefix(path) + std::to_string(::getpid()) + "-" +
-                             std::to_string(counter++)))
-      .string();
+  std::string name = TemporaryPrefix(path);
+  name += std::to_string(::getpid()) + "-" + std::to_string(counter++);
+  name += p.extension().string();
+  return (p.parent_path() / name).string();
 }
 
 void RemoveStaleTemporaries(const std::string& path) {
@@ -48,16 +53,28 @@ void RemoveStaleTemporaries(const std::string& path) {
   std::error_code ec;
   if (!fs::is_directory(dir, ec)) return;
   const std::string prefix = TemporaryPrefix(path);
+  const std::string extension = p.extension().string();
   for (const auto& entry : fs::directory_iterator(dir, ec)) {
     const std::string name = entry.path().filename().string();
-    if (name.rfind(prefix, 0) == 0) fs::remove(entry.path(), ec);
+    const bool ours = name.rfind(prefix, 0) == 0 && name.size() >= prefix.size() + extension.size();
+    // "<...>.db" and, for SQLite, "<...>.db-journal"
+    if (!ours || (name.compare(name.size() - extension.size(), extension.size(), extension) != 0 &&
+                  name.find(extension + "-journal") == std::string::npos)) {
+      continue;
+    }
+    // Only a dead process's files: this process's and live ones' may still be in use.
+    const long pid = std::strtol(name.c_str() + prefix.size(), nullptr, 10);
+    const bool alive = pid > 0 && (pid == ::getpid() || ::kill(pid, 0) == 0 || errno == EPERM);
+    if (!alive) fs::remove(entry.path(), ec);
   }
 }
 
 void CommitTemporary(const std::string& temporary, const std::string& path) {
   SyncPath(temporary, O_RDONLY);
   if (std::rename(temporary.c_str(), path.c_str()) != 0) {
-    throw BadInput(path + ": cannot replace the file: " + ErrnoText());
+    const std::string reason = ErrnoText();
+    ::unlink(temporary.c_str());
+    throw BadInput(path + ": cannot replace the file: " + reason);
   }
   const fs::path dir = fs::path(path).parent_path();
   SyncPath(dir.empty() ? "." : dir.string(), O_RDONLY | O_DIRECTORY);

@@ -15,7 +15,8 @@ void SetUpLogging(const std::string& level) {
     throw BadInput("--log-level is '" + level +
                    "'; it must be one of trace, debug, info, warn, error, off");
   }
-  auto logger = spdlog::stderr_color_mt("benthic");
+  auto logger = spdlog::get("benthic");  // a second run in one process reuses it
+  if (!logger) logger = spdlog::stderr_color_mt("benthic");
   logger->set_pattern("[%H:%M:%S.%e] [%^%l%$] %v");
   logger->set_level(parsed);
   spdlog::set_default_logger(logger);

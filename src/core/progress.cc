@@ -36,6 +36,7 @@ void Progress::Advance(std::size_t items) {
   Emit(done, done >= total_);
 }
 
+
 void Progress::Finish() {
   {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -52,6 +53,9 @@ void Progress::Finish() {
 void Progress::Emit(std::size_t done, bool force) {
   std::lock_guard<std::mutex> lock(mutex_);
   if (finished_ || completion_reported_) return;
+  // Read the count again under the lock: a thread that counted earlier may report later, and
+  // reports must never go backwards.
+  done = std::max(done, done_.load());
   const double elapsed =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
   if (!force && last_emit_s_ >= 0 && elapsed - last_emit_s_ < min_interval_s_) return;

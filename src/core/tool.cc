@@ -11,9 +11,10 @@
 
 namespace benthic {
 
-void CommonOptions::Register(OptionRegistry& r) {
+void CommonOptions::Register(OptionRegistry& r, bool with_project) {
+  uses_project = with_project;
   r.SetGroup("Common options");
-  r.Add("project", &project, "the project directory");
+  if (uses_project) r.Add("project", &project, "the project directory");
   r.Add("config", &config, "YAML file of options; its keys are the long option names")
       .config_key = false;
   r.Add("threads", &threads, "worker threads; 0 uses one per core");
@@ -28,7 +29,9 @@ void CommonOptions::Register(OptionRegistry& r) {
 }
 
 void CommonOptions::Check() const {
-  if (project.empty()) throw BadInput("--project is required: the project directory");
+  if (uses_project && project.empty()) {
+    throw BadInput("--project is required: the project directory");
+  }
   ResolveThreadCount(threads);
 }
 

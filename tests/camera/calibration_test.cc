@@ -1,0 +1,442 @@
+#include "benthic/camera/calibration.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+#include <opencv2/calib3d.hpp>
+#include <opencv2/core.hpp>
+#include <string>
+#include <vector>
+
+#include "benthic/core/error.h"
+#include "testing/testing.h"
+
+namespace benthic {
+namespace {
+
+using testing::ScratchDir;
+using testing::WriteTextFile;
+
+// A stereo calibration as OpenCV's stereoCalibrate would give it (OpenCV pixel convention).
+struct Calibration {
+  cv::Matx33d K1{700.1, 0, 319.6, 0, 701.2, 239.4, 0, 0, 1};
+  cv::Matx33d K2{705.3, 0, 322.8, 0, 704.9, 236.1, 0, 0, 1};
+  std::vector<double> D1{-0.21, 0.061, 0.0012, -0.0021, 0};
+  std::vector<double> D2{-0.19, 0.052, -0.0008, 0.0011, 0.013};
+  cv::Matx33d R = Rotation(0.01, -0.02, 0.005);
+  cv::Vec3d T{-0.12, 0.0015, 0.0005};
+  int width = 640;
+  int height = 480;
+
+  static cv::Matx33d Rotation(double x, double y, double z) {
+    cv::Matx33d m;
+    cv::Rodrigues(cv::Vec3d(x, y, z), m);
+    return m;
+  }
+};
+
+using Writer = std::function<void(cv::FileStorage&)>;
+
+void WriteStorage(const std::string& path, const Writer& write) {
+  cv::FileStorage fs(path, cv::FileStorage::WRITE);
+  ASSERT_TRUE(fs.isOpened()) << path;
+  write(fs);
+}
+
+// Writes every key of `c`; `k1` and `k2` name the camera matrices (K1/K2 or M1/M2).
+void WriteCalibration(const std::string& path, const Calibration& c, const std::string& k1 = "K1",
+                      const std::string& k2 = "K2") {
+  WriteStorage(path, [&](cv::FileStorage& fs) {
+    fs << "image_width" << c.width << "image_height" << c.height;
+    fs << k1 << cv::Mat(c.K1) << "D1" << cv::Mat(c.D1).t();
+    fs << k2 << cv::Mat(c.K2) << "D2" << cv::Mat(c.D2).t();
+    fs << "R" << cv::Mat(c.R) << "T" << cv::Mat(c.T);
+  });
+}
+
+double MaxDifference(const Eigen::Matrix3d& a, const cv::Matx33d& b) {
+  double d = 0;
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) d = std::max(d, std::abs(a(r, c) - b(r, c)));
+  return d;
+}
+
+void ExpectCamera(const Camera& camera, const cv::Matx33d& K, const std::vector<double>& D,
+                  int width, int height) {
+  EXPECT_EQ(camera.width, width);
+  EXPECT_EQ(camera.height, height);
+  EXPECT_DOUBLE_EQ(camera.Fx(), K(0, 0));
+  EXPECT_DOUBLE_EQ(camera.Fy(), K(1, 1));
+  EXPECT_DOUBLE_EQ(camera.Cx(), K(0, 2) + 0.5);  // COLMAP's convention
+  EXPECT_DOUBLE_EQ(camera.Cy(), K(1, 2) + 0.5);
+  std::vector<double> d(8, 0.0);
+  std::copy(D.begin(), D.end(), d.begin());
+  EXPECT_EQ(OpenCvDistortion(camera), d);
+  const bool rational = d[4] != 0 || d[5] != 0 || d[6] != 0 || d[7] != 0;
+  EXPECT_EQ(camera.model, rational ? CameraModel::kFullOpenCv : CameraModel::kOpenCv);
+}
+
+void ExpectRig(const StereoRig& rig, const Calibration& c, double metres_per_unit = 1.0) {
+  ExpectCamera(rig.left, c.K1, c.D1, c.width, c.height);
+  ExpectCamera(rig.right, c.K2, c.D2, c.width, c.height);
+  EXPECT_LT(MaxDifference(rig.right_from_left.rotation.toRotationMatrix(), c.R), 1e-12);
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_NEAR(rig.right_from_left.translation[i], c.T[i] * metres_per_unit, 1e-15);
+  }
+  EXPECT_NEAR(rig.BaselineM(), cv::norm(c.T) * metres_per_unit, 1e-15);
+}
+
+// The message of the BadInput that reading `files` throws.
+std::string ReadError(const std::vector<std::string>& files, const std::string& unit = "m") {
+  try {
+    ReadStereoCalibration(files, unit);
+  } catch (const BadInput& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << "no BadInput reading " << (files.empty() ? "" : files[0]);
+  return "";
+}
+
+#define EXPECT_CONTAINS(text, part) \
+  EXPECT_NE(std::string(text).find(part), std::string::npos) << "'" << (text) << "'"
+
+TEST(ReadStereoCalibration, Yaml) {
+  ScratchDir dir;
+  const Calibration c;
+  WriteCalibration(dir / "stereo.yml", c);
+  ExpectRig(ReadStereoCalibration({dir / "stereo.yml"}, "m"), c);
+}
+
+TEST(ReadStereoCalibration, Xml) {
+  ScratchDir dir;
+  const Calibration c;
+  WriteCalibration(dir / "stereo.xml", c);
+  ExpectRig(ReadStereoCalibration({dir / "stereo.xml"}, "m"), c);
+}
+
+TEST(ReadStereoCalibration, MNaming) {
+  ScratchDir dir;
+  const Calibration c;
+  WriteCalibration(dir / "stereo.yml", c, "M1", "M2");
+  ExpectRig(ReadStereoCalibration({dir / "stereo.yml"}, "m"), c);
+}
+
+TEST(ReadStereoCalibration, ImageSizeAsPair) {
+  ScratchDir dir;
+  Calibration c;
+  c.width = 1282;
+  c.height = 1110;
+  WriteStorage(dir / "stereo.yml", [&](cv::FileStorage& fs) {
+    fs << "image_size"
+       << "[" << c.width << c.height << "]";
+    fs << "K1" << cv::Mat(c.K1) << "D1" << cv::Mat(c.D1) << "K2" << cv::Mat(c.K2) << "D2"
+       << cv::Mat(c.D2) << "R" << cv::Mat(c.R) << "T" << cv::Mat(c.T);
+  });
+  ExpectRig(ReadStereoCalibration({dir / "stereo.yml"}, "m"), c);
+}
+
+TEST(ReadStereoCalibration, TwoFilesMerged) {
+  ScratchDir dir;
+  const Calibration c;
+  WriteStorage(dir / "intrinsics.yml", [&](cv::FileStorage& fs) {
+    fs << "M1" << cv::Mat(c.K1) << "D1" << cv::Mat(c.D1) << "M2" << cv::Mat(c.K2) << "D2"
+       << cv::Mat(c.D2);
+  });
+  WriteStorage(dir / "extrinsics.yml", [&](cv::FileStorage& fs) {
+    fs << "R" << cv::Mat(c.R) << "T" << cv::Mat(c.T) << "image_width" << c.width << "image_height"
+       << c.height;
+  });
+  ExpectRig(ReadStereoCalibration({dir / "intrinsics.yml", dir / "extrinsics.yml"}, "m"), c);
+  ExpectRig(ReadStereoCalibration({dir / "extrinsics.yml", dir / "intrinsics.yml"}, "m"), c);
+}
+
+TEST(ReadStereoCalibration, TranslationUnits) {
+  ScratchDir dir;
+  Calibration c;
+  c.T = {-120.0, 1.5, 0.5};
+  WriteCalibration(dir / "stereo.yml", c);
+  ExpectRig(ReadStereoCalibration({dir / "stereo.yml"}, "mm"), c, 0.001);
+  ExpectRig(ReadStereoCalibration({dir / "stereo.yml"}, "cm"), c, 0.01);
+  EXPECT_NEAR(ReadStereoCalibration({dir / "stereo.yml"}, "mm").BaselineM(), 0.120010416, 1e-9);
+}
+
+TEST(ReadStereoCalibration, RodriguesRotation) {
+  ScratchDir dir;
+  const Calibration c;
+  const cv::Vec3d rvec(0.01, -0.02, 0.005);
+  WriteStorage(dir / "stereo.yml", [&](cv::FileStorage& fs) {
+    fs << "image_width" << c.width << "image_height" << c.height;
+    fs << "K1" << cv::Mat(c.K1) << "D1" << cv::Mat(c.D1) << "K2" << cv::Mat(c.K2) << "D2"
+       << cv::Mat(c.D2) << "R" << cv::Mat(rvec) << "T" << cv::Mat(c.T);
+  });
+  ExpectRig(ReadStereoCalibration({dir / "stereo.yml"}, "m"), c);
+}
+
+TEST(ReadStereoCalibration, PlainYamlSequences) {
+  ScratchDir dir;
+  Calibration c;
+  c.D1 = {-0.21, 0.061, 0.0012, -0.0021};
+  c.D2 = {0, 0, 0, 0, 0};
+  c.R = Calibration::Rotation(0, 0, 0);
+  c.T = {0.1, 0, 0};
+  WriteTextFile(dir / "stereo.yml",
+                "%YAML:1.0\n"
+                "image_width: 640\n"
+                "image_height: 480\n"
+                "K1: [700.1, 0, 319.6, 0, 701.2, 239.4, 0, 0, 1]\n"
+                "D1: [-0.21, 0.061, 0.0012, -0.0021]\n"
+                "K2: [705.3, 0, 322.8, 0, 704.9, 236.1, 0, 0, 1]\n"
+                "D2: [0, 0, 0, 0, 0]\n"
+                "R: [1, 0, 0, 0, 1, 0, 0, 0, 1]\n"
+                "T: [0.1, 0, 0]\n");
+  ExpectRig(ReadStereoCalibration({dir / "stereo.yml"}, "m"), c);
+}
+
+TEST(ReadStereoCalibration, FourteenZeroTiltCoefficientsAccepted) {
+  ScratchDir dir;
+  Calibration c;
+  c.D1 = {-0.21, 0.061, 0.0012, -0.0021, 0.01, 0.001, 0.002, 0.003, 0, 0, 0, 0, 0, 0};
+  WriteCalibration(dir / "stereo.yml", c);
+  const StereoRig rig = ReadStereoCalibration({dir / "stereo.yml"}, "m");
+  EXPECT_EQ(rig.left.model, CameraModel::kFullOpenCv);
+  EXPECT_EQ(OpenCvDistortion(rig.left), std::vector<double>(c.D1.begin(), c.D1.begin() + 8));
+}
+
+TEST(ReadStereoCalibration, TiltCoefficientIsBadInput) {
+  ScratchDir dir;
+  Calibration c;
+  c.D1 = {-0.21, 0.061, 0.0012, -0.0021, 0, 0, 0, 0, 0, 0, 0, 0, 0.1, 0};
+  WriteCalibration(dir / "stereo.yml", c);
+  const std::string message = ReadError({dir / "stereo.yml"});
+  EXPECT_CONTAINS(message, dir / "stereo.yml");
+  EXPECT_CONTAINS(message, "'D1'");
+}
+
+TEST(ReadStereoCalibration, MissingFileNamesIt) {
+  ScratchDir dir;
+  EXPECT_CONTAINS(ReadError({dir / "absent.yml"}), dir / "absent.yml");
+}
+
+TEST(ReadStereoCalibration, NoFilesIsBadInput) { EXPECT_CONTAINS(ReadError({}), "--calibration"); }
+
+TEST(ReadStereoCalibration, GarbageFileNamesIt) {
+  ScratchDir dir;
+  std::string garbage;
+  for (int i = 0; i < 4096; ++i) garbage += static_cast<char>((i * 2654435761u) >> 13);
+  for (const char* name : {"garbage.yml", "garbage.xml"}) {
+    WriteTextFile(dir / name, garbage);
+    EXPECT_CONTAINS(ReadError({dir / name}), dir / name);
+  }
+}
+
+TEST(ReadStereoCalibration, MissingKeyNamesFileAndKey) {
+  ScratchDir dir;
+  const Calibration c;
+  WriteStorage(dir / "stereo.yml", [&](cv::FileStorage& fs) {
+    fs << "image_width" << c.width << "image_height" << c.height;
+    fs << "K1" << cv::Mat(c.K1) << "D1" << cv::Mat(c.D1) << "D2" << cv::Mat(c.D2) << "R"
+       << cv::Mat(c.R) << "T" << cv::Mat(c.T);
+  });
+  const std::string message = ReadError({dir / "stereo.yml"});
+  EXPECT_CONTAINS(message, dir / "stereo.yml");
+  EXPECT_CONTAINS(message, "K2");
+}
+
+TEST(ReadStereoCalibration, MissingImageSizeIsBadInput) {
+  ScratchDir dir;
+  const Calibration c;
+  WriteStorage(dir / "stereo.yml", [&](cv::FileStorage& fs) {
+    fs << "K1" << cv::Mat(c.K1) << "D1" << cv::Mat(c.D1) << "K2" << cv::Mat(c.K2) << "D2"
+       << cv::Mat(c.D2) << "R" << cv::Mat(c.R) << "T" << cv::Mat(c.T);
+  });
+  const std::string message = ReadError({dir / "stereo.yml"});
+  EXPECT_CONTAINS(message, dir / "stereo.yml");
+  EXPECT_CONTAINS(message, "image_width");
+}
+
+TEST(ReadStereoCalibration, NonPositiveFocalLengthIsBadInput) {
+  ScratchDir dir;
+  for (const double fx : {0.0, -700.0}) {
+    Calibration c;
+    c.K2(0, 0) = fx;
+    WriteCalibration(dir / "stereo.yml", c);
+    const std::string message = ReadError({dir / "stereo.yml"});
+    EXPECT_CONTAINS(message, dir / "stereo.yml");
+    EXPECT_CONTAINS(message, "'K2'");
+  }
+}
+
+TEST(ReadStereoCalibration, SkewIsBadInput) {
+  ScratchDir dir;
+  Calibration c;
+  c.K1(0, 1) = 2.0;
+  WriteCalibration(dir / "stereo.yml", c);
+  EXPECT_CONTAINS(ReadError({dir / "stereo.yml"}), "'K1'");
+}
+
+TEST(ReadStereoCalibration, NanDistortionIsBadInput) {
+  ScratchDir dir;
+  const std::string path = dir / "stereo.yml";
+  WriteTextFile(path,
+                "%YAML:1.0\n"
+                "image_width: 640\n"
+                "image_height: 480\n"
+                "K1: [700.1, 0, 319.6, 0, 701.2, 239.4, 0, 0, 1]\n"
+                "D1: [-0.21, .nan, 0.0012, -0.0021]\n"
+                "K2: [705.3, 0, 322.8, 0, 704.9, 236.1, 0, 0, 1]\n"
+                "D2: [0, 0, 0, 0]\n"
+                "R: [1, 0, 0, 0, 1, 0, 0, 0, 1]\n"
+                "T: [0.1, 0, 0]\n");
+  const std::string message = ReadError({path});
+  EXPECT_CONTAINS(message, path);
+  EXPECT_CONTAINS(message, "'D1'");
+}
+
+TEST(ReadStereoCalibration, NanInAMatrixIsBadInput) {
+  ScratchDir dir;
+  Calibration c;
+  c.D1[1] = std::nan("");
+  WriteCalibration(dir / "stereo.yml", c);
+  const std::string message = ReadError({dir / "stereo.yml"});
+  EXPECT_CONTAINS(message, dir / "stereo.yml");
+  EXPECT_CONTAINS(message, "'D1'");
+}
+
+TEST(ReadStereoCalibration, NonRotationIsBadInput) {
+  ScratchDir dir;
+  Calibration scaled;
+  scaled.R = scaled.R * 2.0;
+  Calibration reflected;
+  reflected.R = cv::Matx33d(1, 0, 0, 0, 1, 0, 0, 0, -1);
+  Calibration sheared;
+  sheared.R(0, 1) += 0.01;
+  for (const Calibration& c : {scaled, reflected, sheared}) {
+    WriteCalibration(dir / "stereo.yml", c);
+    const std::string message = ReadError({dir / "stereo.yml"});
+    EXPECT_CONTAINS(message, dir / "stereo.yml");
+    EXPECT_CONTAINS(message, "'R'");
+  }
+}
+
+TEST(ReadStereoCalibration, ZeroTranslationIsBadInput) {
+  ScratchDir dir;
+  Calibration c;
+  c.T = {0, 0, 0};
+  WriteCalibration(dir / "stereo.yml", c);
+  const std::string message = ReadError({dir / "stereo.yml"});
+  EXPECT_CONTAINS(message, dir / "stereo.yml");
+  EXPECT_CONTAINS(message, "'T'");
+}
+
+TEST(ReadStereoCalibration, SixDistortionCoefficientsIsBadInput) {
+  ScratchDir dir;
+  Calibration c;
+  c.D1 = {-0.21, 0.061, 0.0012, -0.0021, 0.01, 0.002};
+  WriteCalibration(dir / "stereo.yml", c);
+  const std::string message = ReadError({dir / "stereo.yml"});
+  EXPECT_CONTAINS(message, dir / "stereo.yml");
+  EXPECT_CONTAINS(message, "'D1'");
+}
+
+TEST(ReadStereoCalibration, KeyInTwoFilesIsBadInput) {
+  ScratchDir dir;
+  const Calibration c;
+  WriteCalibration(dir / "a.yml", c);
+  WriteStorage(dir / "b.yml", [&](cv::FileStorage& fs) { fs << "T" << cv::Mat(c.T); });
+  const std::string message = ReadError({dir / "a.yml", dir / "b.yml"});
+  EXPECT_CONTAINS(message, dir / "a.yml");
+  EXPECT_CONTAINS(message, dir / "b.yml");
+  EXPECT_CONTAINS(message, "'T'");
+}
+
+TEST(ReadStereoCalibration, UnknownUnitIsBadInput) {
+  ScratchDir dir;
+  WriteCalibration(dir / "stereo.yml", Calibration());
+  EXPECT_CONTAINS(ReadError({dir / "stereo.yml"}, "inch"), "inch");
+  EXPECT_THROW(MetresPerUnit("M"), BadInput);
+  EXPECT_EQ(MetresPerUnit("m"), 1.0);
+  EXPECT_EQ(MetresPerUnit("cm"), 0.01);
+  EXPECT_EQ(MetresPerUnit("mm"), 0.001);
+}
+
+TEST(WriteStereoCalibration, RoundTrip) {
+  ScratchDir dir;
+  const Calibration c;
+  WriteCalibration(dir / "in.yml", c);
+  const StereoRig rig = ReadStereoCalibration({dir / "in.yml"}, "m");
+  WriteStereoCalibration(rig, dir / "out.yml");
+  const StereoRig back = ReadStereoCalibration({dir / "out.yml"}, "m");
+  for (const auto& [a, b] : {std::pair{&rig.left, &back.left}, {&rig.right, &back.right}}) {
+    EXPECT_EQ(b->model, a->model);
+    EXPECT_EQ(b->width, a->width);
+    EXPECT_EQ(b->height, a->height);
+    ASSERT_EQ(b->params.size(), a->params.size());
+    for (std::size_t i = 0; i < a->params.size(); ++i) {
+      EXPECT_NEAR(b->params[i], a->params[i], 1e-12 * std::max(1.0, std::abs(a->params[i])));
+    }
+  }
+  EXPECT_LT(back.right_from_left.rotation.angularDistance(rig.right_from_left.rotation), 1e-12);
+  EXPECT_LT((back.right_from_left.translation - rig.right_from_left.translation).norm(), 1e-15);
+  ExpectRig(back, c);
+}
+
+TEST(ReadCameraCalibration, OpenCvSampleNaming) {
+  ScratchDir dir;
+  const Calibration c;
+  WriteStorage(dir / "camera.yml", [&](cv::FileStorage& fs) {
+    fs << "image_width" << c.width << "image_height" << c.height;
+    fs << "camera_matrix" << cv::Mat(c.K2) << "distortion_coefficients" << cv::Mat(c.D2);
+  });
+  ExpectCamera(ReadCameraCalibration({dir / "camera.yml"}), c.K2, c.D2, c.width, c.height);
+}
+
+TEST(ReadCameraCalibration, KAndDNaming) {
+  ScratchDir dir;
+  const Calibration c;
+  WriteStorage(dir / "camera.xml", [&](cv::FileStorage& fs) {
+    fs << "image_size"
+       << "[" << c.width << c.height << "]";
+    fs << "K" << cv::Mat(c.K1) << "D" << cv::Mat(c.D1);
+  });
+  ExpectCamera(ReadCameraCalibration({dir / "camera.xml"}), c.K1, c.D1, c.width, c.height);
+}
+
+TEST(ReadCameraCalibration, MissingDistortionNamesTheKeys) {
+  ScratchDir dir;
+  const Calibration c;
+  WriteStorage(dir / "camera.yml", [&](cv::FileStorage& fs) {
+    fs << "image_width" << c.width << "image_height" << c.height << "camera_matrix"
+       << cv::Mat(c.K1);
+  });
+  try {
+    ReadCameraCalibration({dir / "camera.yml"});
+    FAIL() << "no BadInput";
+  } catch (const BadInput& e) {
+    EXPECT_CONTAINS(e.what(), dir / "camera.yml");
+    EXPECT_CONTAINS(e.what(), "distortion_coefficients");
+  }
+}
+
+TEST(ReadCameraCalibration, OpenCvSampleResult) {
+  BENTHIC_REQUIRE_SHARED_DATA(dir, "stereo-calib-opencv");
+  // left_intrinsics.yml is the output of OpenCV's calibration sample.
+  const Camera camera = ReadCameraCalibration({dir + "/left_intrinsics.yml"});
+  EXPECT_EQ(camera.width, 640);
+  EXPECT_EQ(camera.height, 480);
+  EXPECT_EQ(camera.model, CameraModel::kFullOpenCv);  // k3 is non-zero
+  EXPECT_DOUBLE_EQ(camera.Fx(), 5.3591573396163199e+02);
+  EXPECT_DOUBLE_EQ(camera.Cx(), 3.4228315473308373e+02 + 0.5);
+  EXPECT_DOUBLE_EQ(camera.Cy(), 2.3557082909788173e+02 + 0.5);
+  EXPECT_DOUBLE_EQ(camera.params[8], 2.3839153080878486e-01);
+}
+
+TEST(ReadStereoCalibration, OpenCvSampleIntrinsicsAloneLackExtrinsics) {
+  BENTHIC_REQUIRE_SHARED_DATA(dir, "stereo-calib-opencv");
+  // intrinsics.yml holds M1 D1 M2 D2 of OpenCV's stereo_calib sample; no R, T or image size.
+  const std::string message = ReadError({dir + "/intrinsics.yml"});
+  EXPECT_CONTAINS(message, dir + "/intrinsics.yml");
+}
+
+}  // namespace
+}  // namespace benthic

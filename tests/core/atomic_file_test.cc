@@ -1,6 +1,7 @@
 #include "benthic/core/atomic_file.h"
 
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <filesystem>
@@ -67,30 +68,68 @@ TEST(WriteFileAtomic, MissingFolderNamesThePath) {
   EXPECT_FALSE(fs::exists(dir / "missing"));
 }
 
-TEST(TemporaryPathFor, IsBesideTheTargetAndUnique) {
+TEST(WriteFileAtomic, FailedRenameLeavesNoTemporary) {
+  ScratchDir dir;
+  fs::create_directories(dir / "target/sub");  // a folder where the file should go
+  const std::string message = BadInputMessage([&] { WriteFileAtomic(dir / "target", "x"); });
+  EXPECT_NE(message.find(dir / "target"), std::string::npos) << message;
+  EXPECT_EQ(FileNames(dir.Path()), (std::set<std::string>{"target", "target/sub"}));
+}
+
+// `temporary` (from TemporaryPathFor) as another process with `pid` would have named it.
+std::string AsIfFromProcess(const std::string& temporary, int pid) {
+  const std::string own = "-" + std::to_string(::getpid()) + "-";
+  const auto at = temporary.rfind(own);
+  EXPECT_NE(at, std::string::npos) << temporary;
+  return temporary.substr(0, at) + "-" + std::to_string(pid) + "-" +
+         temporary.substr(at + own.size());
+}
+
+TEST(TemporaryPathFor, IsBesideTheTargetHiddenAndUnique) {
   ScratchDir dir;
   const std::string path = dir / "database.db";
   const std::string a = TemporaryPathFor(path), b = TemporaryPathFor(path);
   EXPECT_NE(a, b);
   EXPECT_EQ(fs::path(a).parent_path(), fs::path(path).parent_path());
-  const std::string prefix = ".database.db.tmp-" + std::to_string(::getpid()) + "-";
-  EXPECT_EQ(fs::path(a).filename().string().rfind(prefix, 0), 0u) << a;
+  const std::string name = fs::path(a).filename().string();
+  EXPECT_EQ(name.rfind(".database.", 0), 0u) << name;
+  EXPECT_NE(name.find(".tmp-" + std::to_string(::getpid()) + "-"), std::string::npos) << name;
+  EXPECT_NE(name, "database.db");
 }
 
-TEST(RemoveStaleTemporaries, RemovesOnlyThatFilesTemporaries) {
+// The pid of a process that has ended.
+pid_t DeadPid() {
+  const pid_t child = fork();
+  if (child == 0) _exit(0);
+  int status = 0;
+  waitpid(child, &status, 0);
+  return child;
+}
+
+TEST(RemoveStaleTemporaries, RemovesOnlyDeadProcessesTemporariesOfThatFile) {
   ScratchDir dir;
   const std::string path = dir / "database.db";
   WriteTextFile(path, "keep");
-  WriteTextFile(TemporaryPathFor(path), "stale");
-  WriteTextFile(dir / ".database.db.tmp-99999-3", "stale of another process");
-  WriteTextFile(dir / ".other.db.tmp-1-0", "another file's temporary");
-  WriteTextFile(dir / "database.db.tmp-1-0", "no leading dot");
+  const std::string own = TemporaryPathFor(path);
+  const std::string killed = AsIfFromProcess(TemporaryPathFor(path), DeadPid());
+  const std::string live = AsIfFromProcess(TemporaryPathFor(path), getppid());
+  WriteTextFile(own, "this process may still be writing it");
+  WriteTextFile(live, "a running process may still be writing it");
+  WriteTextFile(killed, "stale of a killed process");
+  WriteTextFile(killed + "-journal", "its SQLite journal");
+  const std::string other = TemporaryPathFor(dir / "other.db");
+  WriteTextFile(other, "another file's temporary");
   WriteTextFile(dir / ".database.db", "not a temporary");
+  WriteTextFile(dir / "database.db.bak", "not a temporary");
   WriteTextFile(dir / "notes.txt", "unrelated");
   RemoveStaleTemporaries(path);
+  EXPECT_FALSE(fs::exists(killed));
+  EXPECT_FALSE(fs::exists(killed + "-journal"));
   EXPECT_EQ(FileNames(dir.Path()),
-            (std::set<std::string>{"database.db", ".other.db.tmp-1-0", "database.db.tmp-1-0",
-                                   ".database.db", "notes.txt"}));
+            (std::set<std::string>{"database.db", fs::path(own).filename().string(),
+                                   fs::path(live).filename().string(),
+                                   fs::path(other).filename().string(), ".database.db",
+                                   "database.db.bak", "notes.txt"}));
   EXPECT_EQ(ReadTextFile(path), "keep");
 }
 

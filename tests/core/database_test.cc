@@ -25,8 +25,8 @@ using testing::WriteTextFile;
 class RawDb {
  public:
   explicit RawDb(const std::string& path) {
-    if (sqlite3_open_v2(path.c_str(), &db_, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE,
-                        nullptr) != SQLITE_OK) {
+    if (sqlite3_open_v2(path.c_str(), &db_, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE, nullptr) !=
+        SQLITE_OK) {
       ADD_FAILURE() << "cannot open " << path;
     }
   }
@@ -70,8 +70,7 @@ class RawDb {
     return out;
   }
   bool HasTable(const std::string& name) {
-    return !Rows("SELECT 1 FROM sqlite_master WHERE type='table' AND name='" + name + "'")
-                .empty();
+    return !Rows("SELECT 1 FROM sqlite_master WHERE type='table' AND name='" + name + "'").empty();
   }
 
  private:
@@ -208,8 +207,7 @@ TEST(Database, RigsFramesRoundTrip) {
     const ImageId r = db.AddImage({ImageId(), "r07.jpg", right});
     const ImageId m = db.AddImage({ImageId(), "mono.jpg", left});
     EXPECT_EQ(db.AddFrame({FrameId(), "07", 12.5, rig, l, r}), FrameId(1));
-    EXPECT_EQ(db.AddFrame({FrameId(), "mono", std::nullopt, RigId(), m, ImageId()}),
-              FrameId(2));
+    EXPECT_EQ(db.AddFrame({FrameId(), "mono", std::nullopt, RigId(), m, ImageId()}), FrameId(2));
   }
   Database db = Database::Open(dir / "db.db");
   const auto rigs = db.ReadRigs();
@@ -244,9 +242,9 @@ TEST(Database, RigsFramesRoundTrip) {
   EXPECT_EQ(frames[1].left_image_id, ImageId(3));
   EXPECT_FALSE(frames[1].right_image_id.Valid());
   // NULL in the file, as COLMAP-side readers expect, not -1.
-  EXPECT_EQ(RawDb(dir / "db.db").Rows("SELECT rig_id, right_image_id FROM frames WHERE "
-                                      "frame_id = 2"),
-            (std::vector<std::vector<std::string>>{{"<null>", "<null>"}}));
+  EXPECT_EQ(
+      RawDb(dir / "db.db").Rows("SELECT rig_id, right_image_id FROM frames WHERE frame_id = 2"),
+      (std::vector<std::vector<std::string>>{{"<null>", "<null>"}}));
 }
 
 TEST(Database, StageRunBeginThenEnd) {
@@ -365,8 +363,8 @@ TEST(Database, MatchesAreStoredSmallerIdFirst) {
   const std::int64_t pair_id = 3 * std::int64_t{2147483647} + 7;
   EXPECT_EQ(RawDb(dir / "db.db").MatchesBlob(pair_id),
             (std::vector<std::uint32_t>{10, 1, 20, 2, 0, 5}));
-  EXPECT_EQ(RawDb(dir / "db.db").Rows("SELECT rows, cols FROM matches WHERE pair_id = " +
-                                      std::to_string(pair_id)),
+  EXPECT_EQ(RawDb(dir / "db.db")
+                .Rows("SELECT rows, cols FROM matches WHERE pair_id = " + std::to_string(pair_id)),
             (std::vector<std::vector<std::string>>{{"3", "2"}}));
 
   Database db = Database::Open(dir / "db.db");
@@ -448,9 +446,9 @@ class ColmapDatabase : public ::testing::Test {
   void SetUp() override {
     if (testing::Colmap().empty()) GTEST_SKIP() << "colmap is not installed: skipping";
     colmap_path_ = dir_ / "colmap.db";
-    const auto result = testing::RunCommand(testing::Quote(testing::Colmap()) +
-                                     " database_creator --database_path " +
-                                     testing::Quote(colmap_path_));
+    const auto result =
+        testing::RunCommand(testing::Quote(testing::Colmap()) +
+                            " database_creator --database_path " + testing::Quote(colmap_path_));
     ASSERT_EQ(result.exit_code, 0) << result.out << result.err;
     ASSERT_TRUE(std::filesystem::exists(colmap_path_));
   }

@@ -94,10 +94,6 @@ TEST(Progress, ManyThreadsEndWithOneCompletion) {
 }
 
 TEST(Progress, ManyThreadsNeverReportADecrease) {
-  GTEST_SKIP() << "BUG: src/core/progress.cc Progress::Advance takes its count with "
-                  "done_.fetch_add() before Emit() locks mutex_, so a thread holding a smaller "
-                  "count can report after one holding a larger count: events go backwards "
-                  "(e.g. done 7 then 5) when several threads advance at once";
   constexpr std::size_t kTotal = 400;
   RecordingSink sink(std::chrono::microseconds(200));
   {

@@ -1,12 +1,14 @@
 #include "benthic/core/project.h"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <functional>
 #include <set>
 #include <string>
 
+#include "benthic/core/atomic_file.h"
 #include "benthic/core/error.h"
 #include "testing/testing.h"
 
@@ -129,8 +131,12 @@ TEST(PendingDatabase, DestroyedWithoutCommitLeavesNothing) {
 
 TEST(PendingDatabase, RemovesStaleTemporariesOfKilledRuns) {
   ScratchDir dir;
-  WriteTextFile(dir / ".database.db.tmp-12345-0", "left by a killed run");
-  WriteTextFile(dir / ".database.db.tmp-12345-0-journal", "left by a killed run");
+  // A temporary as a killed process (pid 99999) would have left it.
+  const std::string own = "-" + std::to_string(::getpid()) + "-";
+  std::string killed = TemporaryPathFor(DatabasePathOf(dir.Path()));
+  killed.replace(killed.rfind(own), own.size(), "-99999-");
+  WriteTextFile(killed, "left by a killed run");
+  WriteTextFile(killed + "-journal", "left by a killed run");
   {
     PendingDatabase pending(dir.Path());
     pending.Commit();
@@ -154,6 +160,18 @@ TEST(PendingDatabase, SecondReplacesFirstOnlyAtCommit) {
   second.Commit();
   EXPECT_EQ(OnlyImageName(dir.Path()), "new.jpg");
   EXPECT_EQ(FileNames(dir.Path()), std::set<std::string>{"database.db"});
+}
+
+TEST(PendingDatabase, TwoAtOnceBothCommit) {
+  ScratchDir dir;
+  PendingDatabase first(dir.Path());
+  first.Db().SetMeta("image_root", "/first");
+  PendingDatabase second(dir.Path());  // must not delete the first's live temporary
+  second.Db().SetMeta("image_root", "/second");
+  EXPECT_NO_THROW(first.Commit());
+  EXPECT_EQ(Project::Open(dir.Path()).ImageRoot(), "/first");
+  EXPECT_NO_THROW(second.Commit());
+  EXPECT_EQ(Project::Open(dir.Path()).ImageRoot(), "/second");
 }
 
 TEST(PendingDatabase, UncommittedSecondKeepsTheFirst) {

@@ -47,11 +47,12 @@ const ToolInfo kInfo{"benthic-test", "test", "Runs nothing, for the tests."};
 
 // Runs RunTool with `args` (after the program name), capturing stdout and stderr.
 ToolResult RunWith(const std::vector<std::string>& args, TestOptions& options,
-                   const std::function<void(ToolContext&)>& run, bool drop_logger = true) {
+                   const std::function<void(ToolContext&)>& run, bool drop_logger = true,
+                   const ToolInfo& info = kInfo) {
   // SetUpLogging registers the logger "benthic" on every call; a process that runs two tools
   // must drop it in between (see the RunsTwiceInOneProcess test).
   if (drop_logger) spdlog::drop("benthic");
-  std::vector<std::string> storage = {"benthic-test"};
+  std::vector<std::string> storage = {info.executable};
   storage.insert(storage.end(), args.begin(), args.end());
   std::vector<char*> argv;
   for (auto& s : storage) argv.push_back(s.data());
@@ -59,7 +60,7 @@ ToolResult RunWith(const std::vector<std::string>& args, TestOptions& options,
   ToolResult result;
   ::testing::internal::CaptureStdout();
   ::testing::internal::CaptureStderr();
-  result.code = RunTool(static_cast<int>(storage.size()), argv.data(), kInfo, options, run);
+  result.code = RunTool(static_cast<int>(storage.size()), argv.data(), info, options, run);
   result.out = ::testing::internal::GetCapturedStdout();
   result.err = ::testing::internal::GetCapturedStderr();
   if (spdlog::default_logger_raw() == nullptr) {  // dropped and not set up again
@@ -78,7 +79,11 @@ std::string HelpLine(const std::string& help, const std::string& flag) {
   std::istringstream in(help);
   std::string line;
   while (std::getline(in, line)) {
-    if (line.find(flag + " ") != std::string::npos) return line;
+    const auto at = line.find(flag);
+    if (at != std::string::npos && at + flag.size() < line.size() &&
+        (line[at + flag.size()] == ' ' || line[at + flag.size()] == '=')) {
+      return line;
+    }
   }
   return "";
 }
@@ -93,12 +98,14 @@ TEST(RunTool, HelpListsEveryOptionWithItsDefault) {
                            "--log-level", "--dump-config", "--count", "--method", "--inputs"}) {
     EXPECT_NE(HelpLine(r.out, flag), "") << flag << " missing from\n" << r.out;
   }
-  EXPECT_NE(HelpLine(r.out, "--count").find("3"), std::string::npos) << r.out;
-  EXPECT_NE(HelpLine(r.out, "--method").find("fast"), std::string::npos) << r.out;
-  EXPECT_NE(HelpLine(r.out, "--inputs").find("a.yml"), std::string::npos) << r.out;
-  EXPECT_NE(HelpLine(r.out, "--threads").find("0"), std::string::npos) << r.out;
-  EXPECT_NE(HelpLine(r.out, "--progress").find("auto"), std::string::npos) << r.out;
-  EXPECT_NE(HelpLine(r.out, "--log-level").find("info"), std::string::npos) << r.out;
+  // CLI11 shows each default after '='.
+  EXPECT_NE(HelpLine(r.out, "--count").find("=3"), std::string::npos) << r.out;
+  EXPECT_NE(HelpLine(r.out, "--method").find("=fast"), std::string::npos) << r.out;
+  EXPECT_NE(HelpLine(r.out, "--inputs").find("=[\"a.yml\", \"b.yml\"]"), std::string::npos)
+      << r.out;
+  EXPECT_NE(HelpLine(r.out, "--threads").find("=0"), std::string::npos) << r.out;
+  EXPECT_NE(HelpLine(r.out, "--progress").find("=auto"), std::string::npos) << r.out;
+  EXPECT_NE(HelpLine(r.out, "--log-level").find("=info"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("Runs nothing, for the tests."), std::string::npos) << r.out;
 }
 
@@ -106,8 +113,8 @@ TEST(RunTool, RunsWithTheParsedOptions) {
   ScratchDir dir;
   TestOptions options;
   int seen_count = -1, seen_threads = -1;
-  const auto r = RunWith({"--project", dir.Path(), "--count", "5", "--threads", "2",
-                          "--inputs", "x", "y", "z", "--progress", "none"},
+  const auto r = RunWith({"--project", dir.Path(), "--count", "5", "--threads", "2", "--inputs",
+                          "x", "y", "z", "--progress", "none"},
                          options, [&](ToolContext& ctx) {
                            seen_count = options.count;
                            seen_threads = ctx.common.threads;
@@ -124,8 +131,8 @@ TEST(RunTool, RunsWithTheParsedOptions) {
 TEST(RunTool, UnknownFlagIsExitTwo) {
   TestOptions options;
   bool ran = false;
-  const auto r = RunWith({"--project", "p", "--no-such-flag"}, options,
-                         [&](ToolContext&) { ran = true; });
+  const auto r =
+      RunWith({"--project", "p", "--no-such-flag"}, options, [&](ToolContext&) { ran = true; });
   EXPECT_EQ(r.code, 2);
   EXPECT_FALSE(ran);
   EXPECT_NE(r.err.find("no-such-flag"), std::string::npos) << r.err;
@@ -145,11 +152,22 @@ TEST(RunTool, MissingProjectIsExitTwo) {
   EXPECT_NE(r.err.find("--project"), std::string::npos) << r.err;
 }
 
+TEST(RunTool, ToolWithoutProjectHasNoProjectOption) {
+  const ToolInfo info{"benthic-free", "free", "Works outside projects.", false};
+  const auto nothing = [](ToolContext&) {};
+  TestOptions options;
+  EXPECT_EQ(RunWith({"--count", "1"}, options, nothing, true, info).code, 0);
+  const auto r = RunWith({"--project", "p"}, options, nothing, true, info);
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("--project"), std::string::npos) << r.err;
+  EXPECT_EQ(HelpLine(RunWith({"--help"}, options, nothing, true, info).out, "--project"), "");
+}
+
 TEST(RunTool, NegativeThreadsIsExitTwo) {
   TestOptions options;
   bool ran = false;
-  const auto r = RunWith({"--project", "p", "--threads", "-1"}, options,
-                         [&](ToolContext&) { ran = true; });
+  const auto r =
+      RunWith({"--project", "p", "--threads", "-1"}, options, [&](ToolContext&) { ran = true; });
   EXPECT_EQ(r.code, 2);
   EXPECT_FALSE(ran);
   EXPECT_NE(r.err.find("--threads"), std::string::npos) << r.err;
@@ -251,18 +269,14 @@ TEST(RunTool, OptionsJsonHoldsCommonAndStageOptions) {
 }
 
 TEST(RunTool, RunsTwiceInOneProcess) {
-  GTEST_SKIP() << "BUG: src/core/logging.cc SetUpLogging() calls spdlog::stderr_color_mt(\"benthic\") "
-                  "on every call; the second call throws spdlog_ex (logger already exists), so "
-                  "a second RunTool in the same process returns 1 instead of 0";
   TestOptions first, second;
   EXPECT_EQ(RunWith({"--project", "p"}, first).code, 0);
-  const auto r = RunWith({"--project", "p"}, second, [](ToolContext&) {}, false);
+  const auto r = RunWith(
+      {"--project", "p"}, second, [](ToolContext&) {}, false);
   EXPECT_EQ(r.code, 0) << r.err;
 }
 
-TEST(SetUpLogging, UnknownLevelIsBadInput) {
-  EXPECT_THROW(SetUpLogging("loud"), BadInput);
-}
+TEST(SetUpLogging, UnknownLevelIsBadInput) { EXPECT_THROW(SetUpLogging("loud"), BadInput); }
 
 TEST(UtcNowIso8601, HasMillisecondsAndZ) {
   const std::string now = UtcNowIso8601();

@@ -11,8 +11,10 @@ namespace benthic {
 // is missing or not writable.
 void WriteFileAtomic(const std::string& path, std::string_view contents);
 
-// A temporary path next to `path` (same directory, so rename is atomic), unique to this process:
-// "<dir>/.<name>.tmp-<pid>-<n>". RemoveStaleTemporaries() deletes leftovers of killed runs.
+// A temporary path next to `path` (same directory, so rename is atomic), unique to this process,
+// keeping the extension: "<dir>/.<stem>.tmp-<pid>-<n><ext>" (database.db ->
+// .database.tmp-4242-0.db). RemoveStaleTemporaries() deletes leftovers of processes that are no
+// longer running (and their SQLite journals); those of live processes are left alone.
 std::string TemporaryPathFor(const std::string& path);
 void RemoveStaleTemporaries(const std::string& path);
 

@@ -30,14 +30,18 @@ struct CommonOptions {
   std::string log_level = "info";  // trace, debug, info, warn, error, off
   bool dump_config = false;    // print the effective options as YAML and exit
 
-  void Register(OptionRegistry& registry);
+  // `uses_project` false: the tool works outside projects (benthic-synth) and has no --project.
+  void Register(OptionRegistry& registry, bool uses_project = true);
   void Check() const;
+
+  bool uses_project = true;
 };
 
 struct ToolInfo {
   std::string executable;  // "benthic-init"
   std::string stage;       // "init": the name recorded in stage_runs
   std::string summary;     // one paragraph for --help
+  bool uses_project = true;  // false: no --project option (benthic-synth writes --out)
 };
 
 // What a run knows about itself: recorded in stage_runs.
@@ -64,7 +68,7 @@ int RunTool(int argc, char** argv, const ToolInfo& info, StageOptions& options,
             const std::function<void(ToolContext&)>& run) {
   OptionRegistry registry;
   CommonOptions common;
-  common.Register(registry);
+  common.Register(registry, info.uses_project);
   registry.SetGroup(info.stage + " options");
   options.Register(registry);
   return RunToolWithRegistry(argc, argv, info, registry, common, [&] { options.Check(); }, run);
