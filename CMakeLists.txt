@@ -23,8 +23,10 @@ configure_file(include/benthic/core/version.h.in
 # Modules, from the bottom up. A module may link only modules above it in this list.
 add_subdirectory(src/core)
 add_subdirectory(src/camera)
+add_subdirectory(src/water)
 add_subdirectory(src/image)
 add_subdirectory(src/init)
+add_subdirectory(src/synth)
 add_subdirectory(tools)
 
 if(BENTHIC_BUILD_TESTS)

@@ -7,6 +7,7 @@ function(benthic_tool name)
 endfunction()
 
 benthic_tool(benthic-init DEPS benthic::init)
+benthic_tool(benthic-synth DEPS benthic::synth)
 
 # Every executable, for tools/demo.sh (which needs no tests).
-add_custom_target(benthic-tools DEPENDS benthic-init)
+add_custom_target(benthic-tools DEPENDS benthic-init benthic-synth)

@@ -1,0 +1,99 @@
+#pragma once
+// The image formation of benthic-synth (equations in docs/synth.md):
+//
+//   for each pixel, n x n jittered samples (COLMAP pixel convention):
+//     ray      = CameraRayFromImage(true camera, sample)       (OpenCV's distortion, inverted)
+//     hit      = the first surface along the ray (Embree)
+//     J_c      = albedo_c / pi * sum over lights of
+//                  I * cos^m(angle off the light's axis) * max(0, n . l) / r^2 * T_c(r) * visible
+//     L_c      = J_c T_c(d) + B_c (1 - exp(-k_c d))           (water/water.h; d = camera to hit)
+//     (a ray that hits nothing sees the veiling light B_c)
+//   signal_c   = exposure * mean over samples of L_c * cos^4(angle off the optical axis)
+//   electrons  = signal * full_well + sqrt(signal * full_well) N(0,1) + read_noise N(0,1)
+//   value      = round(255 * clamp(electrons / full_well, 0, 1)^(1 / gamma))
+//
+// Every random number is a hash of (seed, view, pixel, sample), so results do not depend on
+// the number of threads.
+#include <embree3/rtcore.h>
+
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include "benthic/camera/rig.h"
+#include "benthic/synth/rig_preset.h"
+#include "benthic/synth/scene.h"
+#include "benthic/water/water.h"
+
+namespace benthic {
+
+struct Light {
+  Eigen::Vector3d position_in_rig;
+  Eigen::Vector3d axis_in_rig{0, 0, 1};
+  double intensity = 1.0;      // radiant intensity on the axis (arbitrary units)
+  double beam_exponent = 2.0;  // cos^n falloff off the axis
+};
+
+struct RenderSettings {
+  WaterProperties water = WaterPreset("pure");
+  std::vector<Light> lights;
+  SensorModel sensor;
+  double exposure = 1.0;       // radiance to sensor signal
+  int samples_per_axis = 2;    // 2 x 2 = 4 samples per pixel
+  bool shadows = true;
+  bool vignetting = true;      // natural cos^4 falloff
+  bool noise = true;           // photon and read noise
+  std::uint64_t seed = 7;
+};
+
+struct SurfaceHit {
+  double distance = 0;          // along the unit ray direction, metres
+  Eigen::Vector3d point;
+  Eigen::Vector3d normal;       // interpolated vertex normal, unit
+  unsigned int triangle = 0;
+};
+
+// One rendered view: 8-bit RGB (rows top to bottom) and, on request, the ground truth.
+struct RenderedView {
+  int width = 0;
+  int height = 0;
+  std::vector<std::uint8_t> rgb;   // width * height * 3
+  std::vector<float> linear;       // the noise-free signal, width * height * 3
+  std::vector<float> depth;        // metres along the optical axis at pixel centres; NaN: none
+  std::vector<std::uint8_t> albedo;  // encoded with the camera response, like rgb
+  std::uint64_t rays = 0;            // rays cast (camera and shadow rays)
+};
+
+class Renderer {
+ public:
+  Renderer(const TriangleMesh& mesh, const AlbedoMap& albedo);
+  ~Renderer();
+  Renderer(const Renderer&) = delete;
+  Renderer& operator=(const Renderer&) = delete;
+
+  std::optional<SurfaceHit> Cast(const Eigen::Vector3d& origin,
+                                 const Eigen::Vector3d& unit_direction) const;
+
+  // Radiance L (before exposure) along one ray from a camera of the rig at `rig_from_world`.
+  // `rays`, when given, is increased by the number of rays cast.
+  Rgb Radiance(const Eigen::Vector3d& origin, const Eigen::Vector3d& unit_direction,
+               const Rigid3d& rig_from_world, const RenderSettings& settings,
+               Rgb* albedo = nullptr, std::uint64_t* rays = nullptr) const;
+
+  RenderedView Render(const Camera& camera, const Rigid3d& cam_from_world,
+                      const Rigid3d& rig_from_world, const RenderSettings& settings,
+                      std::uint64_t view_id, bool ground_truth) const;
+
+ private:
+  const TriangleMesh& mesh_;
+  const AlbedoMap& albedo_;
+  RTCDevice device_ = nullptr;
+  RTCScene scene_ = nullptr;
+};
+
+// The exposure that makes a surface of reflectance `albedo` under the rig centre, `distance`
+// metres away and facing the camera, give green signal `target`.
+double ExposureFor(const RenderSettings& settings, double distance, double albedo = 0.5,
+                   double target = 0.45);
+
+}  // namespace benthic

@@ -1,0 +1,209 @@
+#include <unistd.h>
+#include <yaml-cpp/yaml.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+
+#include "benthic/camera/calibration.h"
+#include "benthic/core/atomic_file.h"
+#include "benthic/core/error.h"
+#include "benthic/core/logging.h"
+#include "benthic/core/progress.h"
+#include "benthic/core/version.h"
+#include "benthic/image/image_io.h"
+#include "benthic/synth/renderer.h"
+#include "benthic/synth/rig_preset.h"
+#include "benthic/synth/scene.h"
+#include "benthic/synth/synth.h"
+#include "survey_writer.h"
+
+namespace fs = std::filesystem;
+
+namespace benthic {
+namespace {
+
+// The output folder: refused when it exists without --force; checked for writability.
+void CheckOutput(const fs::path& out, bool force) {
+  std::error_code ec;
+  if (fs::exists(out, ec)) {
+    if (!fs::is_directory(out, ec)) throw BadInput(out.string() + ": exists and is not a folder");
+    if (!force) {
+      throw BadInput(out.string() + ": already exists; pass --force to replace it");
+    }
+  }
+  CheckDirectoryCanBeWritten(out.string());
+}
+
+// A sibling folder the survey is written into, renamed to `out` once complete.
+fs::path StagingFor(const fs::path& out) {
+  const fs::path parent = out.parent_path().empty() ? fs::path(".") : out.parent_path();
+  const std::string prefix = "." + out.filename().string() + ".partial-";
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator(parent, ec)) {  // leftovers of killed runs
+    if (entry.path().filename().string().rfind(prefix, 0) == 0) fs::remove_all(entry.path(), ec);
+  }
+  return parent / (prefix + std::to_string(::getpid()));
+}
+
+void PutInPlace(const fs::path& staging, const fs::path& out) {
+  std::error_code ec;
+  if (fs::exists(out, ec)) {
+    const fs::path old = out.parent_path() / ("." + out.filename().string() + ".old-" +
+                                              std::to_string(::getpid()));
+    fs::rename(out, old);
+    fs::rename(staging, out);
+    fs::remove_all(old, ec);
+  } else {
+    fs::rename(staging, out);
+  }
+}
+
+std::string FrameName(int frame, const std::string& extension) {
+  char name[32];
+  std::snprintf(name, sizeof(name), "%04d%s", frame, extension.c_str());
+  return name;
+}
+
+void Emit(YAML::Emitter& y, const std::string& key, const Rgb& v) {
+  y << YAML::Key << key << YAML::Value << YAML::Flow << YAML::BeginSeq << v[0] << v[1] << v[2]
+    << YAML::EndSeq;
+}
+
+std::string SceneYaml(const SynthOptions& o, const RigPreset& preset, const SceneSpec& spec,
+                      const Scene& scene, const RenderSettings& rs, int frames) {
+  YAML::Emitter y;
+  y << YAML::BeginMap;
+  y << YAML::Key << "format" << YAML::Value << "benthic-synth-scene";
+  y << YAML::Key << "version" << YAML::Value << 1;
+  y << YAML::Key << "benthic_version" << YAML::Value << kVersion;
+  y << YAML::Key << "options" << YAML::Value << YAML::BeginMap;
+  y << YAML::Key << "scene" << YAML::Value << o.scene << YAML::Key << "rig" << YAML::Value << o.rig;
+  y << YAML::Key << "seed" << YAML::Value << o.seed << YAML::Key << "frames" << YAML::Value << frames;
+  y << YAML::Key << "scale" << YAML::Value << o.scale << YAML::Key << "water" << YAML::Value
+    << o.water;
+  y << YAML::Key << "samples" << YAML::Value << o.samples << YAML::Key << "shadows"
+    << YAML::Value << o.shadows << YAML::EndMap;
+  y << YAML::Key << "image" << YAML::Value << YAML::BeginMap;
+  y << YAML::Key << "width" << YAML::Value << preset.truth.left.width;
+  y << YAML::Key << "height" << YAML::Value << preset.truth.left.height;
+  y << YAML::Key << "format" << YAML::Value << (rs.sensor.jpeg_quality ? "jpeg" : "png");
+  y << YAML::Key << "jpeg_quality" << YAML::Value << rs.sensor.jpeg_quality << YAML::EndMap;
+  y << YAML::Key << "sensor" << YAML::Value << YAML::BeginMap;
+  y << YAML::Key << "full_well_e" << YAML::Value << rs.sensor.full_well_e;
+  y << YAML::Key << "read_noise_e" << YAML::Value << rs.sensor.read_noise_e;
+  y << YAML::Key << "gamma" << YAML::Value << rs.sensor.gamma;
+  y << YAML::Key << "exposure" << YAML::Value << rs.exposure;
+  y << YAML::Key << "vignetting" << YAML::Value << "cos^4" << YAML::EndMap;
+  y << YAML::Key << "water" << YAML::Value << YAML::BeginMap;
+  y << YAML::Key << "name" << YAML::Value << rs.water.name;
+  Emit(y, "attenuation_per_m", rs.water.attenuation);
+  Emit(y, "backscatter", rs.water.backscatter);
+  Emit(y, "backscatter_coefficient_per_m", rs.water.backscatter_coefficient);
+  y << YAML::EndMap;
+  y << YAML::Key << "lights" << YAML::Value << YAML::BeginSeq;
+  for (const Light& l : rs.lights) {
+    y << YAML::Flow << YAML::BeginMap;
+    y << YAML::Key << "position_in_rig" << YAML::Value << YAML::Flow << YAML::BeginSeq
+      << l.position_in_rig.x() << l.position_in_rig.y() << l.position_in_rig.z() << YAML::EndSeq;
+    y << YAML::Key << "intensity" << YAML::Value << l.intensity;
+    y << YAML::Key << "beam_exponent" << YAML::Value << l.beam_exponent << YAML::EndMap;
+  }
+  y << YAML::EndSeq;
+  y << YAML::Key << "scene" << YAML::Value << YAML::BeginMap;
+  y << YAML::Key << "nominal_altitude_m" << YAML::Value << NominalAltitudeM(spec.name);
+  y << YAML::Key << "albedo_texel_m" << YAML::Value << spec.texel_m;
+  y << YAML::Key << "mesh_vertices" << YAML::Value << scene.mesh.vertices.size();
+  y << YAML::Key << "mesh_triangles" << YAML::Value << scene.mesh.triangles.size();
+  y << YAML::EndMap;
+  y << YAML::EndMap;
+  return std::string(y.c_str()) + "\n";
+}
+
+}  // namespace
+
+SynthSummary GenerateSurvey(const SynthOptions& o, const ToolContext& context) {
+  const auto start = std::chrono::steady_clock::now();
+  const fs::path out = fs::absolute(o.out).lexically_normal();
+  CheckOutput(out, context.common.force);
+  const int frames = o.FrameCount();
+
+  // 1-2. Rig and scene.
+  const RigPreset preset = MakeRigPreset(o.rig, o.scale);
+  const Camera& left = preset.truth.left;
+  SceneSpec spec;
+  spec.name = o.scene;
+  spec.seed = static_cast<std::uint64_t>(o.seed);
+  spec.frames = frames;
+  spec.baseline_m = preset.truth.BaselineM();
+  spec.footprint_tan_x = 1.15 * 0.5 * left.width / left.Fx();  // margin for the distortion
+  spec.footprint_tan_y = 1.15 * 0.5 * left.height / left.Fy();
+  const double altitude = NominalAltitudeM(o.scene);
+  spec.texel_m = std::max(0.0005, altitude / left.Fx());  // about one pixel's footprint
+  spdlog::info("synth: {} scene, {} rig, {} frames of {}x{}", o.scene, o.rig, frames, left.width,
+               left.height);
+  const Scene scene = MakeScene(spec);
+
+  // 3. Renderer.
+  RenderSettings rs;
+  rs.water = WaterPreset(o.water);
+  for (const auto& position : preset.light_positions) {
+    rs.lights.push_back({position, {0, 0, 1}, 1.0, preset.light_beam_exponent});
+  }
+  rs.sensor = preset.sensor;
+  rs.samples_per_axis = o.samples;
+  rs.shadows = o.shadows;
+  rs.seed = spec.seed;
+  rs.exposure = ExposureFor(rs, altitude);
+  const Renderer renderer(scene.mesh, scene.albedo);
+
+  // 4. Write into a staging folder.
+  const fs::path staging = StagingFor(out);
+  for (const char* dir : {"left", "right", "gt/depth", "gt/albedo"}) {
+    fs::create_directories(staging / dir);
+  }
+  const std::string extension = rs.sensor.jpeg_quality ? ".jpg" : ".png";
+  std::uint64_t rays = 0;
+  Progress progress(context.progress, "synth", "render", static_cast<std::size_t>(frames) * 2);
+  for (int i = 0; i < frames; ++i) {
+    const Rigid3d& rig_from_world = scene.rig_from_world[i];
+    for (int side = 0; side < 2; ++side) {
+      const Camera& camera = side == 0 ? preset.truth.left : preset.truth.right;
+      const Rigid3d cam_from_world =
+          side == 0 ? rig_from_world : preset.truth.right_from_left * rig_from_world;
+      const RenderedView view = renderer.Render(camera, cam_from_world, rig_from_world, rs,
+                                                static_cast<std::uint64_t>(2 * i + side),
+                                                side == 0);
+      rays += view.rays;
+      const std::string name = FrameName(i, extension);
+      WriteImage8((staging / (side == 0 ? "left" : "right") / name).string(), view.rgb.data(),
+                  view.width, view.height, 3, rs.sensor.jpeg_quality);
+      if (side == 0) {
+        WriteImageFloat((staging / "gt/depth" / FrameName(i, ".tif")).string(), view.depth.data(),
+                        view.width, view.height, 1);
+        WriteImage8((staging / "gt/albedo" / FrameName(i, ".png")).string(), view.albedo.data(),
+                    view.width, view.height, 3);
+      }
+      progress.Advance();
+    }
+  }
+  progress.Finish();
+  WriteStereoCalibration(preset.calibration, (staging / "calibration.yaml").string());
+  WriteStereoCalibration(preset.truth, (staging / "gt/true_calibration.yaml").string());
+  WriteGroundTruthMesh(scene.mesh, (staging / "gt/mesh.ply").string());
+  WritePoses(scene.rig_from_world, (staging / "gt/poses.txt").string());
+  WriteFileAtomic((staging / "scene.yaml").string(),
+                  SceneYaml(o, preset, spec, scene, rs, frames));
+  PutInPlace(staging, out);
+
+  SynthSummary summary;
+  summary.frames = frames;
+  summary.width = left.width;
+  summary.height = left.height;
+  summary.seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  summary.rays_per_second = rays / std::max(1e-9, summary.seconds);
+  return summary;
+}
+
+}  // namespace benthic

@@ -1,0 +1,39 @@
+#include <cmath>
+
+#include "benthic/core/error.h"
+#include "benthic/synth/synth.h"
+
+namespace benthic {
+
+void SynthOptions::Register(OptionRegistry& r) {
+  r.AddChoice("scene", &scene, {"tank", "transect", "plane"},
+              "tank (the study's rocks on a board), transect (a rugose seafloor, lawnmower "
+              "path) or plane (a flat textured board)");
+  r.AddChoice("rig", &rig, {"highend", "lowcost"}, "the stereo rig (configs/synth/rigs.md)");
+  r.Add("out", &out, "the folder to write the survey into (must not exist unless --force)");
+  r.Add("seed", &seed, "random seed: the same seed gives byte-identical output");
+  r.Add("frames", &frames, "stereo pairs to render; 0 takes 80 x --scale (at least 2)");
+  r.Add("scale", &scale, "image size factor in (0, 1] for quick runs (0.25: 340x256 highend)");
+  r.AddChoice("water", &water, {"pure", "coastal", "turbid"}, "water type (attenuation, backscatter)");
+  r.Add("samples", &samples, "samples per pixel along each axis (2: 4 per pixel)");
+  r.Add("shadows", &shadows, "cast shadows from the rig's lights");
+}
+
+void SynthOptions::Check() const {
+  if (out.empty()) throw BadInput("--out is required: the folder to write the survey into");
+  if (frames < 0) throw BadInput("--frames must be 0 (the default count) or more, got " +
+                                 std::to_string(frames));
+  if (!(scale > 0 && scale <= 1)) {
+    throw BadInput("--scale must be in (0, 1], got " + std::to_string(scale));
+  }
+  if (samples < 1 || samples > 8) {
+    throw BadInput("--samples must be between 1 and 8, got " + std::to_string(samples));
+  }
+  if (seed < 0) throw BadInput("--seed must not be negative, got " + std::to_string(seed));
+}
+
+int SynthOptions::FrameCount() const {
+  return frames > 0 ? frames : std::max(2, static_cast<int>(std::lround(80 * scale)));
+}
+
+}  // namespace benthic

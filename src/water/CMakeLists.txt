@@ -1,0 +1,3 @@
+benthic_module(water
+  SOURCES water.cc
+  PUBLIC_DEPS benthic::core)

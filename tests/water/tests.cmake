@@ -1,0 +1,1 @@
+benthic_test(water water DEPS benthic::water)
