@@ -1,6 +1,7 @@
 #include "benthic/camera/camera.h"
 
 #include <Eigen/LU>
+#include <array>
 #include <cmath>
 
 #include "benthic/core/error.h"
@@ -8,12 +9,30 @@
 namespace benthic {
 namespace {
 
-// OpenCV's distortion of normalised coordinates, coefficients k1 k2 p1 p2 k3 k4 k5 k6.
-Eigen::Vector2d Distort(const double* d, const Eigen::Vector2d& xy) {
+// The 8 OpenCV distortion coefficients k1 k2 p1 p2 k3 k4 k5 k6 of a camera (zeros where the
+// model has fewer), without allocating.
+std::array<double, 8> Coefficients(const Camera& camera) {
+  std::array<double, 8> d{};
+  for (std::size_t i = 4; i < camera.params.size() && i < 12; ++i) d[i - 4] = camera.params[i];
+  return d;
+}
+
+// OpenCV's distortion of normalised coordinates, and optionally its Jacobian.
+Eigen::Vector2d Distort(const std::array<double, 8>& d, const Eigen::Vector2d& xy,
+                        Eigen::Matrix2d* jacobian = nullptr) {
   const double x = xy.x(), y = xy.y();
   const double r2 = x * x + y * y, r4 = r2 * r2, r6 = r4 * r2;
-  const double radial = (1 + d[0] * r2 + d[1] * r4 + d[4] * r6) /
-                        (1 + d[5] * r2 + d[6] * r4 + d[7] * r6);
+  const double num = 1 + d[0] * r2 + d[1] * r4 + d[4] * r6;
+  const double den = 1 + d[5] * r2 + d[6] * r4 + d[7] * r6;
+  const double radial = num / den;
+  if (jacobian) {
+    const double dnum = d[0] + 2 * d[1] * r2 + 3 * d[4] * r4;
+    const double dden = d[5] + 2 * d[6] * r2 + 3 * d[7] * r4;
+    const double dradial = (dnum * den - num * dden) / (den * den);  // d radial / d r2
+    const double cross = 2 * x * y * dradial + 2 * d[2] * x + 2 * d[3] * y;
+    *jacobian << radial + 2 * x * x * dradial + 2 * d[2] * y + 6 * d[3] * x, cross, cross,
+        radial + 2 * y * y * dradial + 6 * d[2] * y + 2 * d[3] * x;
+  }
   return {x * radial + 2 * d[2] * x * y + d[3] * (r2 + 2 * x * x),
           y * radial + d[2] * (r2 + 2 * y * y) + 2 * d[3] * x * y};
 }
@@ -67,32 +86,27 @@ Eigen::Matrix3d OpenCvCameraMatrix(const Camera& camera) {
 }
 
 std::vector<double> OpenCvDistortion(const Camera& camera) {
-  std::vector<double> d(8, 0.0);
-  for (std::size_t i = 4; i < camera.params.size(); ++i) d[i - 4] = camera.params[i];
-  return d;
+  const auto d = Coefficients(camera);
+  return {d.begin(), d.end()};
 }
 
 Eigen::Vector2d ImageFromCamera(const Camera& camera, const Eigen::Vector3d& point_in_camera) {
   const Eigen::Vector2d xy = point_in_camera.head<2>() / point_in_camera.z();
-  const std::vector<double> d = OpenCvDistortion(camera);
-  const Eigen::Vector2d distorted = Distort(d.data(), xy);
+  const Eigen::Vector2d distorted = Distort(Coefficients(camera), xy);
   return {camera.Fx() * distorted.x() + camera.Cx(), camera.Fy() * distorted.y() + camera.Cy()};
 }
 
 Eigen::Vector3d CameraRayFromImage(const Camera& camera, const Eigen::Vector2d& pixel) {
   const Eigen::Vector2d target((pixel.x() - camera.Cx()) / camera.Fx(),
                                (pixel.y() - camera.Cy()) / camera.Fy());
-  const std::vector<double> d = OpenCvDistortion(camera);
+  const auto d = Coefficients(camera);
   Eigen::Vector2d xy = target;
-  for (int iteration = 0; iteration < 100; ++iteration) {
-    const Eigen::Vector2d residual = Distort(d.data(), xy) - target;
-    if (residual.norm() < 1e-12) break;
-    // Numerical Jacobian of the distortion; the step is small against any real image's field.
-    constexpr double kStep = 1e-7;
+  // Newton's method with the exact Jacobian: a few steps from the distorted point.
+  for (int iteration = 0; iteration < 50; ++iteration) {
     Eigen::Matrix2d J;
-    J.col(0) = (Distort(d.data(), xy + Eigen::Vector2d(kStep, 0)) - Distort(d.data(), xy)) / kStep;
-    J.col(1) = (Distort(d.data(), xy + Eigen::Vector2d(0, kStep)) - Distort(d.data(), xy)) / kStep;
-    xy -= J.lu().solve(residual);
+    const Eigen::Vector2d residual = Distort(d, xy, &J) - target;
+    if (residual.squaredNorm() < 1e-26) break;
+    xy -= J.inverse() * residual;
   }
   return {xy.x(), xy.y(), 1.0};
 }

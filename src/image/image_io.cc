@@ -22,6 +22,8 @@ void Write(const std::string& path, const void* pixels, int width, int height, i
     spec.attribute("jpeg:subsampling", "4:2:0");
   } else if (format == "tiff") {
     spec.attribute("Compression", "zip");
+  } else if (format == "png") {
+    spec.attribute("png:compressionLevel", 3);  // most of the size gain for a fraction of the time
   }
   if (!out->open(temporary, spec) || !out->write_image(type, pixels) || !out->close()) {
     std::error_code ec;

@@ -15,10 +15,17 @@ std::uint64_t Mix(std::uint64_t z) {
 
 double Fade(double t) { return t * t * t * (t * (t * 6 - 15) + 10); }
 
-// Dot product of a pseudo-random unit gradient at lattice (ix, iy) with the offset (dx, dy).
+// Dot product of a pseudo-random unit gradient at lattice (ix, iy) with the offset (dx, dy):
+// one of 16 directions evenly around the circle, chosen by a cheap lattice hash.
 double Gradient(std::uint64_t seed, std::int64_t ix, std::int64_t iy, double dx, double dy) {
-  const double angle = HashToUnit(HashInts(seed, ix, iy)) * 6.283185307179586;
-  return std::cos(angle) * dx + std::sin(angle) * dy;
+  static const double kCos[16] = {1.0, 0.9238795325, 0.7071067812, 0.3826834324,
+                                  0.0, -0.3826834324, -0.7071067812, -0.9238795325,
+                                  -1.0, -0.9238795325, -0.7071067812, -0.3826834324,
+                                  0.0, 0.3826834324, 0.7071067812, 0.9238795325};
+  const std::uint64_t h = Mix(seed ^ (static_cast<std::uint64_t>(ix) * 0x9e3779b97f4a7c15ull) ^
+                              (static_cast<std::uint64_t>(iy) * 0xc2b2ae3d27d4eb4full));
+  const unsigned k = static_cast<unsigned>(h >> 60);
+  return kCos[k] * dx + kCos[(k + 12) & 15] * dy;  // (cos a, sin a) with sin a = cos(a - 90°)
 }
 
 }  // namespace

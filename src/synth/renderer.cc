@@ -32,11 +32,10 @@ Rgb SurfaceRadiance(const Renderer& renderer, const SurfaceHit& hit, const Rgb& 
     if (cos_surface <= 0 || cos_beam <= 0) continue;
     if (s.shadows) {
       ++*rays;
-      const auto blocker = renderer.Cast(hit.point + 1e-4 * hit.normal, to_light);
-      if (blocker && blocker->distance < r - 1e-3) continue;
+      if (renderer.Occluded(hit.point + 1e-4 * hit.normal, to_light, r - 1e-3)) continue;
     }
     const double e = light.intensity * std::pow(cos_beam, light.beam_exponent) * cos_surface /
-                     (r * r);
+                     (r * r);  // pow: once per pixel, not per sample
     const Rgb t = Transmission(s.water, r);
     for (int c = 0; c < 3; ++c) sum[c] += e * t[c];
   }
@@ -44,16 +43,12 @@ Rgb SurfaceRadiance(const Renderer& renderer, const SurfaceHit& hit, const Rgb& 
   return sum;
 }
 
-std::uint8_t Encode(double signal, double gamma) {
-  const double v = std::pow(std::clamp(signal, 0.0, 1.0), 1.0 / gamma);
-  return static_cast<std::uint8_t>(std::lround(255.0 * v));
-}
-
 }  // namespace
 
 Renderer::Renderer(const TriangleMesh& mesh, const AlbedoMap& albedo)
     : mesh_(mesh), albedo_(albedo) {
-  device_ = rtcNewDevice("threads=1");  // callers parallelise; Embree only traverses
+  // No "threads=N": Embree runs on oneTBB and would cap the whole process at N threads.
+  device_ = rtcNewDevice(nullptr);
   Ensure(device_ != nullptr, "Embree: cannot create a device");
   scene_ = rtcNewScene(device_);
   RTCGeometry geometry = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_TRIANGLE);
@@ -123,6 +118,24 @@ std::optional<SurfaceHit> Renderer::Cast(const Eigen::Vector3d& origin,
   return hit;
 }
 
+bool Renderer::Occluded(const Eigen::Vector3d& origin, const Eigen::Vector3d& d,
+                        double distance) const {
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  RTCRay ray{};
+  ray.org_x = static_cast<float>(origin.x());
+  ray.org_y = static_cast<float>(origin.y());
+  ray.org_z = static_cast<float>(origin.z());
+  ray.dir_x = static_cast<float>(d.x());
+  ray.dir_y = static_cast<float>(d.y());
+  ray.dir_z = static_cast<float>(d.z());
+  ray.tnear = 0.0f;
+  ray.tfar = static_cast<float>(distance);
+  ray.mask = 0xffffffffu;
+  rtcOccluded1(scene_, &context, &ray);
+  return ray.tfar < 0;  // Embree sets tfar to -inf when something blocks the ray
+}
+
 Rgb Renderer::Radiance(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
                        const Rigid3d& rig_from_world, const RenderSettings& s, Rgb* albedo,
                        std::uint64_t* rays) const {
@@ -140,9 +153,55 @@ Rgb Renderer::Radiance(const Eigen::Vector3d& origin, const Eigen::Vector3d& dir
                              hit->distance);
 }
 
-RenderedView Renderer::Render(const Camera& camera, const Rigid3d& cam_from_world,
-                              const Rigid3d& rig_from_world, const RenderSettings& s,
-                              std::uint64_t view_id, bool ground_truth) const {
+RayGrid::RayGrid(const Camera& camera) : width_(camera.width), height_(camera.height) {
+  xy_.resize(static_cast<std::size_t>(width_ + 1) * (height_ + 1));
+  tbb::parallel_for(0, height_ + 1, [&](int v) {
+    for (int u = 0; u <= width_; ++u) {
+      const Eigen::Vector3d ray = CameraRayFromImage(camera, {double(u), double(v)});
+      xy_[static_cast<std::size_t>(v) * (width_ + 1) + u] = ray.head<2>().cast<float>();
+    }
+  });
+}
+
+Eigen::Vector3d RayGrid::Ray(double u, double v) const {
+  const int i = std::clamp(static_cast<int>(u), 0, width_ - 1);
+  const int j = std::clamp(static_cast<int>(v), 0, height_ - 1);
+  const double fu = u - i, fv = v - j;
+  const std::size_t row = static_cast<std::size_t>(width_ + 1);
+  const Eigen::Vector2f& a = xy_[j * row + i];
+  const Eigen::Vector2f& b = xy_[j * row + i + 1];
+  const Eigen::Vector2f& c = xy_[(j + 1) * row + i];
+  const Eigen::Vector2f& d = xy_[(j + 1) * row + i + 1];
+  const Eigen::Vector2d xy = ((1 - fv) * ((1 - fu) * a.cast<double>() + fu * b.cast<double>()) +
+                              fv * ((1 - fu) * c.cast<double>() + fu * d.cast<double>()));
+  return {xy.x(), xy.y(), 1.0};
+}
+
+namespace {
+
+// value = round(255 * signal^(1/gamma)) through a table over [0, 1].
+class Encoder {
+ public:
+  explicit Encoder(double gamma) : table_(kSteps + 1) {
+    for (int i = 0; i <= kSteps; ++i) {
+      table_[i] = static_cast<std::uint8_t>(std::lround(255.0 * std::pow(double(i) / kSteps, 1.0 / gamma)));
+    }
+  }
+  std::uint8_t operator()(double signal) const {
+    return table_[static_cast<int>(std::lround(std::clamp(signal, 0.0, 1.0) * kSteps))];
+  }
+
+ private:
+  static constexpr int kSteps = 1 << 16;
+  std::vector<std::uint8_t> table_;
+};
+
+}  // namespace
+
+RenderedView Renderer::Render(const Camera& camera, const RayGrid& grid,
+                              const Rigid3d& cam_from_world, const Rigid3d& rig_from_world,
+                              const RenderSettings& s, std::uint64_t view_id,
+                              bool ground_truth) const {
   RenderedView view;
   view.width = camera.width;
   view.height = camera.height;
@@ -154,52 +213,76 @@ RenderedView Renderer::Render(const Camera& camera, const Rigid3d& cam_from_worl
     view.albedo.resize(pixels * 3);
   }
   const Rigid3d world_from_cam = cam_from_world.Inverse();
+  const Eigen::Matrix3d world_from_cam_r = world_from_cam.rotation.toRotationMatrix();
   const Eigen::Vector3d origin = world_from_cam.translation;
   const int n = std::max(1, s.samples_per_axis);
+  const double per_sample = 1.0 / (n * n);
   const std::uint64_t seed = HashInts(s.seed, static_cast<std::int64_t>(view_id));
+  const Encoder encode(s.sensor.gamma);
+  constexpr double kEdge = 0.005;  // metres: a sample this far from the centre's hit is an edge
 
   std::atomic<std::uint64_t> rays{0};
   tbb::parallel_for(0, camera.height, [&](int y) {
     std::uint64_t row_rays = 0;
     for (int x = 0; x < camera.width; ++x) {
       const std::size_t p = static_cast<std::size_t>(y) * camera.width + x;
+      // The pixel centre, along its exact ray: depth, and the shading of this pixel's surface.
+      const Eigen::Vector3d centre_ray = CameraRayFromImage(camera, {x + 0.5, y + 0.5});
+      const auto centre = Cast(origin, (world_from_cam_r * centre_ray).normalized());
+      ++row_rays;
+      Rgb gain{0, 0, 0}, offset = s.water.backscatter;
+      if (centre) {
+        gain = ObservedFromSurface(
+            s.water, SurfaceRadiance(*this, *centre, {1, 1, 1}, rig_from_world, s, &row_rays),
+            centre->distance);
+        offset = Backscatter(s.water, centre->distance);
+        for (int c = 0; c < 3; ++c) gain[c] -= offset[c];
+        if (ground_truth) view.depth[p] = static_cast<float>((cam_from_world * centre->point).z());
+      }
       Rgb sum{0, 0, 0}, albedo_sum{0, 0, 0};
       for (int sy = 0; sy < n; ++sy) {
         for (int sx = 0; sx < n; ++sx) {
           const std::uint64_t h = HashInts(seed, x, y, sy * n + sx);
           const double u = x + (sx + HashToUnit(h)) / n;  // COLMAP: pixel x covers [x, x + 1)
           const double v = y + (sy + HashToUnit(HashInts(h, 1))) / n;
-          const Eigen::Vector3d ray = CameraRayFromImage(camera, {u, v});
-          const Eigen::Vector3d direction = (world_from_cam.rotation * ray).normalized();
-          Rgb albedo;
-          Rgb radiance = Radiance(origin, direction, rig_from_world, s, &albedo, &row_rays);
-          const double cos_axis = 1.0 / ray.norm();
-          const double vignette = s.vignetting ? std::pow(cos_axis, 4) : 1.0;
+          const Eigen::Vector3d ray = grid.Ray(u, v);
+          const Eigen::Vector3d direction = (world_from_cam_r * ray).normalized();
+          const auto hit = Cast(origin, direction);
+          ++row_rays;
+          Rgb albedo{0, 0, 0}, radiance = s.water.backscatter;
+          if (hit) {
+            albedo = albedo_.At(hit->point.x(), hit->point.y());
+            if (centre && std::abs(hit->distance - centre->distance) < kEdge) {
+              for (int c = 0; c < 3; ++c) radiance[c] = albedo[c] * gain[c] + offset[c];
+            } else {  // a depth edge: shade this sample on its own
+              radiance = ObservedFromSurface(
+                  s.water, SurfaceRadiance(*this, *hit, albedo, rig_from_world, s, &row_rays),
+                  hit->distance);
+            }
+          }
+          const double cos2 = 1.0 / ray.squaredNorm();
+          const double vignette = s.vignetting ? cos2 * cos2 : 1.0;
           for (int c = 0; c < 3; ++c) {
             sum[c] += radiance[c] * vignette;
             albedo_sum[c] += albedo[c];
           }
         }
       }
+      const std::uint64_t hn = HashInts(seed ^ 0x5eed, x, y);
       for (int c = 0; c < 3; ++c) {
-        const double signal = s.exposure * sum[c] / (n * n);
+        const double signal = s.exposure * sum[c] * per_sample;
         view.linear[3 * p + c] = static_cast<float>(signal);
         double measured = signal;
         if (s.noise) {
           const double electrons = std::max(0.0, signal) * s.sensor.full_well_e;
-          const std::uint64_t h = HashInts(seed ^ 0x5eed, x, y, 16 + c);
-          const double shot = std::sqrt(electrons) * HashToGaussian(h, HashInts(h, 2));
-          const double read = s.sensor.read_noise_e * HashToGaussian(HashInts(h, 3), HashInts(h, 4));
+          const double shot = std::sqrt(electrons) *
+                              HashToGaussian(HashInts(hn, c, 1), HashInts(hn, c, 2));
+          const double read =
+              s.sensor.read_noise_e * HashToGaussian(HashInts(hn, c, 3), HashInts(hn, c, 4));
           measured = (electrons + shot + read) / s.sensor.full_well_e;
         }
-        view.rgb[3 * p + c] = Encode(measured, s.sensor.gamma);
-        if (ground_truth) view.albedo[3 * p + c] = Encode(albedo_sum[c] / (n * n), s.sensor.gamma);
-      }
-      if (ground_truth) {
-        const Eigen::Vector3d ray = CameraRayFromImage(camera, {x + 0.5, y + 0.5});
-        const auto hit = Cast(origin, (world_from_cam.rotation * ray).normalized());
-        ++row_rays;
-        if (hit) view.depth[p] = static_cast<float>((cam_from_world * hit->point).z());
+        view.rgb[3 * p + c] = encode(measured);
+        if (ground_truth) view.albedo[3 * p + c] = encode(albedo_sum[c] * per_sample);
       }
     }
     rays += row_rays;

@@ -55,14 +55,18 @@ double BandSpeckles(std::uint64_t seed, double x, double y, double density, doub
   return visibility > 0 ? visibility * Speckles(seed, x, y, density, radius) : 0.0;
 }
 
-// Rock: grey-brown with iron staining, pale lichen spots, dark pits, texture at all scales.
+// Rock: grey-brown with iron staining, mottled grain, pale lichen, dark pits; texture at all
+// scales from the rock's size down to the grain.
 Rgb RockAlbedo(std::uint64_t seed, double x, double y, double mw) {
   const double tone = BandFbm(seed + 1, x, y, 0.12, 0.0015, mw);
+  const double grain = BandFbm(seed + 7, x, y, 0.012, 0.0012, mw);
   const double stain = SmoothStep(0.0, 0.6, BandFbm(seed + 2, x, y, 0.25, 0.01, mw));
-  Rgb c = Mix({0.30, 0.28, 0.25}, {0.42, 0.27, 0.17}, stain);
-  c = Scale(c, 1.0 + 0.55 * tone);
-  c = Mix(c, {0.62, 0.60, 0.42}, 0.8 * BandSpeckles(seed + 3, x, y, 900, 0.004, mw));
-  c = Mix(c, {0.08, 0.07, 0.06}, 0.7 * BandSpeckles(seed + 4, x, y, 2500, 0.0018, mw));
+  Rgb c = Mix({0.34, 0.32, 0.29}, {0.46, 0.30, 0.19}, stain);
+  c = Scale(c, std::max(0.1, 1.0 + 0.6 * tone + 0.45 * grain));
+  const double lichen = SmoothStep(0.35, 0.55, BandFbm(seed + 8, x, y, 0.04, 0.003, mw));
+  c = Mix(c, {0.66, 0.64, 0.46}, 0.7 * lichen);
+  c = Mix(c, {0.62, 0.60, 0.42}, 0.6 * BandSpeckles(seed + 3, x, y, 300, 0.003, mw));
+  c = Mix(c, {0.08, 0.07, 0.06}, 0.6 * BandSpeckles(seed + 4, x, y, 900, 0.0015, mw));
   return Clamp01(c);
 }
 
@@ -71,9 +75,10 @@ Rgb SedimentAlbedo(std::uint64_t seed, double x, double y, double mw, double tro
   const double grain = BandFbm(seed + 11, x, y, 0.05, 0.0012, mw);
   const double patch = SmoothStep(0.1, 0.7, BandFbm(seed + 12, x, y, 0.8, 0.02, mw));
   Rgb c = Mix({0.58, 0.51, 0.39}, {0.36, 0.33, 0.24}, 0.6 * patch + 0.3 * trough);
-  c = Scale(c, 1.0 + 0.35 * grain);
-  c = Mix(c, {0.88, 0.85, 0.78}, BandSpeckles(seed + 13, x, y, 1500, 0.0025, mw));
-  c = Mix(c, {0.15, 0.13, 0.10}, 0.6 * BandSpeckles(seed + 14, x, y, 3000, 0.0015, mw));
+  const double pebbles = SmoothStep(0.2, 0.5, BandFbm(seed + 15, x, y, 0.03, 0.002, mw));
+  c = Scale(c, std::max(0.1, 1.0 + 0.35 * grain - 0.25 * pebbles));
+  c = Mix(c, {0.88, 0.85, 0.78}, 0.8 * BandSpeckles(seed + 13, x, y, 500, 0.0025, mw));
+  c = Mix(c, {0.15, 0.13, 0.10}, 0.5 * BandSpeckles(seed + 14, x, y, 1200, 0.0015, mw));
   return Clamp01(c);
 }
 
@@ -98,7 +103,9 @@ double RockHeight(const Rock& r, std::uint64_t seed, double x, double y) {
   const double wobble = 1.0 + 0.18 * GradientNoise2(seed, 2.0 * u + 7.0, 2.0 * v - 3.0);
   const double rr = (u * u + v * v) / (wobble * wobble);
   if (rr >= 1.0) return 0.0;
-  const double dome = std::pow(1.0 - rr, 0.65);
+  // Steep flanks, but a finite slope at the foot so that the height field's grid does not
+  // cut a saw-tooth outline.
+  const double dome = std::pow(1.0 - rr, 0.9);
   const double lumps = 1.0 + 0.2 * Fbm2(seed + 5, x, y, 0.12, 4);
   const double rough = 0.003 * Fbm2(seed + 6, x, y, 0.02, 3);
   return std::max(0.0, r.height * dome * lumps + rough * dome);
@@ -122,7 +129,7 @@ HeightField TankField(std::uint64_t seed) {
     return h;
   };
   HeightField f;
-  f.mesh_spacing_m = 0.01;
+  f.mesh_spacing_m = 0.005;
   f.height = [=](double x, double y) {
     const double floor = 0.0008 * Fbm2(seed + 31, x, y, 0.5, 3);
     return floor + board(x, y) + rock_height(x, y);

@@ -59,6 +59,10 @@ void PutInPlace(const fs::path& staging, const fs::path& out) {
   }
 }
 
+double Seconds(std::chrono::steady_clock::time_point since) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
+}
+
 std::string FrameName(int frame, const std::string& extension) {
   char name[32];
   std::snprintf(name, sizeof(name), "%04d%s", frame, extension.c_str());
@@ -143,6 +147,8 @@ SynthSummary GenerateSurvey(const SynthOptions& o, const ToolContext& context) {
   spdlog::info("synth: {} scene, {} rig, {} frames of {}x{}", o.scene, o.rig, frames, left.width,
                left.height);
   const Scene scene = MakeScene(spec);
+  spdlog::debug("synth: scene built in {:.2f} s ({} triangles, albedo {}x{})", Seconds(start),
+                scene.mesh.triangles.size(), scene.albedo.Nx(), scene.albedo.Ny());
 
   // 3. Renderer.
   RenderSettings rs;
@@ -156,6 +162,7 @@ SynthSummary GenerateSurvey(const SynthOptions& o, const ToolContext& context) {
   rs.seed = spec.seed;
   rs.exposure = ExposureFor(rs, altitude);
   const Renderer renderer(scene.mesh, scene.albedo);
+  spdlog::debug("synth: ray-casting structure built at {:.2f} s", Seconds(start));
 
   // 4. Write into a staging folder.
   const fs::path staging = StagingFor(out);
@@ -164,6 +171,7 @@ SynthSummary GenerateSurvey(const SynthOptions& o, const ToolContext& context) {
   }
   const std::string extension = rs.sensor.jpeg_quality ? ".jpg" : ".png";
   std::uint64_t rays = 0;
+  const RayGrid left_rays(preset.truth.left), right_rays(preset.truth.right);
   Progress progress(context.progress, "synth", "render", static_cast<std::size_t>(frames) * 2);
   for (int i = 0; i < frames; ++i) {
     const Rigid3d& rig_from_world = scene.rig_from_world[i];
@@ -171,7 +179,8 @@ SynthSummary GenerateSurvey(const SynthOptions& o, const ToolContext& context) {
       const Camera& camera = side == 0 ? preset.truth.left : preset.truth.right;
       const Rigid3d cam_from_world =
           side == 0 ? rig_from_world : preset.truth.right_from_left * rig_from_world;
-      const RenderedView view = renderer.Render(camera, cam_from_world, rig_from_world, rs,
+      const RenderedView view = renderer.Render(camera, side == 0 ? left_rays : right_rays,
+                                                cam_from_world, rig_from_world, rs,
                                                 static_cast<std::uint64_t>(2 * i + side),
                                                 side == 0);
       rays += view.rays;
@@ -188,6 +197,7 @@ SynthSummary GenerateSurvey(const SynthOptions& o, const ToolContext& context) {
     }
   }
   progress.Finish();
+  spdlog::debug("synth: rendered at {:.2f} s", Seconds(start));
   WriteStereoCalibration(preset.calibration, (staging / "calibration.yaml").string());
   WriteStereoCalibration(preset.truth, (staging / "gt/true_calibration.yaml").string());
   WriteGroundTruthMesh(scene.mesh, (staging / "gt/mesh.ply").string());
@@ -200,8 +210,7 @@ SynthSummary GenerateSurvey(const SynthOptions& o, const ToolContext& context) {
   summary.frames = frames;
   summary.width = left.width;
   summary.height = left.height;
-  summary.seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  summary.seconds = Seconds(start);
   summary.rays_per_second = rays / std::max(1e-9, summary.seconds);
   return summary;
 }

@@ -8,6 +8,11 @@
 //                  I * cos^m(angle off the light's axis) * max(0, n . l) / r^2 * T_c(r) * visible
 //     L_c      = J_c T_c(d) + B_c (1 - exp(-k_c d))           (water/water.h; d = camera to hit)
 //     (a ray that hits nothing sees the veiling light B_c)
+//   L is linear in the albedo: L_c = albedo_c * G_c + S_c. G and S vary slowly over a surface, so
+//   they are computed once per pixel, along the exact ray through its centre, and each sample
+//   uses its own albedo with them; a sample whose hit lies more than 5 mm from the centre's (a
+//   depth edge) or a pixel whose centre misses is shaded in full for every sample. Sample rays
+//   are interpolated from a grid of exact rays at pixel corners (RayGrid).
 //   signal_c   = exposure * mean over samples of L_c * cos^4(angle off the optical axis)
 //   electrons  = signal * full_well + sqrt(signal * full_well) N(0,1) + read_noise N(0,1)
 //   value      = round(255 * clamp(electrons / full_well, 0, 1)^(1 / gamma))
@@ -64,6 +69,17 @@ struct RenderedView {
   std::uint64_t rays = 0;            // rays cast (camera and shadow rays)
 };
 
+// Exact rays (z = 1) through every pixel corner of a camera; rays in between are bilinear.
+class RayGrid {
+ public:
+  explicit RayGrid(const Camera& camera);
+  Eigen::Vector3d Ray(double u, double v) const;  // COLMAP pixel coordinates
+
+ private:
+  int width_ = 0, height_ = 0;
+  std::vector<Eigen::Vector2f> xy_;  // (width + 1) x (height + 1)
+};
+
 class Renderer {
  public:
   Renderer(const TriangleMesh& mesh, const AlbedoMap& albedo);
@@ -73,6 +89,9 @@ class Renderer {
 
   std::optional<SurfaceHit> Cast(const Eigen::Vector3d& origin,
                                  const Eigen::Vector3d& unit_direction) const;
+  // True when a surface lies along the ray closer than `distance`.
+  bool Occluded(const Eigen::Vector3d& origin, const Eigen::Vector3d& unit_direction,
+                double distance) const;
 
   // Radiance L (before exposure) along one ray from a camera of the rig at `rig_from_world`.
   // `rays`, when given, is increased by the number of rays cast.
@@ -80,7 +99,8 @@ class Renderer {
                const Rigid3d& rig_from_world, const RenderSettings& settings,
                Rgb* albedo = nullptr, std::uint64_t* rays = nullptr) const;
 
-  RenderedView Render(const Camera& camera, const Rigid3d& cam_from_world,
+  // `rays` must be RayGrid(camera) (built once per camera, reused for every view).
+  RenderedView Render(const Camera& camera, const RayGrid& rays, const Rigid3d& cam_from_world,
                       const Rigid3d& rig_from_world, const RenderSettings& settings,
                       std::uint64_t view_id, bool ground_truth) const;
 

@@ -27,7 +27,7 @@ struct RigPreset {
   SensorModel sensor;
   // Lights on the camera frame, in rig coordinates (the left camera's frame), pointing along +z.
   std::vector<Eigen::Vector3d> light_positions;
-  double light_beam_exponent = 2.0;  // intensity falls off as cos^n off the light's axis
+  double light_beam_exponent = 5.0;  // intensity falls off as cos^n off the light's axis
 };
 
 std::vector<std::string> RigPresetNames();
