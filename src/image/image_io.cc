@@ -22,6 +22,9 @@ void Write(const std::string& path, const void* pixels, int width, int height, i
     spec.attribute("jpeg:subsampling", "4:2:0");
   } else if (format == "tiff") {
     spec.attribute("Compression", "zip");
+    // Without a DateTime of its own the TIFF writer stamps the current time, and the same input
+    // would no longer give the same bytes.
+    spec.attribute("DateTime", "");
   } else if (format == "png") {
     spec.attribute("png:compressionLevel", 3);  // most of the size gain for a fraction of the time
   }

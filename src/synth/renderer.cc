@@ -51,6 +51,8 @@ Renderer::Renderer(const TriangleMesh& mesh, const AlbedoMap& albedo)
   device_ = rtcNewDevice(nullptr);
   Ensure(device_ != nullptr, "Embree: cannot create a device");
   scene_ = rtcNewScene(device_);
+  // Watertight: a ray through a shared edge or vertex hits one of the triangles.
+  rtcSetSceneFlags(scene_, RTC_SCENE_FLAG_ROBUST);
   RTCGeometry geometry = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_TRIANGLE);
   auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(
       geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float),
