@@ -90,9 +90,10 @@ double Speckles(std::uint64_t seed, double x, double y, double density, double r
       const double px = (i + HashToUnit(h)) * cell;
       const double py = (j + HashToUnit(Mix(h))) * cell;
       const double r = radius * (0.3 + 0.7 * HashToUnit(Mix(h + 1)));
-      const double d = std::hypot(x - px, y - py);
+      const double d2 = (x - px) * (x - px) + (y - py) * (y - py);
+      if (d2 >= 1.21 * r * r) continue;  // beyond the soft edge
       // A soft edge a fifth of the radius wide.
-      const double edge = std::clamp((r - d) / (0.2 * r) + 0.5, 0.0, 1.0);
+      const double edge = std::clamp((r - std::sqrt(d2)) / (0.2 * r) + 0.5, 0.0, 1.0);
       coverage = std::max(coverage, edge);
     }
   }

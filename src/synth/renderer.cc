@@ -96,28 +96,72 @@ std::optional<SurfaceHit> Renderer::Cast(const Eigen::Vector3d& origin,
   rtcIntersect1(scene_, &context, &rh);
   if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return std::nullopt;
 
-  // Refine in double precision: intersect the ray with the hit triangle's plane exactly.
-  const Eigen::Vector3i tri = mesh_.triangles[rh.hit.primID];
+  return Refine(origin, d, rh.hit.primID, rh.ray.tfar, true);
+}
+
+void Renderer::Cast4(const Eigen::Vector3d& origin, const Eigen::Vector3d* d, int count,
+                     std::optional<SurfaceHit>* hits) const {
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  alignas(16) RTCRayHit4 rh{};
+  alignas(16) int valid[4] = {0, 0, 0, 0};
+  for (int i = 0; i < count; ++i) {
+    valid[i] = -1;
+    rh.ray.org_x[i] = static_cast<float>(origin.x());
+    rh.ray.org_y[i] = static_cast<float>(origin.y());
+    rh.ray.org_z[i] = static_cast<float>(origin.z());
+    rh.ray.dir_x[i] = static_cast<float>(d[i].x());
+    rh.ray.dir_y[i] = static_cast<float>(d[i].y());
+    rh.ray.dir_z[i] = static_cast<float>(d[i].z());
+    rh.ray.tnear[i] = 0.0f;
+    rh.ray.tfar[i] = std::numeric_limits<float>::infinity();
+    rh.ray.mask[i] = 0xffffffffu;
+    rh.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
+  }
+  rtcIntersect4(valid, scene_, &context, &rh);
+  for (int i = 0; i < count; ++i) {
+    if (rh.hit.geomID[i] == RTC_INVALID_GEOMETRY_ID) {
+      hits[i].reset();
+    } else {
+      hits[i] = Refine(origin, d[i], rh.hit.primID[i], rh.ray.tfar[i], false);
+    }
+  }
+}
+
+SurfaceHit Renderer::WithNormal(const SurfaceHit& hit) const {
+  SurfaceHit out = hit;
+  const Eigen::Vector3i tri = mesh_.triangles[hit.triangle];
+  const Eigen::Vector3d a = mesh_.vertices[tri[0]].cast<double>();
+  const Eigen::Vector3d b = mesh_.vertices[tri[1]].cast<double>();
+  const Eigen::Vector3d c = mesh_.vertices[tri[2]].cast<double>();
+  const Eigen::Vector3d n = (b - a).cross(c - a);
+  // Barycentric weights of the point, for the interpolated normal.
+  const Eigen::Vector3d& p = hit.point;
+  const double area2 = n.squaredNorm();
+  const double wa = (b - p).cross(c - p).dot(n) / area2;
+  const double wb = (c - p).cross(a - p).dot(n) / area2;
+  const double wc = 1.0 - wa - wb;
+  out.normal = (wa * mesh_.normals[tri[0]].cast<double>() +
+                wb * mesh_.normals[tri[1]].cast<double>() +
+                wc * mesh_.normals[tri[2]].cast<double>())
+                   .normalized();
+  return out;
+}
+
+SurfaceHit Renderer::Refine(const Eigen::Vector3d& origin, const Eigen::Vector3d& d,
+                            unsigned triangle, double embree_distance, bool with_normal) const {
+  // Intersect the ray with the hit triangle's plane exactly, in double precision.
+  const Eigen::Vector3i tri = mesh_.triangles[triangle];
   const Eigen::Vector3d a = mesh_.vertices[tri[0]].cast<double>();
   const Eigen::Vector3d b = mesh_.vertices[tri[1]].cast<double>();
   const Eigen::Vector3d c = mesh_.vertices[tri[2]].cast<double>();
   const Eigen::Vector3d n = (b - a).cross(c - a);
   const double denom = n.dot(d);
   SurfaceHit hit;
-  hit.distance = std::abs(denom) > 1e-15 ? n.dot(a - origin) / denom : rh.ray.tfar;
+  hit.distance = std::abs(denom) > 1e-15 ? n.dot(a - origin) / denom : embree_distance;
   hit.point = origin + hit.distance * d;
-  hit.triangle = rh.hit.primID;
-  // Barycentric weights of the refined point, for the normal.
-  const Eigen::Vector3d p = hit.point;
-  const double area = n.norm();
-  const double wa = (b - p).cross(c - p).dot(n) / (area * area);
-  const double wb = (c - p).cross(a - p).dot(n) / (area * area);
-  const double wc = 1.0 - wa - wb;
-  hit.normal = (wa * mesh_.normals[tri[0]].cast<double>() +
-                wb * mesh_.normals[tri[1]].cast<double>() +
-                wc * mesh_.normals[tri[2]].cast<double>())
-                   .normalized();
-  return hit;
+  hit.triangle = triangle;
+  return with_normal ? WithNormal(hit) : hit;
 }
 
 bool Renderer::Occluded(const Eigen::Vector3d& origin, const Eigen::Vector3d& d,
@@ -242,15 +286,23 @@ RenderedView Renderer::Render(const Camera& camera, const RayGrid& grid,
         if (ground_truth) view.depth[p] = static_cast<float>((cam_from_world * centre->point).z());
       }
       Rgb sum{0, 0, 0}, albedo_sum{0, 0, 0};
-      for (int sy = 0; sy < n; ++sy) {
-        for (int sx = 0; sx < n; ++sx) {
-          const std::uint64_t h = HashInts(seed, x, y, sy * n + sx);
+      // The samples, four rays at a time.
+      for (int first = 0; first < n * n; first += 4) {
+        const int count = std::min(4, n * n - first);
+        Eigen::Vector3d rays_cam[4], directions[4];
+        for (int k = 0; k < count; ++k) {
+          const int sx = (first + k) % n, sy = (first + k) / n;
+          const std::uint64_t h = HashInts(seed, x, y, first + k);
           const double u = x + (sx + HashToUnit(h)) / n;  // COLMAP: pixel x covers [x, x + 1)
           const double v = y + (sy + HashToUnit(HashInts(h, 1))) / n;
-          const Eigen::Vector3d ray = grid.Ray(u, v);
-          const Eigen::Vector3d direction = (world_from_cam_r * ray).normalized();
-          const auto hit = Cast(origin, direction);
-          ++row_rays;
+          rays_cam[k] = grid.Ray(u, v);
+          directions[k] = (world_from_cam_r * rays_cam[k]).normalized();
+        }
+        std::optional<SurfaceHit> hits[4];
+        Cast4(origin, directions, count, hits);
+        row_rays += count;
+        for (int k = 0; k < count; ++k) {
+          const auto& hit = hits[k];
           Rgb albedo{0, 0, 0}, radiance = s.water.backscatter;
           if (hit) {
             albedo = albedo_.At(hit->point.x(), hit->point.y());
@@ -258,11 +310,12 @@ RenderedView Renderer::Render(const Camera& camera, const RayGrid& grid,
               for (int c = 0; c < 3; ++c) radiance[c] = albedo[c] * gain[c] + offset[c];
             } else {  // a depth edge: shade this sample on its own
               radiance = ObservedFromSurface(
-                  s.water, SurfaceRadiance(*this, *hit, albedo, rig_from_world, s, &row_rays),
+                  s.water,
+                  SurfaceRadiance(*this, WithNormal(*hit), albedo, rig_from_world, s, &row_rays),
                   hit->distance);
             }
           }
-          const double cos2 = 1.0 / ray.squaredNorm();
+          const double cos2 = 1.0 / rays_cam[k].squaredNorm();
           const double vignette = s.vignetting ? cos2 * cos2 : 1.0;
           for (int c = 0; c < 3; ++c) {
             sum[c] += radiance[c] * vignette;
@@ -276,11 +329,12 @@ RenderedView Renderer::Render(const Camera& camera, const RayGrid& grid,
         view.linear[3 * p + c] = static_cast<float>(signal);
         double measured = signal;
         if (s.noise) {
+          // Two independent normals from one Box-Muller pair: photon and read noise.
+          const double radius = std::sqrt(-2.0 * std::log(1.0 - HashToUnit(HashInts(hn, c, 1))));
+          const double angle = 6.283185307179586 * HashToUnit(HashInts(hn, c, 2));
           const double electrons = std::max(0.0, signal) * s.sensor.full_well_e;
-          const double shot = std::sqrt(electrons) *
-                              HashToGaussian(HashInts(hn, c, 1), HashInts(hn, c, 2));
-          const double read =
-              s.sensor.read_noise_e * HashToGaussian(HashInts(hn, c, 3), HashInts(hn, c, 4));
+          const double shot = std::sqrt(electrons) * radius * std::cos(angle);
+          const double read = s.sensor.read_noise_e * radius * std::sin(angle);
           measured = (electrons + shot + read) / s.sensor.full_well_e;
         }
         view.rgb[3 * p + c] = encode(measured);

@@ -320,8 +320,10 @@ AlbedoMap::AlbedoMap(double x0, double y0, double texel_m, int nx, int ny)
     : x0_(x0), y0_(y0), texel_m_(texel_m), nx_(nx), ny_(ny),
       data_(static_cast<std::size_t>(nx) * ny * 3, 0.0f) {}
 
+// Stored with y fastest: the cameras' image rows run along world y, so a row of pixels reads
+// neighbouring texels.
 void AlbedoMap::Set(int i, int j, const Rgb& v) {
-  float* p = &data_[(static_cast<std::size_t>(j) * nx_ + i) * 3];
+  float* p = &data_[(static_cast<std::size_t>(i) * ny_ + j) * 3];
   for (int c = 0; c < 3; ++c) p[c] = static_cast<float>(v[c]);
 }
 
@@ -330,10 +332,10 @@ Rgb AlbedoMap::At(double x, double y) const {
   const double v = std::clamp((y - y0_) / texel_m_, 0.0, ny_ - 1.000001);
   const int i = static_cast<int>(u), j = static_cast<int>(v);
   const double fu = u - i, fv = v - j;
-  const float* p00 = &data_[(static_cast<std::size_t>(j) * nx_ + i) * 3];
-  const float* p10 = p00 + 3;
-  const float* p01 = p00 + 3 * static_cast<std::size_t>(nx_);
-  const float* p11 = p01 + 3;
+  const float* p00 = &data_[(static_cast<std::size_t>(i) * ny_ + j) * 3];
+  const float* p01 = p00 + 3;
+  const float* p10 = p00 + 3 * static_cast<std::size_t>(ny_);
+  const float* p11 = p10 + 3;
   Rgb out;
   for (int c = 0; c < 3; ++c) {
     out[c] = (1 - fv) * ((1 - fu) * p00[c] + fu * p10[c]) + fv * ((1 - fu) * p01[c] + fu * p11[c]);

@@ -54,7 +54,7 @@ struct RenderSettings {
 struct SurfaceHit {
   double distance = 0;          // along the unit ray direction, metres
   Eigen::Vector3d point;
-  Eigen::Vector3d normal;       // interpolated vertex normal, unit
+  Eigen::Vector3d normal{0, 0, 0};  // interpolated vertex normal, unit (zero: not computed)
   unsigned int triangle = 0;
 };
 
@@ -89,6 +89,11 @@ class Renderer {
 
   std::optional<SurfaceHit> Cast(const Eigen::Vector3d& origin,
                                  const Eigen::Vector3d& unit_direction) const;
+  // Four rays at once from one origin (Embree's packet traversal); `count` <= 4 are used.
+  // These hits carry no normal (it is zero): WithNormal() adds it when a sample needs shading.
+  void Cast4(const Eigen::Vector3d& origin, const Eigen::Vector3d* unit_directions, int count,
+             std::optional<SurfaceHit>* hits) const;
+  SurfaceHit WithNormal(const SurfaceHit& hit) const;
   // True when a surface lies along the ray closer than `distance`.
   bool Occluded(const Eigen::Vector3d& origin, const Eigen::Vector3d& unit_direction,
                 double distance) const;
@@ -105,6 +110,10 @@ class Renderer {
                       std::uint64_t view_id, bool ground_truth) const;
 
  private:
+  // The exact hit of a ray on triangle `triangle` (double precision), with the normal on request.
+  SurfaceHit Refine(const Eigen::Vector3d& origin, const Eigen::Vector3d& d, unsigned triangle,
+                    double embree_distance, bool with_normal) const;
+
   const TriangleMesh& mesh_;
   const AlbedoMap& albedo_;
   RTCDevice device_ = nullptr;

@@ -42,7 +42,7 @@ class AlbedoMap {
  private:
   double x0_ = 0, y0_ = 0, texel_m_ = 1;
   int nx_ = 0, ny_ = 0;
-  std::vector<float> data_;  // rgb, row-major in j
+  std::vector<float> data_;  // rgb; y varies fastest (see Set)
 };
 
 struct Scene {
