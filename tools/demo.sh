@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
-# Installs what is missing, builds benthic, runs the stages that exist on the built-in example,
+# Installs what is missing, builds benthic, runs the main job on the built-in synthetic survey,
 # and prints where the results are.
 #
-# The synthetic survey generator (benthic-synth) has not landed yet, so the example is the real
-# stereo chessboard set in ../shared/data/stereo-calib-opencv when it is there; without it the
-# demo says what it will run once the generator exists.
+# Today's main job is what exists of the pipeline: benthic-synth renders a small tank survey
+# with exact ground truth, benthic-init makes a project of it, and the real colmap program
+# extracts features into that project's database (showing that COLMAP reads our format). The
+# later stages (colour, features, matching, sfm, eval) join this script as they land.
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 "$root/tools/setup.sh"
@@ -12,60 +13,24 @@ root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 
 bin="$root/build/tools"
 out="$root/demo-output"
-data="$root/../shared/data/stereo-calib-opencv"
+survey="$out/tank-highend"
+project="$out/tank-highend-project"
 mkdir -p "$out"
 
-if [[ ! -d "$data" ]]; then
-  cat <<TXT
-
-benthic demo: the example data is not here.
-  The built-in synthetic survey (benthic-synth) is still to come; once it lands this demo will
-  render a small tank survey with exact ground truth and run every stage on it:
-    benthic-synth -> benthic-init -> benthic-colour -> benthic-features -> benthic-match
-    -> benthic-sfm -> benthic-eval
-  Today it runs benthic-init on the real stereo chessboard images in
-    ../shared/data/stereo-calib-opencv
-  which this checkout does not have. The build is in $root/build; try
-    $bin/benthic-init --help
-TXT
-  exit 0
-fi
-
-project="$out/stereo-calib"
-calibration="$out/stereo-calib-extrinsics.yml"
-# OpenCV's sample keeps the intrinsics (M1 D1 M2 D2) in intrinsics.yml, which benthic-init reads
-# as it is. The extrinsics below are placeholders of the right size for this rig (about 83 mm
-# between the cameras), not a calibration: enough to make a project, not to measure with.
-cat > "$calibration" <<'YAML'
-%YAML:1.0
----
-# The rest of the stereo calibration for ../shared/data/stereo-calib-opencv: the image size and
-# a placeholder right_from_left (R, T). T in millimetres: pass --translation-unit mm.
-image_width: 640
-image_height: 480
-R: !!opencv-matrix
-   rows: 3
-   cols: 3
-   dt: d
-   data: [ 1., 0., 0., 0., 1., 0., 0., 0., 1. ]
-T: [ -83.3, 1.0, -0.3 ]
-YAML
+echo
+echo "== benthic-synth: a tank survey, high-end rig, 12 stereo pairs at half size"
+"$bin/benthic-synth" --scene tank --rig highend --scale 0.5 --frames 12 --out "$survey" --force
 
 echo
-echo "== benthic-init: a stereo project from the 13 chessboard pairs"
-"$bin/benthic-init" --project "$project" --force \
-  --left "$data/left*.jpg" --right "$data/right*.jpg" \
-  --calibration "$data/intrinsics.yml" --calibration "$calibration" \
-  --translation-unit mm --verify full
+echo "== benthic-init: a stereo project from the survey"
+"$bin/benthic-init" --project "$project" --force --left "$survey/left" --right "$survey/right" \
+  --calibration "$survey/calibration.yaml" --verify full
 
 db="$project/database.db"
-root_dir=$(sqlite3 "$db" "SELECT value FROM benthic_meta WHERE key = 'image_root'")
 if command -v colmap >/dev/null; then
   echo
   echo "== colmap feature_extractor on benthic's database (COLMAP reads and extends our projects)"
-  sqlite3 "$db" "SELECT name FROM images ORDER BY image_id" > "$out/image-list.txt"
-  colmap feature_extractor --database_path "$db" --image_path "$root_dir" \
-    --image_list_path "$out/image-list.txt" \
+  colmap feature_extractor --database_path "$db" --image_path "$survey" \
     --SiftExtraction.use_gpu 0 --SiftExtraction.num_threads "$(nproc)" > "$out/colmap.log" 2>&1 \
     || { echo "colmap failed; its log: $out/colmap.log" >&2; exit 1; }
 fi
@@ -83,9 +48,11 @@ sqlite3 -header -column "$db" "SELECT run_id, stage, outcome, message, started_a
 cat <<TXT
 
 Results:
-  project        $project
-  database       $db  (COLMAP 3.8 schema + benthic's rig, frames, stage_runs)
-  image root     $root_dir  (originals are referenced, never copied)
-  colmap log     $out/colmap.log
-Look inside:     sqlite3 $db '.tables'
+  synthetic survey  $survey
+                    left/ right/ images, calibration.yaml, scene.yaml, and gt/ (true
+                    calibration, poses.txt, mesh.ply, depth/, albedo/): docs/synth-format.md
+  project           $project
+  database          $db  (COLMAP 3.8 schema + benthic's rig, frames, stage_runs)
+  colmap log        $out/colmap.log
+Look inside:        sqlite3 $db '.tables'
 TXT

@@ -99,6 +99,7 @@ double RockHeight(const Rock& r, std::uint64_t seed, double x, double y) {
   const double c = std::cos(r.angle), s = std::sin(r.angle);
   const double u = (c * (x - r.cx) + s * (y - r.cy)) / r.a;
   const double v = (-s * (x - r.cx) + c * (y - r.cy)) / r.b;
+  if (u * u + v * v >= 1.18 * 1.18) return 0.0;  // beyond the lumpiest outline: skip the noise
   // A lumpy outline: the radius varies around the rock.
   const double wobble = 1.0 + 0.18 * GradientNoise2(seed, 2.0 * u + 7.0, 2.0 * v - 3.0);
   const double rr = (u * u + v * v) / (wobble * wobble);

@@ -438,5 +438,15 @@ TEST(ReadStereoCalibration, OpenCvSampleIntrinsicsAloneLackExtrinsics) {
   EXPECT_CONTAINS(message, dir + "/intrinsics.yml");
 }
 
+TEST(ReadStereoCalibration, TheDocumentedExampleInConfigsReads) {
+  const StereoRig rig = ReadStereoCalibration(
+      {std::string(BENTHIC_SOURCE_DIR) + "/configs/calibration/stereo-example.yaml"}, "m");
+  EXPECT_EQ(rig.left.width, 1360);
+  EXPECT_EQ(rig.left.height, 1024);
+  EXPECT_DOUBLE_EQ(rig.left.Fx(), 1650.0);
+  EXPECT_DOUBLE_EQ(rig.left.Cx(), 680.0);  // OpenCV's 679.5 + 0.5
+  EXPECT_DOUBLE_EQ(rig.BaselineM(), 0.12);
+}
+
 }  // namespace
 }  // namespace benthic

@@ -17,27 +17,13 @@ namespace fs = std::filesystem;
 namespace benthic {
 namespace {
 
+using testing::BadInputMessage;
+using testing::FileNames;
 using testing::ReadTextFile;
 using testing::ScratchDir;
 using testing::WriteTextFile;
 
-std::set<std::string> FileNames(const std::string& dir) {
-  std::set<std::string> names;
-  for (const auto& entry : fs::recursive_directory_iterator(dir)) {
-    names.insert(fs::relative(entry.path(), dir).string());
-  }
-  return names;
-}
 
-std::string BadInputMessage(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const BadInput& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "no BadInput";
-  return "";
-}
 
 TEST(WriteFileAtomic, CreatesThenReplaces) {
   ScratchDir dir;

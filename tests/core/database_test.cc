@@ -17,6 +17,7 @@
 namespace benthic {
 namespace {
 
+using testing::BadInputMessage;
 using testing::ReadTextFile;
 using testing::ScratchDir;
 using testing::WriteTextFile;
@@ -83,15 +84,6 @@ std::vector<std::vector<std::string>> Columns(const std::string& path, const std
                           "') ORDER BY cid");
 }
 
-std::string BadInputMessage(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const BadInput& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "no BadInput";
-  return "";
-}
 
 bool Contains(const std::string& text, const std::string& part) {
   return text.find(part) != std::string::npos;

@@ -17,26 +17,12 @@ namespace fs = std::filesystem;
 namespace benthic {
 namespace {
 
+using testing::BadInputMessage;
+using testing::FileNames;
 using testing::ScratchDir;
 using testing::WriteTextFile;
 
-std::set<std::string> FileNames(const std::string& dir) {
-  std::set<std::string> names;
-  for (const auto& entry : fs::directory_iterator(dir)) {
-    names.insert(entry.path().filename().string());
-  }
-  return names;
-}
 
-std::string BadInputMessage(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const BadInput& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "no BadInput";
-  return "";
-}
 
 // Writes a committed project whose only image is `image_name`.
 void MakeProject(const std::string& dir, const std::string& image_name) {

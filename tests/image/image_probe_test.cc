@@ -14,20 +14,12 @@
 namespace benthic {
 namespace {
 
+using testing::BadInputMessage;
 using testing::ReadTextFile;
 using testing::ScratchDir;
 using testing::WriteTestImage;
 using testing::WriteTextFile;
 
-std::string BadInputMessage(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const BadInput& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "no BadInput";
-  return "";
-}
 
 #define EXPECT_CONTAINS(text, part) \
   EXPECT_NE(std::string(text).find(part), std::string::npos) << "'" << (text) << "'"

@@ -9,6 +9,8 @@
 #include <opencv2/imgcodecs.hpp>
 #include <sstream>
 
+#include "benthic/core/error.h"
+
 namespace fs = std::filesystem;
 
 namespace benthic::testing {
@@ -59,6 +61,24 @@ CommandResult RunCommand(const std::string& command) {
   result.out = ReadTextFile(out);
   result.err = ReadTextFile(err);
   return result;
+}
+
+std::string BadInputMessage(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const BadInput& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << "no BadInput";
+  return "";
+}
+
+std::set<std::string> FileNames(const std::string& dir) {
+  std::set<std::string> names;
+  for (const auto& entry : fs::recursive_directory_iterator(dir)) {
+    names.insert(fs::relative(entry.path(), dir).string());
+  }
+  return names;
 }
 
 std::string Tool(const std::string& name) { return std::string(BENTHIC_TOOLS_DIR) + "/" + name; }

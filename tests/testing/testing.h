@@ -3,6 +3,8 @@
 // small images, and running the executables.
 #include <gtest/gtest.h>
 
+#include <functional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -44,6 +46,11 @@ CommandResult RunCommand(const std::string& command);
 std::string Tool(const std::string& name);
 // The real colmap program, or "" when it is not installed.
 std::string Colmap();
+// The message of the BadInput that `f` throws; a test failure (and "") when it throws none.
+std::string BadInputMessage(const std::function<void()>& f);
+// Every file and folder below `dir`, relative to it.
+std::set<std::string> FileNames(const std::string& dir);
+
 // Single-quotes for the shell.
 std::string Quote(const std::string& text);
 
