@@ -18,7 +18,8 @@ int main(int argc, char** argv) {
                  s.mode == "stereo" ? fmt::format(", baseline {:.4f} m", s.baseline_m) : "");
     spdlog::info("image root: {}", s.image_root);
     spdlog::info("COLMAP reads it too: colmap feature_extractor --database_path {}/database.db "
-                 "--image_path {}",
+                 "--image_path {} (add --image_list_path with the names in the images table "
+                 "when that folder holds other images too)",
                  context.common.project, s.image_root);
   });
 }

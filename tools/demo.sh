@@ -30,8 +30,10 @@ db="$project/database.db"
 if command -v colmap >/dev/null; then
   echo
   echo "== colmap feature_extractor on benthic's database (COLMAP reads and extends our projects)"
+  # Only the project's images: the survey folder also holds gt/albedo/*.png.
+  sqlite3 "$db" "SELECT name FROM images ORDER BY image_id" > "$out/image-list.txt"
   colmap feature_extractor --database_path "$db" --image_path "$survey" \
-    --SiftExtraction.use_gpu 0 --SiftExtraction.num_threads "$(nproc)" > "$out/colmap.log" 2>&1 \
+    --image_list_path "$out/image-list.txt" --SiftExtraction.use_gpu 0 --SiftExtraction.num_threads "$(nproc)" > "$out/colmap.log" 2>&1 \
     || { echo "colmap failed; its log: $out/colmap.log" >&2; exit 1; }
 fi
 
