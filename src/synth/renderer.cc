@@ -182,23 +182,6 @@ bool Renderer::Occluded(const Eigen::Vector3d& origin, const Eigen::Vector3d& d,
   return ray.tfar < 0;  // Embree sets tfar to -inf when something blocks the ray
 }
 
-Rgb Renderer::Radiance(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
-                       const Rigid3d& rig_from_world, const RenderSettings& s, Rgb* albedo,
-                       std::uint64_t* rays) const {
-  std::uint64_t local = 0;
-  if (rays == nullptr) rays = &local;
-  ++*rays;
-  const auto hit = Cast(origin, direction);
-  if (!hit) {
-    if (albedo) *albedo = {0, 0, 0};
-    return s.water.backscatter;  // the veiling light of an endless water column
-  }
-  const Rgb a = albedo_.At(hit->point.x(), hit->point.y());
-  if (albedo) *albedo = a;
-  return ObservedFromSurface(s.water, SurfaceRadiance(*this, *hit, a, rig_from_world, s, rays),
-                             hit->distance);
-}
-
 RayGrid::RayGrid(const Camera& camera) : width_(camera.width), height_(camera.height) {
   xy_.resize(static_cast<std::size_t>(width_ + 1) * (height_ + 1));
   tbb::parallel_for(0, height_ + 1, [&](int v) {
@@ -244,6 +227,101 @@ class Encoder {
 
 }  // namespace
 
+// One view's camera, pose and settings, shared by its pixels.
+struct Renderer::ViewState {
+  const Camera& camera;
+  const RayGrid& grid;
+  const Rigid3d& cam_from_world;
+  const Rigid3d& rig_from_world;
+  const RenderSettings& settings;
+  Eigen::Matrix3d world_from_cam;
+  Eigen::Vector3d origin;
+  std::uint64_t seed;
+  Encoder encode;
+  bool ground_truth;
+};
+
+namespace {
+
+// What the sensor reads for a noise-free `signal`: photon and read noise, two independent
+// normals from one Box-Muller pair hashed from the pixel and channel.
+double Measure(double signal, const RenderSettings& s, std::uint64_t pixel_hash, int channel) {
+  if (!s.noise) return signal;
+  const double radius =
+      std::sqrt(-2.0 * std::log(1.0 - HashToUnit(HashInts(pixel_hash, channel, 1))));
+  const double angle = 6.283185307179586 * HashToUnit(HashInts(pixel_hash, channel, 2));
+  const double electrons = std::max(0.0, signal) * s.sensor.full_well_e;
+  const double shot = std::sqrt(electrons) * radius * std::cos(angle);
+  const double read = s.sensor.read_noise_e * radius * std::sin(angle);
+  return (electrons + shot + read) / s.sensor.full_well_e;
+}
+
+}  // namespace
+
+void Renderer::RenderPixel(const ViewState& v, int x, int y, RenderedView* view,
+                           std::uint64_t* rays) const {
+  const RenderSettings& s = v.settings;
+  const std::size_t p = static_cast<std::size_t>(y) * v.camera.width + x;
+  constexpr double kEdge = 0.005;  // metres: a sample this far from the centre's hit is an edge
+  // The pixel centre, along its exact ray: the depth, and the shading of this pixel's surface
+  // as observed = albedo * gain + offset.
+  const Eigen::Vector3d centre_ray = CameraRayFromImage(v.camera, {x + 0.5, y + 0.5});
+  const auto centre = Cast(v.origin, (v.world_from_cam * centre_ray).normalized());
+  ++*rays;
+  Rgb gain{0, 0, 0}, offset = s.water.backscatter;
+  if (centre) {
+    offset = Backscatter(s.water, centre->distance);
+    gain = ObservedFromSurface(
+        s.water, SurfaceRadiance(*this, *centre, {1, 1, 1}, v.rig_from_world, s, rays),
+        centre->distance);
+    for (int c = 0; c < 3; ++c) gain[c] -= offset[c];
+    if (v.ground_truth) view->depth[p] = static_cast<float>((v.cam_from_world * centre->point).z());
+  }
+  // The samples, four rays at a time.
+  const int n = std::max(1, s.samples_per_axis);
+  Rgb sum{0, 0, 0}, albedo_sum{0, 0, 0};
+  for (int first = 0; first < n * n; first += 4) {
+    const int count = std::min(4, n * n - first);
+    Eigen::Vector3d in_camera[4], directions[4];
+    for (int k = 0; k < count; ++k) {
+      const int sx = (first + k) % n, sy = (first + k) / n;
+      const std::uint64_t h = HashInts(v.seed, x, y, first + k);
+      // COLMAP's convention: pixel x covers [x, x + 1).
+      in_camera[k] = v.grid.Ray(x + (sx + HashToUnit(h)) / n, y + (sy + HashToUnit(HashInts(h, 1))) / n);
+      directions[k] = (v.world_from_cam * in_camera[k]).normalized();
+    }
+    std::optional<SurfaceHit> hits[4];
+    Cast4(v.origin, directions, count, hits);
+    *rays += count;
+    for (int k = 0; k < count; ++k) {
+      Rgb albedo{0, 0, 0}, radiance = s.water.backscatter;
+      if (hits[k]) {
+        const SurfaceHit& hit = *hits[k];
+        albedo = albedo_.At(hit.point.x(), hit.point.y());
+        if (centre && std::abs(hit.distance - centre->distance) < kEdge) {
+          for (int c = 0; c < 3; ++c) radiance[c] = albedo[c] * gain[c] + offset[c];
+        } else {  // a depth edge: this sample is shaded on its own
+          const Rgb surface = SurfaceRadiance(*this, WithNormal(hit), albedo, v.rig_from_world, s, rays);
+          radiance = ObservedFromSurface(s.water, surface, hit.distance);
+        }
+      }
+      const double cos2 = 1.0 / in_camera[k].squaredNorm();
+      const double vignette = s.vignetting ? cos2 * cos2 : 1.0;
+      for (int c = 0; c < 3; ++c) {
+        sum[c] += radiance[c] * vignette;
+        albedo_sum[c] += albedo[c];
+      }
+    }
+  }
+  const std::uint64_t pixel_hash = HashInts(v.seed ^ 0x5eed, x, y);
+  for (int c = 0; c < 3; ++c) {
+    const double signal = s.exposure * sum[c] / (n * n);
+    view->linear[3 * p + c] = static_cast<float>(signal);
+    view->rgb[3 * p + c] = v.encode(Measure(signal, s, pixel_hash, c));
+    if (v.ground_truth) view->albedo[3 * p + c] = v.encode(albedo_sum[c] / (n * n));
+  }
+}
+
 RenderedView Renderer::Render(const Camera& camera, const RayGrid& grid,
                               const Rigid3d& cam_from_world, const Rigid3d& rig_from_world,
                               const RenderSettings& s, std::uint64_t view_id,
@@ -259,88 +337,20 @@ RenderedView Renderer::Render(const Camera& camera, const RayGrid& grid,
     view.albedo.resize(pixels * 3);
   }
   const Rigid3d world_from_cam = cam_from_world.Inverse();
-  const Eigen::Matrix3d world_from_cam_r = world_from_cam.rotation.toRotationMatrix();
-  const Eigen::Vector3d origin = world_from_cam.translation;
-  const int n = std::max(1, s.samples_per_axis);
-  const double per_sample = 1.0 / (n * n);
-  const std::uint64_t seed = HashInts(s.seed, static_cast<std::int64_t>(view_id));
-  const Encoder encode(s.sensor.gamma);
-  constexpr double kEdge = 0.005;  // metres: a sample this far from the centre's hit is an edge
-
+  const ViewState state{camera,
+                        grid,
+                        cam_from_world,
+                        rig_from_world,
+                        s,
+                        world_from_cam.rotation.toRotationMatrix(),
+                        world_from_cam.translation,
+                        HashInts(s.seed, static_cast<std::int64_t>(view_id)),
+                        Encoder(s.sensor.gamma),
+                        ground_truth};
   std::atomic<std::uint64_t> rays{0};
   tbb::parallel_for(0, camera.height, [&](int y) {
     std::uint64_t row_rays = 0;
-    for (int x = 0; x < camera.width; ++x) {
-      const std::size_t p = static_cast<std::size_t>(y) * camera.width + x;
-      // The pixel centre, along its exact ray: depth, and the shading of this pixel's surface.
-      const Eigen::Vector3d centre_ray = CameraRayFromImage(camera, {x + 0.5, y + 0.5});
-      const auto centre = Cast(origin, (world_from_cam_r * centre_ray).normalized());
-      ++row_rays;
-      Rgb gain{0, 0, 0}, offset = s.water.backscatter;
-      if (centre) {
-        gain = ObservedFromSurface(
-            s.water, SurfaceRadiance(*this, *centre, {1, 1, 1}, rig_from_world, s, &row_rays),
-            centre->distance);
-        offset = Backscatter(s.water, centre->distance);
-        for (int c = 0; c < 3; ++c) gain[c] -= offset[c];
-        if (ground_truth) view.depth[p] = static_cast<float>((cam_from_world * centre->point).z());
-      }
-      Rgb sum{0, 0, 0}, albedo_sum{0, 0, 0};
-      // The samples, four rays at a time.
-      for (int first = 0; first < n * n; first += 4) {
-        const int count = std::min(4, n * n - first);
-        Eigen::Vector3d rays_cam[4], directions[4];
-        for (int k = 0; k < count; ++k) {
-          const int sx = (first + k) % n, sy = (first + k) / n;
-          const std::uint64_t h = HashInts(seed, x, y, first + k);
-          const double u = x + (sx + HashToUnit(h)) / n;  // COLMAP: pixel x covers [x, x + 1)
-          const double v = y + (sy + HashToUnit(HashInts(h, 1))) / n;
-          rays_cam[k] = grid.Ray(u, v);
-          directions[k] = (world_from_cam_r * rays_cam[k]).normalized();
-        }
-        std::optional<SurfaceHit> hits[4];
-        Cast4(origin, directions, count, hits);
-        row_rays += count;
-        for (int k = 0; k < count; ++k) {
-          const auto& hit = hits[k];
-          Rgb albedo{0, 0, 0}, radiance = s.water.backscatter;
-          if (hit) {
-            albedo = albedo_.At(hit->point.x(), hit->point.y());
-            if (centre && std::abs(hit->distance - centre->distance) < kEdge) {
-              for (int c = 0; c < 3; ++c) radiance[c] = albedo[c] * gain[c] + offset[c];
-            } else {  // a depth edge: shade this sample on its own
-              radiance = ObservedFromSurface(
-                  s.water,
-                  SurfaceRadiance(*this, WithNormal(*hit), albedo, rig_from_world, s, &row_rays),
-                  hit->distance);
-            }
-          }
-          const double cos2 = 1.0 / rays_cam[k].squaredNorm();
-          const double vignette = s.vignetting ? cos2 * cos2 : 1.0;
-          for (int c = 0; c < 3; ++c) {
-            sum[c] += radiance[c] * vignette;
-            albedo_sum[c] += albedo[c];
-          }
-        }
-      }
-      const std::uint64_t hn = HashInts(seed ^ 0x5eed, x, y);
-      for (int c = 0; c < 3; ++c) {
-        const double signal = s.exposure * sum[c] * per_sample;
-        view.linear[3 * p + c] = static_cast<float>(signal);
-        double measured = signal;
-        if (s.noise) {
-          // Two independent normals from one Box-Muller pair: photon and read noise.
-          const double radius = std::sqrt(-2.0 * std::log(1.0 - HashToUnit(HashInts(hn, c, 1))));
-          const double angle = 6.283185307179586 * HashToUnit(HashInts(hn, c, 2));
-          const double electrons = std::max(0.0, signal) * s.sensor.full_well_e;
-          const double shot = std::sqrt(electrons) * radius * std::cos(angle);
-          const double read = s.sensor.read_noise_e * radius * std::sin(angle);
-          measured = (electrons + shot + read) / s.sensor.full_well_e;
-        }
-        view.rgb[3 * p + c] = encode(measured);
-        if (ground_truth) view.albedo[3 * p + c] = encode(albedo_sum[c] * per_sample);
-      }
-    }
+    for (int x = 0; x < camera.width; ++x) RenderPixel(state, x, y, &view, &row_rays);
     rays += row_rays;
   });
   view.rays = rays.load();

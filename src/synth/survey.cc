@@ -35,10 +35,18 @@ void CheckOutput(const fs::path& out, bool force) {
   CheckDirectoryCanBeWritten(out.string());
 }
 
+// ".<name><suffix>", built by appending: GCC 12 warns falsely (-Wrestrict) on "." + string&&.
+std::string HiddenName(const fs::path& path, const char* suffix) {
+  std::string name = ".";
+  name += path.filename().string();
+  name += suffix;
+  return name;
+}
+
 // A sibling folder the survey is written into, renamed to `out` once complete.
 fs::path StagingFor(const fs::path& out) {
   const fs::path parent = out.parent_path().empty() ? fs::path(".") : out.parent_path();
-  const std::string prefix = "." + out.filename().string() + ".partial-";
+  const std::string prefix = HiddenName(out, ".partial-");
   std::error_code ec;
   for (const auto& entry : fs::directory_iterator(parent, ec)) {  // leftovers of killed runs
     if (entry.path().filename().string().rfind(prefix, 0) == 0) fs::remove_all(entry.path(), ec);
@@ -49,8 +57,7 @@ fs::path StagingFor(const fs::path& out) {
 void PutInPlace(const fs::path& staging, const fs::path& out) {
   std::error_code ec;
   if (fs::exists(out, ec)) {
-    const fs::path old = out.parent_path() / ("." + out.filename().string() + ".old-" +
-                                              std::to_string(::getpid()));
+    const fs::path old = out.parent_path() / (HiddenName(out, ".old-") + std::to_string(::getpid()));
     fs::rename(out, old);
     fs::rename(staging, out);
     fs::remove_all(old, ec);

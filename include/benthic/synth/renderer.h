@@ -98,18 +98,15 @@ class Renderer {
   bool Occluded(const Eigen::Vector3d& origin, const Eigen::Vector3d& unit_direction,
                 double distance) const;
 
-  // Radiance L (before exposure) along one ray from a camera of the rig at `rig_from_world`.
-  // `rays`, when given, is increased by the number of rays cast.
-  Rgb Radiance(const Eigen::Vector3d& origin, const Eigen::Vector3d& unit_direction,
-               const Rigid3d& rig_from_world, const RenderSettings& settings,
-               Rgb* albedo = nullptr, std::uint64_t* rays = nullptr) const;
-
   // `rays` must be RayGrid(camera) (built once per camera, reused for every view).
   RenderedView Render(const Camera& camera, const RayGrid& rays, const Rigid3d& cam_from_world,
                       const Rigid3d& rig_from_world, const RenderSettings& settings,
                       std::uint64_t view_id, bool ground_truth) const;
 
  private:
+  struct ViewState;
+  void RenderPixel(const ViewState& view_state, int x, int y, RenderedView* view,
+                   std::uint64_t* rays) const;
   // The exact hit of a ray on triangle `triangle` (double precision), with the normal on request.
   SurfaceHit Refine(const Eigen::Vector3d& origin, const Eigen::Vector3d& d, unsigned triangle,
                     double embree_distance, bool with_normal) const;
