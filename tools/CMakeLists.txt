@@ -8,6 +8,7 @@ endfunction()
 
 benthic_tool(benthic-init DEPS benthic::init)
 benthic_tool(benthic-synth DEPS benthic::synth)
+benthic_tool(benthic-colour DEPS benthic::colour)
 
 # Every executable, for tools/demo.sh (which needs no tests).
-add_custom_target(benthic-tools DEPENDS benthic-init benthic-synth)
+add_custom_target(benthic-tools DEPENDS benthic-init benthic-synth benthic-colour)

@@ -136,6 +136,7 @@ Database Database::Create(const std::string& path) {
   Transaction transaction(db);
   db.Execute(schema::kColmapTables);
   db.Execute(schema::kBenthicTablesV1);
+  db.Execute(schema::kBenthicTablesV2);
   db.SetMeta("format_version", std::to_string(kDatabaseFormatVersion));
   transaction.Commit();
   return db;
@@ -190,6 +191,7 @@ void Database::MigrateToCurrentVersion(int from_version) {
     Execute(schema::kColmapTables);
     Execute(schema::kBenthicTablesV1);
   }
+  if (from_version < 2) Execute(schema::kBenthicTablesV2);  // derived images, image problems
   SetMeta("format_version", std::to_string(kDatabaseFormatVersion));
   transaction.Commit();
 }
@@ -475,6 +477,49 @@ std::vector<StageRunRow> Database::ReadStageRuns() const {
     out.push_back({StageRunId(s.Int(0)), s.Text(1), s.Text(2), s.Text(3), s.Text(4), s.Text(5),
                    s.Text(6), s.Text(7), s.Text(8)});
   }
+  return out;
+}
+
+void Database::SetImageVariant(const ImageVariantRow& row) {
+  Statement s(handle_,
+              "INSERT OR REPLACE INTO image_variants(image_id, variant, path, run_id) "
+              "VALUES(?, ?, ?, ?)",
+              path_);
+  s.Bind(1, row.image_id.value).Bind(2, row.variant).Bind(3, row.path).Bind(4, row.run_id.value);
+  s.Run();
+}
+
+std::vector<ImageVariantRow> Database::ReadImageVariants(const std::string& variant) const {
+  Statement s(handle_,
+              "SELECT image_id, variant, path, run_id FROM image_variants WHERE variant = ? "
+              "ORDER BY image_id",
+              path_);
+  s.Bind(1, variant);
+  std::vector<ImageVariantRow> out;
+  while (s.Step()) out.push_back({ImageId(s.Int(0)), s.Text(1), s.Text(2), StageRunId(s.Int(3))});
+  return out;
+}
+
+void Database::SetImageProblem(const ImageProblemRow& row) {
+  Statement s(handle_,
+              "INSERT OR REPLACE INTO image_problems(image_id, stage, message, run_id) "
+              "VALUES(?, ?, ?, ?)",
+              path_);
+  s.Bind(1, row.image_id.value).Bind(2, row.stage).Bind(3, row.message).Bind(4, row.run_id.value);
+  s.Run();
+}
+
+void Database::ClearImageProblems(const std::string& stage) {
+  Statement s(handle_, "DELETE FROM image_problems WHERE stage = ?", path_);
+  s.Bind(1, stage).Run();
+}
+
+std::vector<ImageProblemRow> Database::ReadImageProblems() const {
+  Statement s(handle_,
+              "SELECT image_id, stage, message, run_id FROM image_problems ORDER BY image_id, stage",
+              path_);
+  std::vector<ImageProblemRow> out;
+  while (s.Step()) out.push_back({ImageId(s.Int(0)), s.Text(1), s.Text(2), StageRunId(s.Int(3))});
   return out;
 }
 

@@ -100,4 +100,23 @@ CREATE TABLE IF NOT EXISTS stage_runs
     message          TEXT);
 )SQL";
 
+// Version 2 adds where derived images live and which images a stage could not use.
+inline constexpr const char* kBenthicTablesV2 = R"SQL(
+CREATE TABLE IF NOT EXISTS image_variants
+   (image_id  INTEGER  NOT NULL,
+    variant   TEXT     NOT NULL,
+    path      TEXT     NOT NULL,
+    run_id    INTEGER  NOT NULL,
+PRIMARY KEY(image_id, variant),
+FOREIGN KEY(image_id) REFERENCES images(image_id),
+FOREIGN KEY(run_id) REFERENCES stage_runs(run_id));
+CREATE TABLE IF NOT EXISTS image_problems
+   (image_id  INTEGER  NOT NULL,
+    stage     TEXT     NOT NULL,
+    message   TEXT     NOT NULL,
+    run_id    INTEGER  NOT NULL,
+PRIMARY KEY(image_id, stage),
+FOREIGN KEY(image_id) REFERENCES images(image_id));
+)SQL";
+
 }  // namespace benthic::schema

@@ -1,6 +1,7 @@
 #include "benthic/core/digest.h"
 
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <vector>
 
@@ -31,6 +32,14 @@ Digest& Digest::UpdateFile(const std::string& path) {
     Update(std::string_view(buffer.data(), static_cast<std::size_t>(in.gcount())));
   }
   return *this;
+}
+
+Digest& Digest::UpdateFileStamp(const std::string& path) {
+  std::error_code ec;
+  Update(path);
+  Update(static_cast<std::int64_t>(std::filesystem::file_size(path, ec)));
+  return Update(static_cast<std::int64_t>(
+      std::filesystem::last_write_time(path, ec).time_since_epoch().count()));
 }
 
 std::string Digest::Hex() const {

@@ -1,4 +1,4 @@
 benthic_module(image
-  SOURCES image_io.cc image_probe.cc
+  SOURCES image.cc image_io.cc image_probe.cc
   PUBLIC_DEPS benthic::core
   PRIVATE_DEPS OpenImageIO::OpenImageIO)

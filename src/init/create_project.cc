@@ -126,13 +126,7 @@ std::string InputsDigest(const std::vector<std::string>& calibration,
                          const std::vector<InputImage>& images) {
   Digest digest;
   for (const auto& file : calibration) digest.UpdateFile(file);
-  for (const auto& image : images) {
-    std::error_code ec;
-    digest.Update(image.path);
-    digest.Update(static_cast<std::int64_t>(fs::file_size(image.path, ec)));
-    digest.Update(static_cast<std::int64_t>(
-        fs::last_write_time(image.path, ec).time_since_epoch().count()));
-  }
+  for (const auto& image : images) digest.UpdateFileStamp(image.path);
   return digest.Hex();
 }
 

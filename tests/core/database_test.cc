@@ -466,6 +466,37 @@ TEST_F(ColmapDatabase, TablesMatchColumnForColumn) {
   EXPECT_EQ(RawDb(ours).Rows(index_columns), RawDb(colmap_path_).Rows(index_columns));
 }
 
+TEST(Database, OpenMigratesVersionOneToTheCurrentVersion) {
+  ScratchDir dir;
+  const std::string path = dir / "v1.db";
+  {
+    Database db = Database::Create(path);
+    db.AddCamera({CameraId(), 4, 64, 48, {1, 1, 32, 24, 0, 0, 0, 0}, true});
+  }
+  // What a version 1 database looked like: no image_variants, no image_problems.
+  RawDb(path).Exec(
+      "DROP TABLE image_variants; DROP TABLE image_problems; "
+      "UPDATE benthic_meta SET value = '1' WHERE key = 'format_version'");
+  EXPECT_EQ(Database::PeekFormatVersion(path), 1);
+  Database db = Database::Open(path);
+  EXPECT_EQ(db.FormatVersion(), kDatabaseFormatVersion);
+  EXPECT_EQ(db.ReadCameras().size(), 1u);  // the data survives the migration
+  db.SetImageVariant({ImageId(1), "colour", "images/colour/a.png", StageRunId(3)});
+  db.SetImageVariant({ImageId(1), "colour", "images/colour/b.png", StageRunId(4)});  // replaces
+  const auto variants = db.ReadImageVariants("colour");
+  ASSERT_EQ(variants.size(), 1u);
+  EXPECT_EQ(variants[0].path, "images/colour/b.png");
+  EXPECT_EQ(variants[0].run_id, StageRunId(4));
+  EXPECT_TRUE(db.ReadImageVariants("other").empty());
+  db.SetImageProblem({ImageId(2), "colour", "truncated", StageRunId(4)});
+  db.SetImageProblem({ImageId(3), "features", "too dark", StageRunId(5)});
+  ASSERT_EQ(db.ReadImageProblems().size(), 2u);
+  db.ClearImageProblems("colour");
+  const auto problems = db.ReadImageProblems();
+  ASSERT_EQ(problems.size(), 1u);
+  EXPECT_EQ(problems[0].message, "too dark");
+}
+
 TEST_F(ColmapDatabase, OpenMigratesAColmapDatabase) {
   EXPECT_EQ(Database::PeekFormatVersion(colmap_path_), 0);
   {

@@ -7,3 +7,6 @@ add_dependencies(test_e2e_init_kill benthic-init)
 add_dependencies(test_e2e_init_colmap benthic-init)
 benthic_test(e2e synth_cli DEPS benthic::core)
 add_dependencies(test_e2e_synth_cli benthic-synth benthic-init)
+benthic_test(e2e colour_cli DEPS benthic::core opencv_core opencv_imgcodecs opencv_imgproc
+             opencv_features2d)
+add_dependencies(test_e2e_colour_cli benthic-colour benthic-init benthic-synth)

@@ -25,8 +25,14 @@
 //   stage_runs(run_id, stage, started_at, ended_at, outcome, options_json, inputs_digest,
 //              benthic_version, message)
 //       outcome: running (a run that was killed stays so), success, failed, bad-input.
+//   image_variants(image_id, variant, path, run_id)                          (since version 2)
+//       derived copies of an image that later stages read instead of the original, e.g.
+//       variant "colour" (benthic-colour); path relative to the project folder
+//   image_problems(image_id, stage, message, run_id)                         (since version 2)
+//       images a stage could not use (e.g. benthic-colour --skip-bad), with the reason
 //
-// Format versions: 0 is a plain COLMAP database (no benthic_meta); 1 is the current one.
+// Format versions: 0 is a plain COLMAP database (no benthic_meta); 1 added benthic's tables;
+// 2 (the current one) added image_variants and image_problems.
 // Database::Open migrates older versions through MigrateToCurrentVersion() and refuses a newer
 // version with BadInput.
 #include <array>
@@ -42,7 +48,7 @@ struct sqlite3;
 
 namespace benthic {
 
-inline constexpr int kDatabaseFormatVersion = 1;
+inline constexpr int kDatabaseFormatVersion = 2;
 inline constexpr std::int64_t kMaxNumImages = 2147483647;  // COLMAP's pair_id factor
 
 // COLMAP's rule: the smaller image id first.
@@ -97,6 +103,20 @@ struct StageRunRow {
   std::string inputs_digest;
   std::string benthic_version;
   std::string message;
+};
+
+struct ImageVariantRow {
+  ImageId image_id;
+  std::string variant;  // "colour"
+  std::string path;     // relative to the project folder
+  StageRunId run_id;    // the run that wrote it
+};
+
+struct ImageProblemRow {
+  ImageId image_id;
+  std::string stage;    // the stage that could not use the image
+  std::string message;  // why
+  StageRunId run_id;
 };
 
 struct FeatureMatrix {  // rows x cols, row-major
@@ -161,6 +181,12 @@ class Database {
   void WriteMatches(ImageId a, ImageId b,
                     const std::vector<std::pair<std::uint32_t, std::uint32_t>>& matches);
   std::vector<std::pair<std::uint32_t, std::uint32_t>> ReadMatches(ImageId a, ImageId b) const;
+
+  void SetImageVariant(const ImageVariantRow& row);
+  std::vector<ImageVariantRow> ReadImageVariants(const std::string& variant) const;
+  void SetImageProblem(const ImageProblemRow& row);
+  void ClearImageProblems(const std::string& stage);
+  std::vector<ImageProblemRow> ReadImageProblems() const;
 
   StageRunId BeginStageRun(const StageRunRow& row);
   void EndStageRun(StageRunId run_id, const std::string& outcome, const std::string& message);

@@ -14,6 +14,8 @@ class Digest {
   Digest& Update(std::int64_t value);
   // Adds the file's bytes; throws BadInput naming the path when it cannot be read.
   Digest& UpdateFile(const std::string& path);
+  // Adds a file's path, size and modification time: cheap, and it changes when the file does.
+  Digest& UpdateFileStamp(const std::string& path);
   // "fnv1a64:" followed by 16 hex digits.
   std::string Hex() const;
 

@@ -82,6 +82,7 @@ class StageRunRecord {
   StageRunRecord(Database& db, const RunInfo& run, const std::string& inputs_digest);
   ~StageRunRecord();
   void Finish(const std::string& outcome, const std::string& message = "");
+  StageRunId Id() const { return id_; }
 
  private:
   Database& db_;

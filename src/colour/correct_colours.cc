@@ -1,0 +1,168 @@
+#include <tbb/parallel_for.h>
+
+#include <filesystem>
+#include <map>
+#include <mutex>
+
+#include "benthic/colour/colour.h"
+#include "benthic/core/digest.h"
+#include "benthic/core/error.h"
+#include "benthic/core/logging.h"
+#include "benthic/core/progress.h"
+#include "benthic/core/project.h"
+#include "benthic/image/image.h"
+
+namespace fs = std::filesystem;
+
+namespace benthic {
+namespace {
+
+constexpr const char* kStage = "colour";
+constexpr const char* kVariant = "colour";
+
+// Decodes an image that colour correction can use: RGB (or RGBA); throws BadInput otherwise.
+Image ReadColourImage(const std::string& path) {
+  Image image = ReadImage(path);
+  if (image.Channels() < 3) {
+    throw BadInput(path + ": a grey image (" + std::to_string(image.Channels()) +
+                   " channel); colour correction needs RGB images");
+  }
+  return image;
+}
+
+// The images that could not be read, collected from worker threads.
+class Problems {
+ public:
+  void Add(const ImageRow& image, const std::string& message) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    list_.emplace_back(image, message);
+  }
+  bool Has(ImageId id) const {
+    for (const auto& [image, message] : list_) {
+      if (image.image_id == id) return true;
+    }
+    return false;
+  }
+  const std::vector<std::pair<ImageRow, std::string>>& List() const { return list_; }
+
+ private:
+  std::mutex mutex_;
+  std::vector<std::pair<ImageRow, std::string>> list_;
+};
+
+// One ChannelStats per camera over all its images (--stats per-survey).
+std::map<CameraId, ChannelStats> SurveyStats(const Project& project,
+                                             const std::vector<ImageRow>& images,
+                                             const ColourOptions& o, ProgressSink& sink,
+                                             Problems& problems) {
+  std::map<CameraId, ChannelStats> stats;
+  for (const auto& image : images) stats.try_emplace(image.camera_id);
+  std::mutex mutex;
+  Progress progress(sink, kStage, "survey statistics", images.size());
+  tbb::parallel_for(std::size_t{0}, images.size(), [&](std::size_t i) {
+    try {
+      ChannelStats one;
+      one.Add(ReadColourImage(project.ImagePath(images[i])), o.statistics);
+      std::lock_guard<std::mutex> lock(mutex);
+      stats.at(images[i].camera_id).Merge(one);
+    } catch (const BadInput& e) {
+      problems.Add(images[i], e.what());
+    }
+    progress.Advance();
+  });
+  return stats;
+}
+
+ColourTransform TransformFor(const ChannelStats& stats, const ColourOptions& o) {
+  return o.method == "white-balance"
+             ? WhiteBalanceTransform(stats, o.statistics)
+             : GreyworldTransform(stats, o.statistics, o.target_mean, o.target_std);
+}
+
+}  // namespace
+
+std::string ColourImagePath(const std::string& image_name) {
+  return "images/colour/" + image_name;
+}
+
+ColourSummary CorrectColours(const ColourOptions& o, const ToolContext& context) {
+  Project project = Project::Open(context.common.project);
+  Database& db = project.Db();
+  const std::vector<ImageRow> images = db.ReadImages();
+  if (images.empty()) {
+    throw BadInput(context.common.project + ": the project has no images (was benthic-init run?)");
+  }
+  Digest digest;
+  for (const auto& image : images) digest.UpdateFileStamp(project.ImagePath(image));
+  StageRunRecord record(db, context.run, digest.Hex());
+  try {
+    // What is already done: recorded and present (a killed run leaves these).
+    std::map<ImageId, std::string> done;
+    for (const auto& v : db.ReadImageVariants(kVariant)) done[v.image_id] = v.path;
+    std::vector<ImageRow> todo;
+    ColourSummary summary;
+    for (const auto& image : images) {
+      const auto it = done.find(image.image_id);
+      if (!context.common.force && it != done.end() && fs::exists(fs::path(project.Dir()) / it->second)) {
+        ++summary.skipped;
+      } else {
+        todo.push_back(image);
+      }
+    }
+    if (summary.skipped > 0) {
+      spdlog::info("colour: {} image(s) already corrected (--force redoes them)", summary.skipped);
+    }
+    db.ClearImageProblems(kStage);
+
+    Problems problems;
+    std::map<CameraId, ChannelStats> survey;
+    if (o.stats == "per-survey") survey = SurveyStats(project, images, o, context.progress, problems);
+
+    std::mutex db_mutex;
+    Progress progress(context.progress, kStage, "correct", todo.size());
+    tbb::parallel_for(std::size_t{0}, todo.size(), [&](std::size_t i) {
+      const ImageRow& row = todo[i];
+      try {
+        if (problems.Has(row.image_id)) throw BadInput(project.ImagePath(row) + ": unreadable");
+        Image image = ReadColourImage(project.ImagePath(row));
+        ChannelStats own;
+        if (o.stats == "per-image") own.Add(image, o.statistics);
+        ApplyTransform(TransformFor(o.stats == "per-image" ? own : survey.at(row.camera_id), o),
+                       image);
+        if (o.clahe) EqualiseLightness(image, o.clahe_clip, o.clahe_tiles);
+        const std::string relative = ColourImagePath(row.name);
+        const fs::path out = fs::path(project.Dir()) / relative;
+        fs::create_directories(out.parent_path());
+        WriteImage(out.string(), image);
+        std::lock_guard<std::mutex> lock(db_mutex);
+        db.SetImageVariant({row.image_id, kVariant, relative, record.Id()});
+      } catch (const BadInput& e) {
+        if (!problems.Has(row.image_id)) problems.Add(row, e.what());
+      }
+      progress.Advance();
+    });
+    progress.Finish();
+
+    for (const auto& [image, message] : problems.List()) {
+      if (o.skip_bad) db.SetImageProblem({image.image_id, kStage, message, record.Id()});
+    }
+    summary.bad = static_cast<int>(problems.List().size());
+    summary.corrected = static_cast<int>(todo.size()) - summary.bad;
+    if (summary.bad > 0 && !o.skip_bad) {
+      std::string list;
+      for (const auto& [image, message] : problems.List()) list += "\n  " + message;
+      throw BadInput(std::to_string(summary.bad) + " image(s) cannot be corrected:" + list +
+                     "\nthe others were corrected; pass --skip-bad to record these and go on");
+    }
+    for (const auto& [image, message] : problems.List()) spdlog::warn("skipped: {}", message);
+    record.Finish("success", std::to_string(summary.corrected) + " corrected, " +
+                                 std::to_string(summary.skipped) + " already done, " +
+                                 std::to_string(summary.bad) + " bad");
+    return summary;
+  } catch (const BadInput& e) {
+    record.Finish("bad-input", e.what());
+    throw;
+  }
+}
+
+}  // namespace benthic

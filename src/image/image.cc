@@ -1,0 +1,68 @@
+#include "benthic/image/image.h"
+
+#include <OpenImageIO/imageio.h>
+
+#include <filesystem>
+
+#include "benthic/core/atomic_file.h"
+#include "benthic/core/error.h"
+
+namespace benthic {
+
+struct Image::Format {
+  OIIO::ImageSpec spec;
+};
+
+Image::Image() : format_(std::make_unique<Format>()) {}
+Image::~Image() = default;
+Image::Image(Image&&) noexcept = default;
+Image& Image::operator=(Image&&) noexcept = default;
+
+int Image::BitsPerSample() const { return static_cast<int>(format_->spec.format.size() * 8); }
+
+std::string Image::Metadata(const std::string& name) const {
+  return format_->spec.get_string_attribute(name);
+}
+
+Image ReadImage(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) throw BadInput(path + ": no such image file");
+  auto in = OIIO::ImageInput::open(path);
+  if (!in) throw BadInput(path + ": not a readable image (" + OIIO::geterror() + ")");
+  Image image;
+  image.format_->spec = in->spec();
+  const OIIO::ImageSpec& spec = image.format_->spec;
+  image.width_ = spec.width;
+  image.height_ = spec.height;
+  image.channels_ = spec.nchannels;
+  image.pixels_.resize(static_cast<std::size_t>(spec.width) * spec.height * spec.nchannels);
+  // Integer pixels convert to float in [0, 1] (OpenImageIO's rule), so 16-bit data keeps its
+  // precision.
+  const bool ok = in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT,
+                                 image.pixels_.data());
+  if (!ok || in->has_error()) {
+    throw BadInput(path + ": the image data is damaged or truncated (" + in->geterror() + ")");
+  }
+  in->close();
+  return image;
+}
+
+void WriteImage(const std::string& path, const Image& image) {
+  auto out = OIIO::ImageOutput::create(path);
+  if (!out) throw BadInput(path + ": cannot write this image type (" + OIIO::geterror() + ")");
+  OIIO::ImageSpec spec = image.format_->spec;  // pixel type and every metadata item
+  if (std::string(out->format_name()) != "jpeg" && spec.format != OIIO::TypeDesc::UINT8 &&
+      spec.format != OIIO::TypeDesc::UINT16 && spec.format != OIIO::TypeDesc::FLOAT) {
+    spec.set_format(OIIO::TypeDesc::UINT16);
+  }
+  const std::string temporary = TemporaryPathFor(path);
+  if (!out->open(temporary, spec) ||
+      !out->write_image(OIIO::TypeDesc::FLOAT, image.pixels_.data()) || !out->close()) {
+    std::error_code ec;
+    std::filesystem::remove(temporary, ec);
+    throw BadInput(path + ": cannot write the image (" + out->geterror() + ")");
+  }
+  CommitTemporary(temporary, path);
+}
+
+}  // namespace benthic

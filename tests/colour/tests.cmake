@@ -1,0 +1,1 @@
+benthic_test(colour greyworld DEPS benthic::colour benthic::image opencv_core opencv_imgcodecs)
