@@ -29,6 +29,7 @@ add_subdirectory(src/colour)
 add_subdirectory(src/init)
 add_subdirectory(src/synth)
 add_subdirectory(tools)
+add_subdirectory(benchmarks)
 
 if(BENTHIC_BUILD_TESTS)
   enable_testing()

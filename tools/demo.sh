@@ -3,9 +3,10 @@
 # and prints where the results are.
 #
 # Today's main job is what exists of the pipeline: benthic-synth renders a small tank survey
-# with exact ground truth, benthic-init makes a project of it, and the real colmap program
-# extracts features into that project's database (showing that COLMAP reads our format). The
-# later stages (colour, features, matching, sfm, eval) join this script as they land.
+# with exact ground truth, benthic-init makes a project of it, benthic-colour corrects its
+# colours, and the real colmap program extracts features into that project's database
+# (showing that COLMAP reads our format). The later stages (features, matching, sfm, eval)
+# join this script as they land.
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 "$root/tools/setup.sh"
@@ -26,6 +27,10 @@ echo "== benthic-init: a stereo project from the survey"
 "$bin/benthic-init" --project "$project" --force --left "$survey/left" --right "$survey/right" \
   --calibration "$survey/calibration.yaml" --verify full
 
+echo
+echo "== benthic-colour: Greyworld colour correction into the project"
+"$bin/benthic-colour" --project "$project"
+
 db="$project/database.db"
 if command -v colmap >/dev/null; then
   echo
@@ -43,6 +48,7 @@ sqlite3 -header -column "$db" "
   SELECT (SELECT count(*) FROM frames) AS frames, (SELECT count(*) FROM images) AS images,
          (SELECT count(*) FROM cameras) AS cameras,
          (SELECT printf('%.4f m', baseline_m) FROM rigs) AS baseline,
+         (SELECT count(*) FROM image_variants WHERE variant = 'colour') AS colour_corrected,
          (SELECT count(*) FROM keypoints) AS images_with_keypoints,
          (SELECT ifnull(sum(rows), 0) FROM keypoints) AS keypoints;"
 echo
@@ -54,6 +60,7 @@ Results:
                     left/ right/ images, calibration.yaml, scene.yaml, and gt/ (true
                     calibration, poses.txt, mesh.ply, depth/, albedo/): docs/synth-format.md
   project           $project
+  colour-corrected  $project/images/colour/
   database          $db  (COLMAP 3.8 schema + benthic's rig, frames, stage_runs)
   colmap log        $out/colmap.log
 Look inside:        sqlite3 $db '.tables'

@@ -7,6 +7,7 @@
 
 #include "benthic/core/error.h"
 #include "benthic/image/image.h"
+#include "benthic/water/water.h"
 
 namespace benthic {
 namespace {
@@ -62,7 +63,9 @@ void ChannelStats::Add(const Image& image, const StatsOptions& options) {
       for (int c = 0; c < 3; ++c) {
         sum_[c] += p[c];
         sum2_[c] += static_cast<double>(p[c]) * p[c];
-        ++histogram_[c][Bin(p[c])];
+      }
+      if (options.robust) {  // only robust statistics read the histogram
+        for (int c = 0; c < 3; ++c) ++histogram_[c][Bin(p[c])];
       }
       ++count_;
     }
@@ -121,11 +124,26 @@ void ApplyTransform(const ColourTransform& t, Image& image) {
   const int ch = image.Channels();
   std::vector<float>& pixels = image.Pixels();
   const std::size_t n = pixels.size() / ch;
+  const float gain[3] = {float(t[0].gain), float(t[1].gain), float(t[2].gain)};
+  const float offset[3] = {float(t[0].offset), float(t[1].offset), float(t[2].offset)};
   for (std::size_t i = 0; i < n; ++i) {
     float* p = &pixels[i * ch];
-    for (int c = 0; c < 3; ++c) {
-      p[c] = static_cast<float>(std::clamp(t[c].gain * p[c] + t[c].offset, 0.0, 1.0));
-    }
+    for (int c = 0; c < 3; ++c) p[c] = std::clamp(gain[c] * p[c] + offset[c], 0.0f, 1.0f);
+  }
+}
+
+void RestoreWithRange(Image& image, const std::vector<float>& range_m,
+                      const WaterProperties& water, double light_factor) {
+  const int ch = image.Channels();
+  std::vector<float>& pixels = image.Pixels();
+  const std::size_t n = pixels.size() / ch;
+  Ensure(range_m.size() == n, "RestoreWithRange: one range per pixel");
+  for (std::size_t i = 0; i < n; ++i) {
+    const double d = range_m[i];
+    if (!(d > 0)) continue;
+    float* p = &pixels[i * ch];
+    const Rgb r = ReflectanceFromObserved(water, {p[0], p[1], p[2]}, d, light_factor * d);
+    for (int c = 0; c < 3; ++c) p[c] = static_cast<float>(r[c]);
   }
 }
 

@@ -72,3 +72,15 @@ Rgb SurfaceFromObserved(const WaterProperties& water, const Rgb& observed, doubl
 }
 
 }  // namespace benthic
+
+namespace benthic {
+
+Rgb ReflectanceFromObserved(const WaterProperties& water, const Rgb& observed, double d,
+                            double light_distance) {
+  Rgb out = SurfaceFromObserved(water, observed, d);
+  const Rgb t = Transmission(water, light_distance);
+  for (int c = 0; c < 3; ++c) out[c] /= t[c];
+  return out;
+}
+
+}  // namespace benthic

@@ -183,3 +183,32 @@ TEST(ImageIo, MetadataSurvives) {
 
 }  // namespace
 }  // namespace benthic
+
+namespace benthic {
+namespace {
+
+TEST(RestoreWithRange, InvertsTheWaterModelPixelByPixel) {
+  ScratchDir dir;
+  const int lo[3] = {6553, 13107, 29491}, hi[3] = {19660, 26214, 36044};
+  Image image = ReadImage(WriteTwoLevelImage(dir / "r.png", 8, 6, lo, hi));
+  const std::vector<float> original = image.Pixels();
+  const WaterProperties water = WaterPreset("coastal");
+  std::vector<float> range(48);
+  for (std::size_t i = 0; i < range.size(); ++i) range[i] = 0.5f + 0.1f * i;
+  range[5] = std::nanf("");  // no range: left alone
+  // The forward model with lights beside the camera: light and view paths both d long.
+  for (std::size_t i = 0; i < range.size(); ++i) {
+    if (!(range[i] > 0)) continue;
+    float* p = &image.Pixels()[3 * i];
+    const Rgb t = Transmission(water, range[i]);
+    const Rgb seen = ObservedFromSurface(water, {p[0] * t[0], p[1] * t[1], p[2] * t[2]}, range[i]);
+    for (int c = 0; c < 3; ++c) p[c] = static_cast<float>(seen[c]);
+  }
+  RestoreWithRange(image, range, water, 1.0);
+  for (std::size_t i = 0; i < original.size(); ++i) {
+    ASSERT_NEAR(image.Pixels()[i], original[i], 1e-5) << i;
+  }
+}
+
+}  // namespace
+}  // namespace benthic

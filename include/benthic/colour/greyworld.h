@@ -17,6 +17,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "benthic/water/water.h"
+
 namespace benthic {
 
 class Image;
@@ -29,7 +31,8 @@ struct StatsOptions {
 };
 
 // Per-channel statistics gathered from one or more images (mergeable for per-survey
-// statistics): sums for the plain mean and std, a histogram for the robust ones.
+// statistics): sums for the plain mean and std, a histogram for the robust ones (filled only
+// when Add is given robust options; Mean and Std must then be asked with robust options too).
 class ChannelStats {
  public:
   static constexpr int kBins = 4096;
@@ -60,6 +63,15 @@ ColourTransform WhiteBalanceTransform(const ChannelStats& stats, const StatsOpti
 // Applies the transform to the first three channels (others, such as alpha, are kept), clipping
 // to [0, 1].
 void ApplyTransform(const ColourTransform& transform, Image& image);
+
+// The range-based correction, for when the distance to the surface is known per pixel
+// (texturing, after dense reconstruction): each pixel's linear value is inverted through the
+// water model, R = (I - S(d)) / (T(d) T(d_light)), with d the pixel's range (metres along its
+// ray) and d_light = light_factor * d (1: lights beside the camera; 0: daylight from above is
+// not modelled). Samples are linear; a pixel with no range (NaN or <= 0) is left as it is.
+// Values are not clipped: the caller scales them.
+void RestoreWithRange(Image& image, const std::vector<float>& range_m,
+                      const WaterProperties& water, double light_factor = 1.0);
 
 // Contrast-limited adaptive histogram equalisation (OpenCV's CLAHE) of the lightness in CIE Lab,
 // leaving the chroma alone.

@@ -40,4 +40,10 @@ Rgb ObservedFromSurface(const WaterProperties& water, const Rgb& surface, double
 // J = (I - S(d)) / T(d)
 Rgb SurfaceFromObserved(const WaterProperties& water, const Rgb& observed, double distance_m);
 
+// For a scene lit by lights on the camera: the light also crossed `light_distance_m` of water
+// on its way to the surface, so the reflectance (up to the achromatic irradiance) is
+//   R = (I - S(d)) / (T(d) T(d_light)).
+Rgb ReflectanceFromObserved(const WaterProperties& water, const Rgb& observed, double distance_m,
+                            double light_distance_m);
+
 }  // namespace benthic

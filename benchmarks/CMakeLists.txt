@@ -1,0 +1,5 @@
+# Benchmark harnesses (run by the scripts beside them, never by ctest).
+add_executable(bench_colour colour/bench_colour.cc)
+target_link_libraries(bench_colour PRIVATE benthic::colour benthic::image benthic::camera
+                      benthic::water yaml-cpp)
+benthic_warnings(bench_colour)
