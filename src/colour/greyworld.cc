@@ -162,7 +162,10 @@ void EqualiseLightness(Image& image, double clip_limit, int tiles) {
   cv::split(lab, planes);
   cv::Mat l16;
   planes[0].convertTo(l16, CV_16U, 65535.0 / 100.0);
-  auto clahe = cv::createCLAHE(clip_limit, cv::Size(tiles, tiles));
+  // OpenCV scales the clip limit by tile area / histogram bins, and a 16-bit histogram has 256
+  // times the bins of an 8-bit one: scale it back so that --clahe-clip means what it does for
+  // 8-bit images.
+  auto clahe = cv::createCLAHE(clip_limit * 256.0, cv::Size(tiles, tiles));
   clahe->apply(l16, l16);
   l16.convertTo(planes[0], CV_32F, 100.0 / 65535.0);
   cv::merge(planes, lab);

@@ -212,3 +212,35 @@ TEST(RestoreWithRange, InvertsTheWaterModelPixelByPixel) {
 
 }  // namespace
 }  // namespace benthic
+
+namespace benthic {
+namespace {
+
+TEST(Clahe, RaisesLocalContrastOfLightnessAndKeepsChroma) {
+  ScratchDir dir;
+  // A flat, low-contrast image: a faint gradient with a faint pattern, bluish.
+  cv::Mat m(64, 64, CV_8UC3);
+  for (int y = 0; y < 64; ++y) {
+    for (int x = 0; x < 64; ++x) {
+      const int v = 100 + x / 8 + ((x / 4 + y / 4) % 2) * 3;
+      m.at<cv::Vec3b>(y, x) = cv::Vec3b(v + 30, v + 10, v - 20);  // BGR
+    }
+  }
+  cv::imwrite(dir / "flat.png", m);
+  Image image = ReadImage(dir / "flat.png");
+  ChannelStats before;
+  before.Add(image, {});
+  EqualiseLightness(image, 4.0, 4);
+  ChannelStats after;
+  after.Add(image, {});
+  for (int c = 0; c < 3; ++c) {
+    EXPECT_GT(after.Std(c, {}), 2.0 * before.Std(c, {})) << c;  // more contrast
+  }
+  // Still bluish: the order of the channel means is kept.
+  EXPECT_GT(after.Mean(2, {}), after.Mean(1, {}));
+  EXPECT_GT(after.Mean(1, {}), after.Mean(0, {}));
+  for (float v : image.Pixels()) ASSERT_TRUE(v >= 0.0f && v <= 1.0f);
+}
+
+}  // namespace
+}  // namespace benthic
