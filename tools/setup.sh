@@ -7,6 +7,8 @@ set -euo pipefail
 packages=(
   # toolchain
   build-essential cmake ninja-build pkg-config git ca-certificates
+  # /usr/bin/time, for the benchmarks' wall time and peak memory
+  time
   # libraries named in docs/architecture.md
   libopencv-dev libceres-dev libeigen3-dev libcgal-dev libopenmesh-dev libflann-dev
   libopenimageio-dev openimageio-tools libsqlite3-dev sqlite3 libtbb-dev libcli11-dev

@@ -37,12 +37,7 @@ class Problems {
     std::lock_guard<std::mutex> lock(mutex_);
     list_.emplace_back(image, message);
   }
-  bool Has(ImageId id) const {
-    for (const auto& [image, message] : list_) {
-      if (image.image_id == id) return true;
-    }
-    return false;
-  }
+  // Only once the threads are done.
   const std::vector<std::pair<ImageRow, std::string>>& List() const { return list_; }
 
  private:
@@ -50,11 +45,12 @@ class Problems {
   std::vector<std::pair<ImageRow, std::string>> list_;
 };
 
-// One ChannelStats per camera over all its images (--stats per-survey).
+// One ChannelStats per camera over all its images (--stats per-survey). Images that cannot be
+// read are left out and reported in `unreadable` (image id -> message).
 std::map<CameraId, ChannelStats> SurveyStats(const Project& project,
                                              const std::vector<ImageRow>& images,
                                              const ColourOptions& o, ProgressSink& sink,
-                                             Problems& problems) {
+                                             std::map<ImageId, std::string>& unreadable) {
   std::map<CameraId, ChannelStats> stats;
   for (const auto& image : images) stats.try_emplace(image.camera_id);
   std::mutex mutex;
@@ -66,7 +62,8 @@ std::map<CameraId, ChannelStats> SurveyStats(const Project& project,
       std::lock_guard<std::mutex> lock(mutex);
       stats.at(images[i].camera_id).Merge(one);
     } catch (const BadInput& e) {
-      problems.Add(images[i], e.what());
+      std::lock_guard<std::mutex> lock(mutex);
+      unreadable[images[i].image_id] = e.what();
     }
     progress.Advance();
   });
@@ -114,16 +111,26 @@ ColourSummary CorrectColours(const ColourOptions& o, const ToolContext& context)
     }
     db.ClearImageProblems(kStage);
 
-    Problems problems;
+    // Per-survey statistics read every image; one already corrected that no longer reads is
+    // only a warning, one still to do is a problem below.
+    std::map<ImageId, std::string> unreadable;
     std::map<CameraId, ChannelStats> survey;
-    if (o.stats == "per-survey") survey = SurveyStats(project, images, o, context.progress, problems);
+    if (o.stats == "per-survey") {
+      survey = SurveyStats(project, images, o, context.progress, unreadable);
+      for (const auto& [id, message] : unreadable) {
+        if (done.count(id) && !context.common.force) spdlog::warn("{} (left out of the statistics)", message);
+      }
+    }
+    Problems problems;
 
     std::mutex db_mutex;
     Progress progress(context.progress, kStage, "correct", todo.size());
     tbb::parallel_for(std::size_t{0}, todo.size(), [&](std::size_t i) {
       const ImageRow& row = todo[i];
       try {
-        if (problems.Has(row.image_id)) throw BadInput(project.ImagePath(row) + ": unreadable");
+        if (const auto bad = unreadable.find(row.image_id); bad != unreadable.end()) {
+          throw BadInput(bad->second);
+        }
         Image image = ReadColourImage(project.ImagePath(row));
         ChannelStats own;
         if (o.stats == "per-image") own.Add(image, o.statistics);
@@ -137,7 +144,7 @@ ColourSummary CorrectColours(const ColourOptions& o, const ToolContext& context)
         std::lock_guard<std::mutex> lock(db_mutex);
         db.SetImageVariant({row.image_id, kVariant, relative, record.Id()});
       } catch (const BadInput& e) {
-        if (!problems.Has(row.image_id)) problems.Add(row, e.what());
+        problems.Add(row, e.what());
       }
       progress.Advance();
     });

@@ -95,8 +95,18 @@ void WriteFileAtomic(const std::string& path, std::string_view contents) {
     }
     written += static_cast<std::size_t>(n);
   }
-  ::fsync(fd);
-  ::close(fd);
+  // A late write error (a full disk, a network file system) surfaces at fsync or close.
+  if (::fsync(fd) != 0 && errno != EINVAL) {
+    const std::string reason = ErrnoText();
+    ::close(fd);
+    ::unlink(temporary.c_str());
+    throw BadInput(path + ": cannot write: " + reason);
+  }
+  if (::close(fd) != 0) {
+    const std::string reason = ErrnoText();
+    ::unlink(temporary.c_str());
+    throw BadInput(path + ": cannot write: " + reason);
+  }
   CommitTemporary(temporary, path);
 }
 

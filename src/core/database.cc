@@ -166,6 +166,17 @@ sqlite3* OpenExisting(const std::string& path, int flags) {
 }
 }  // namespace
 
+void Database::RollBackHotJournal(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::exists(path + "-journal", ec)) return;
+  sqlite3* handle = nullptr;
+  if (sqlite3_open_v2(path.c_str(), &handle, SQLITE_OPEN_READWRITE, nullptr) == SQLITE_OK) {
+    // The first read of a database with a hot journal rolls the journal back.
+    sqlite3_exec(handle, "SELECT count(*) FROM sqlite_master", nullptr, nullptr, nullptr);
+  }
+  sqlite3_close(handle);
+}
+
 int Database::PeekFormatVersion(const std::string& path) {
   return Database(OpenExisting(path, SQLITE_OPEN_READONLY), path).FormatVersion();
 }

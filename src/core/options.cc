@@ -165,7 +165,6 @@ std::string OptionRegistry::ToYaml() const {
   out << YAML::BeginMap;
   for (const auto& spec : options_) {
     if (!spec.config_key) continue;
-    out << YAML::Comment(spec.help) << YAML::Newline;
     out << YAML::Key << spec.name << YAML::Value;
     std::visit(Overloaded{[&](bool* v) { out << *v; }, [&](int* v) { out << *v; },
                           [&](double* v) { out << *v; },
@@ -176,6 +175,7 @@ std::string OptionRegistry::ToYaml() const {
                             out << YAML::EndSeq;
                           }},
                spec.target);
+    out << YAML::Comment(spec.help);
   }
   out << YAML::EndMap;
   return std::string(out.c_str()) + "\n";

@@ -63,6 +63,9 @@ PendingDatabase::~PendingDatabase() {
 
 void PendingDatabase::Commit() {
   db_.Close();
+  // A journal left by a killed writer of the old database would otherwise be replayed into the
+  // new one at its first open.
+  Database::RollBackHotJournal(final_path_);
   CommitTemporary(temporary_path_, final_path_);
   committed_ = true;
 }

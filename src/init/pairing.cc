@@ -79,6 +79,12 @@ std::string PairKey(const std::string& path, const std::string& pair_regex) {
 Pairing PairImages(const std::vector<std::string>& left, const std::vector<std::string>& right,
                    const std::string& pair_regex) {
   const std::regex re = Compile(pair_regex);
+  for (const auto& path : left) {
+    if (std::find(right.begin(), right.end(), path) != right.end()) {
+      throw BadInput("--left and --right both take " + path +
+                     ": give each camera's images, e.g. two folders or two globs");
+    }
+  }
   Pairing out;
   const KeyMap l = Index(left, re, &out.unpaired, "left");
   const KeyMap r = Index(right, re, &out.unpaired, "right");

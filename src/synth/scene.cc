@@ -217,10 +217,10 @@ Rigid3d DownLooking(const Eigen::Vector3d& left_centre, double roll, double pitc
 Rigid3d RigPose(double x, double y, double z, double heading, double roll, double pitch,
                 double yaw, double baseline) {
   // The right camera sits at +baseline along camera x; put the rig centre on the survey line.
-  const double h = heading + yaw;
-  const Eigen::Vector3d cam_x_world(-std::sin(h), std::cos(h), 0.0);
-  const Eigen::Vector3d left = Eigen::Vector3d(x, y, z) - 0.5 * baseline * cam_x_world;
-  return DownLooking(left, roll, pitch, h);
+  const Eigen::Vector3d centre(x, y, z);
+  const Rigid3d at_centre = DownLooking(centre, roll, pitch, heading + yaw);
+  const Eigen::Vector3d cam_x_world = at_centre.rotation.conjugate() * Eigen::Vector3d::UnitX();
+  return DownLooking(centre - 0.5 * baseline * cam_x_world, roll, pitch, heading + yaw);
 }
 
 double Smooth(std::uint64_t seed, double t) { return GradientNoise2(seed, t, 0.37); }

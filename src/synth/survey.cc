@@ -1,7 +1,10 @@
+#include <signal.h>
 #include <unistd.h>
 #include <yaml-cpp/yaml.h>
 
+#include <cerrno>
 #include <chrono>
+#include <cstdlib>
 #include <cstdio>
 #include <filesystem>
 
@@ -49,7 +52,11 @@ fs::path StagingFor(const fs::path& out) {
   const std::string prefix = HiddenName(out, ".partial-");
   std::error_code ec;
   for (const auto& entry : fs::directory_iterator(parent, ec)) {  // leftovers of killed runs
-    if (entry.path().filename().string().rfind(prefix, 0) == 0) fs::remove_all(entry.path(), ec);
+    const std::string name = entry.path().filename().string();
+    if (name.rfind(prefix, 0) != 0) continue;
+    const long pid = std::strtol(name.c_str() + prefix.size(), nullptr, 10);
+    const bool alive = pid > 0 && (::kill(pid, 0) == 0 || errno == EPERM);
+    if (!alive) fs::remove_all(entry.path(), ec);  // a running synth may still be writing it
   }
   return parent / (prefix + std::to_string(::getpid()));
 }
@@ -59,7 +66,12 @@ void PutInPlace(const fs::path& staging, const fs::path& out) {
   if (fs::exists(out, ec)) {
     const fs::path old = out.parent_path() / (HiddenName(out, ".old-") + std::to_string(::getpid()));
     fs::rename(out, old);
-    fs::rename(staging, out);
+    try {
+      fs::rename(staging, out);
+    } catch (const fs::filesystem_error&) {
+      fs::rename(old, out);  // put the previous survey back
+      throw;
+    }
     fs::remove_all(old, ec);
   } else {
     fs::rename(staging, out);
@@ -135,7 +147,8 @@ std::string SceneYaml(const SynthOptions& o, const RigPreset& preset, const Scen
 
 SynthSummary GenerateSurvey(const SynthOptions& o, const ToolContext& context) {
   const auto start = std::chrono::steady_clock::now();
-  const fs::path out = fs::absolute(o.out).lexically_normal();
+  fs::path out = fs::absolute(o.out).lexically_normal();
+  if (out.filename().empty()) out = out.parent_path();  // "tank-hi/" names the folder tank-hi
   CheckOutput(out, context.common.force);
   const int frames = o.FrameCount();
 

@@ -168,5 +168,38 @@ TEST(PendingDatabase, UncommittedSecondKeepsTheFirst) {
   EXPECT_EQ(FileNames(dir.Path()), std::set<std::string>{"database.db"});
 }
 
+TEST(PendingDatabase, AStaleJournalOfTheOldDatabaseIsNotReplayedIntoTheNewOne) {
+  ScratchDir dir;
+  const std::string db_path = DatabasePathOf(dir.Path());
+  {
+    PendingDatabase first(dir.Path());
+    first.Db().SetMeta("generation", "old");
+    first.Commit();
+  }
+  // A writer of the old database killed mid-transaction leaves a hot journal: keep a copy of
+  // the journal while the transaction is open, then put it back after the connection is gone.
+  {
+    Database old = Database::Open(db_path);
+    old.Execute("PRAGMA journal_mode = DELETE");
+    old.Execute("BEGIN IMMEDIATE");
+    old.SetMeta("generation", "half-written");
+    old.Execute("PRAGMA cache_size = 0");  // push the change to the file, so the journal is hot
+    for (int i = 0; i < 300; ++i) old.SetMeta("filler-" + std::to_string(i), std::string(500, 'x'));
+    ASSERT_TRUE(fs::exists(db_path + "-journal"));
+    fs::copy_file(db_path + "-journal", dir / "saved-journal");
+    old.Execute("ROLLBACK");
+  }
+  fs::copy_file(dir / "saved-journal", db_path + "-journal", fs::copy_options::overwrite_existing);
+  {
+    PendingDatabase second(dir.Path());
+    second.Db().SetMeta("generation", "new");
+    second.Commit();
+  }
+  EXPECT_FALSE(fs::exists(db_path + "-journal"));
+  Database db = Database::Open(db_path);
+  EXPECT_EQ(db.IntegrityCheck(), "ok");
+  EXPECT_EQ(db.Meta("generation"), "new");
+}
+
 }  // namespace
 }  // namespace benthic

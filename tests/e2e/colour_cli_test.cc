@@ -118,6 +118,19 @@ TEST_F(ColourCli, UnreadableImageStopsOrIsRecordedWithSkipBad) {
   EXPECT_EQ(db.ReadImageVariants("colour").size(), 5u);
 }
 
+TEST_F(ColourCli, PerSurveyRerunOnlyWarnsAboutADoneImageThatNoLongerReads) {
+  ASSERT_EQ(RunCommand(Colour(project_, "--stats per-survey")).exit_code, 0);
+  const std::string victim = survey_ + "/left/0002.png";
+  const std::string bytes = ReadTextFile(victim);
+  WriteTextFile(victim, bytes.substr(0, bytes.size() / 3));
+  const CommandResult r = RunCommand(Colour(project_, "--stats per-survey"));
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find(victim), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("0 corrected, 6 already done, 0 bad"), std::string::npos) << r.err;
+  // Redoing everything, the unreadable image is a problem again.
+  EXPECT_EQ(RunCommand(Colour(project_, "--stats per-survey --force")).exit_code, 2);
+}
+
 TEST(ColourCliBadInput, GreyImagesAndEmptyProjects) {
   ScratchDir dir;
   // A mono project of grey images.

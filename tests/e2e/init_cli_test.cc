@@ -263,6 +263,13 @@ TEST_F(InitCli, ImageSizeDiffersFromCalibration) {
   ExpectBadInput(InitCommand(project_, survey_, calibration_), "cam1/img_0003.png is 80x48");
 }
 
+TEST_F(InitCli, SameImagesOnBothSides) {
+  ExpectBadInput(Quote(Tool("benthic-init")) + " --project " + Quote(project_) + " --left " +
+                     Quote(survey_ + "/cam0") + " --right " + Quote(survey_ + "/cam0") +
+                     " --calibration " + Quote(calibration_),
+                 "--left and --right both take");
+}
+
 TEST_F(InitCli, EmptyImageFolder) {
   fs::create_directories(dir_ / "empty");
   ExpectBadInput(Quote(Tool("benthic-init")) + " --project " + Quote(project_) + " --left " +

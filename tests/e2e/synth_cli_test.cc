@@ -64,6 +64,19 @@ TEST(SynthCli, ExistingOutputNeedsForceAndIsReplacedWhole) {
   }
 }
 
+TEST(SynthCli, OutputWithATrailingSlash) {
+  ScratchDir dir;
+  const std::string args = "--scene plane --scale 0.05 --frames 2 --out " + Quote(dir / "s/");
+  const CommandResult r = RunCommand(Synth(args));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(fs::exists(dir / "s/left/0000.png"));
+  ASSERT_EQ(RunCommand(Synth(args + " --force")).exit_code, 0);
+  EXPECT_EQ(FileNames(dir.Path()).count("s/scene.yaml"), 1u);
+  for (const auto& name : FileNames(dir / "s")) {
+    EXPECT_EQ(name.find(".partial-"), std::string::npos) << name;
+  }
+}
+
 TEST(SynthCli, SurveyBecomesAProject) {
   ScratchDir dir;
   const std::string survey = dir / "tank";

@@ -138,6 +138,10 @@ class Database {
   static Database Open(const std::string& path);
   // The format version of a database file, read without changing it (0: plain COLMAP).
   static int PeekFormatVersion(const std::string& path);
+  // When a killed writer left `path`-journal (a hot journal), rolls it back into `path` now, so
+  // that it can never be replayed into another file renamed over `path`. Best effort: a file
+  // that SQLite cannot open is left as it is.
+  static void RollBackHotJournal(const std::string& path);
 
   Database(Database&& other) noexcept;
   Database& operator=(Database&& other) noexcept;

@@ -47,7 +47,7 @@ class OptionRegistry {
   // Throws BadInput when a choice option holds a value outside its choices.
   void CheckChoices() const;
 
-  // The effective options: YAML (a valid --config file, each key preceded by its help as a
+  // The effective options: YAML (a valid --config file, each value followed by its help as a
   // comment) and JSON (recorded in stage_runs).
   std::string ToYaml() const;
   std::string ToJson() const;
