@@ -99,7 +99,7 @@ std::optional<SurfaceHit> Renderer::Cast(const Eigen::Vector3d& origin,
   return Refine(origin, d, rh.hit.primID, rh.ray.tfar, true);
 }
 
-void Renderer::Cast4(const Eigen::Vector3d& origin, const Eigen::Vector3d* d, int count,
+void Renderer::Cast4(const Eigen::Vector3d* origins, const Eigen::Vector3d* d, int count,
                      std::optional<SurfaceHit>* hits) const {
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
@@ -107,9 +107,9 @@ void Renderer::Cast4(const Eigen::Vector3d& origin, const Eigen::Vector3d* d, in
   alignas(16) int valid[4] = {0, 0, 0, 0};
   for (int i = 0; i < count; ++i) {
     valid[i] = -1;
-    rh.ray.org_x[i] = static_cast<float>(origin.x());
-    rh.ray.org_y[i] = static_cast<float>(origin.y());
-    rh.ray.org_z[i] = static_cast<float>(origin.z());
+    rh.ray.org_x[i] = static_cast<float>(origins[i].x());
+    rh.ray.org_y[i] = static_cast<float>(origins[i].y());
+    rh.ray.org_z[i] = static_cast<float>(origins[i].z());
     rh.ray.dir_x[i] = static_cast<float>(d[i].x());
     rh.ray.dir_y[i] = static_cast<float>(d[i].y());
     rh.ray.dir_z[i] = static_cast<float>(d[i].z());
@@ -123,7 +123,7 @@ void Renderer::Cast4(const Eigen::Vector3d& origin, const Eigen::Vector3d* d, in
     if (rh.hit.geomID[i] == RTC_INVALID_GEOMETRY_ID) {
       hits[i].reset();
     } else {
-      hits[i] = Refine(origin, d[i], rh.hit.primID[i], rh.ray.tfar[i], false);
+      hits[i] = Refine(origins[i], d[i], rh.hit.primID[i], rh.ray.tfar[i], false);
     }
   }
 }
@@ -239,6 +239,19 @@ struct Renderer::ViewState {
   std::uint64_t seed;
   Encoder encode;
   bool ground_truth;
+
+  // The world ray of a camera ray (z = 1, in air): from the camera centre, or from the exit
+  // point of the flat port's window, bent into the water.
+  void WorldRay(const Eigen::Vector3d& ray, Eigen::Vector3d* from, Eigen::Vector3d* direction) const {
+    if (settings.port) {
+      const PortRay bent = RefractThroughFlatPort(*settings.port, ray);
+      *from = origin + world_from_cam * bent.origin;
+      *direction = world_from_cam * bent.direction;
+    } else {
+      *from = origin;
+      *direction = (world_from_cam * ray).normalized();
+    }
+  }
 };
 
 namespace {
@@ -265,8 +278,9 @@ void Renderer::RenderPixel(const ViewState& v, int x, int y, RenderedView* view,
   constexpr double kEdge = 0.005;  // metres: a sample this far from the centre's hit is an edge
   // The pixel centre, along its exact ray: the depth, and the shading of this pixel's surface
   // as observed = albedo * gain + offset.
-  const Eigen::Vector3d centre_ray = CameraRayFromImage(v.camera, {x + 0.5, y + 0.5});
-  const auto centre = Cast(v.origin, (v.world_from_cam * centre_ray).normalized());
+  Eigen::Vector3d centre_from, centre_direction;
+  v.WorldRay(CameraRayFromImage(v.camera, {x + 0.5, y + 0.5}), &centre_from, &centre_direction);
+  const auto centre = Cast(centre_from, centre_direction);
   ++*rays;
   Rgb gain{0, 0, 0}, offset = s.water.backscatter;
   if (centre) {
@@ -282,16 +296,16 @@ void Renderer::RenderPixel(const ViewState& v, int x, int y, RenderedView* view,
   Rgb sum{0, 0, 0}, albedo_sum{0, 0, 0};
   for (int first = 0; first < n * n; first += 4) {
     const int count = std::min(4, n * n - first);
-    Eigen::Vector3d in_camera[4], directions[4];
+    Eigen::Vector3d in_camera[4], origins[4], directions[4];
     for (int k = 0; k < count; ++k) {
       const int sx = (first + k) % n, sy = (first + k) / n;
       const std::uint64_t h = HashInts(v.seed, x, y, first + k);
       // COLMAP's convention: pixel x covers [x, x + 1).
       in_camera[k] = v.grid.Ray(x + (sx + HashToUnit(h)) / n, y + (sy + HashToUnit(HashInts(h, 1))) / n);
-      directions[k] = (v.world_from_cam * in_camera[k]).normalized();
+      v.WorldRay(in_camera[k], &origins[k], &directions[k]);
     }
     std::optional<SurfaceHit> hits[4];
-    Cast4(v.origin, directions, count, hits);
+    Cast4(origins, directions, count, hits);
     *rays += count;
     for (int k = 0; k < count; ++k) {
       Rgb albedo{0, 0, 0}, radiance = s.water.backscatter;

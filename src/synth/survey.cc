@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 
 #include "benthic/camera/calibration.h"
 #include "benthic/core/atomic_file.h"
@@ -106,7 +107,7 @@ std::string SceneYaml(const SynthOptions& o, const RigPreset& preset, const Scen
   y << YAML::Key << "scale" << YAML::Value << o.scale << YAML::Key << "water" << YAML::Value
     << o.water;
   y << YAML::Key << "samples" << YAML::Value << o.samples << YAML::Key << "shadows"
-    << YAML::Value << o.shadows << YAML::EndMap;
+    << YAML::Value << o.shadows << YAML::Key << "port" << YAML::Value << o.port << YAML::EndMap;
   y << YAML::Key << "image" << YAML::Value << YAML::BeginMap;
   y << YAML::Key << "width" << YAML::Value << preset.truth.left.width;
   y << YAML::Key << "height" << YAML::Value << preset.truth.left.height;
@@ -143,6 +144,23 @@ std::string SceneYaml(const SynthOptions& o, const RigPreset& preset, const Scen
   return std::string(y.c_str()) + "\n";
 }
 
+std::string PortYaml(const FlatPort& port) {
+  YAML::Emitter y;
+  y << YAML::BeginMap;
+  y << YAML::Key << "format" << YAML::Value << "benthic-synth-port";
+  y << YAML::Key << "version" << YAML::Value << 1;
+  y << YAML::Key << "type" << YAML::Value << "flat";
+  y << YAML::Key << "distance_m" << YAML::Value << port.distance_m
+    << YAML::Comment("camera centre to the window's inner face, along the optical axis");
+  y << YAML::Key << "thickness_m" << YAML::Value << port.thickness_m;
+  y << YAML::Key << "n_glass" << YAML::Value << port.n_glass;
+  y << YAML::Key << "n_water" << YAML::Value << port.n_water;
+  y << YAML::Key << "intrinsics" << YAML::Value
+    << "gt/true_calibration.yaml holds the cameras' in-air intrinsics";
+  y << YAML::EndMap;
+  return std::string(y.c_str()) + "\n";
+}
+
 }  // namespace
 
 SynthSummary GenerateSurvey(const SynthOptions& o, const ToolContext& context) {
@@ -153,8 +171,19 @@ SynthSummary GenerateSurvey(const SynthOptions& o, const ToolContext& context) {
   const int frames = o.FrameCount();
 
   // 1-2. Rig and scene.
-  const RigPreset preset = MakeRigPreset(o.rig, o.scale);
-  const Camera& left = preset.truth.left;
+  RigPreset preset = MakeRigPreset(o.rig, o.scale);
+  std::optional<FlatPort> port;
+  if (o.port == "flat") {
+    // Behind a flat window the in-air focal length is the in-water one over n_water; the
+    // calibration handed to the pipeline stays the in-water pinhole a calibration in the water
+    // would find, which the refraction only approximately fits.
+    port = FlatPort{};
+    for (Camera* camera : {&preset.truth.left, &preset.truth.right}) {
+      camera->params[0] /= port->n_water;
+      camera->params[1] /= port->n_water;
+    }
+  }
+  const Camera& left = preset.calibration.left;  // the in-water view: footprints and texels
   SceneSpec spec;
   spec.name = o.scene;
   spec.seed = static_cast<std::uint64_t>(o.seed);
@@ -181,6 +210,7 @@ SynthSummary GenerateSurvey(const SynthOptions& o, const ToolContext& context) {
   rs.shadows = o.shadows;
   rs.seed = spec.seed;
   rs.exposure = ExposureFor(rs, altitude);
+  rs.port = port;
   const Renderer renderer(scene.mesh, scene.albedo);
   spdlog::debug("synth: ray-casting structure built at {:.2f} s", Seconds(start));
 
@@ -224,6 +254,7 @@ SynthSummary GenerateSurvey(const SynthOptions& o, const ToolContext& context) {
   WritePoses(scene.rig_from_world, (staging / "gt/poses.txt").string());
   WriteFileAtomic((staging / "scene.yaml").string(),
                   SceneYaml(o, preset, spec, scene, rs, frames));
+  if (port) WriteFileAtomic((staging / "gt/port.yaml").string(), PortYaml(*port));
   PutInPlace(staging, out);
 
   SynthSummary summary;

@@ -17,6 +17,10 @@ void SynthOptions::Register(OptionRegistry& r) {
   r.AddChoice("water", &water, {"pure", "coastal", "turbid"}, "water type (attenuation, backscatter)");
   r.Add("samples", &samples, "samples per pixel along each axis (2: 4 per pixel)");
   r.Add("shadows", &shadows, "cast shadows from the rig's lights");
+  r.AddChoice("port", &port, {"none", "flat"},
+              "none, or flat: the cameras look through flat windows that bend the rays (Snell's "
+              "law); calibration.yaml is then the usual pinhole approximation, gt/port.yaml the "
+              "truth");
 }
 
 void SynthOptions::Check() const {

@@ -42,7 +42,7 @@ TEST(SynthCli, BadInput) {
   EXPECT_EQ(help.exit_code, 0);
   EXPECT_EQ(help.out.find("--project"), std::string::npos) << "benthic-synth has no project";
   for (const char* option : {"--scene", "--rig", "--out", "--seed INT=7", "--frames", "--scale",
-                             "--water", "--samples", "--shadows"}) {
+                             "--water", "--samples", "--shadows", "--port"}) {
     EXPECT_NE(help.out.find(option), std::string::npos) << option;
   }
 }

@@ -11,6 +11,7 @@
 
 #include "../../src/synth/survey_writer.h"
 #include "benthic/camera/calibration.h"
+#include "benthic/camera/flat_port.h"
 #include "benthic/core/error.h"
 #include "benthic/synth/renderer.h"
 #include "benthic/synth/synth.h"
@@ -27,8 +28,9 @@ using testing::ScratchDir;
 using PlyMesh = OpenMesh::TriMesh_ArrayKernelT<>;
 
 void Generate(const std::string& out, const std::string& scene, const std::string& rig,
-              int seed = 7, int frames = 3, double scale = 0.2) {
+              int seed = 7, int frames = 3, double scale = 0.2, const std::string& port = "none") {
   SynthOptions o;
+  o.port = port;
   o.scene = scene;
   o.rig = rig;
   o.out = out;
@@ -286,6 +288,44 @@ TEST(SurveyGeneration, LowCostCalibrationIsOffByCalibrationSizedErrors) {
       given.right_from_left.rotation.angularDistance(truth.right_from_left.rotation);
   EXPECT_NEAR(angle * 180 / 3.14159265358979, 0.1, 1e-6);
   EXPECT_LT(truth.left.params[4], -0.2);  // strong radial distortion
+}
+
+TEST(SurveyGeneration, FlatPortBendsTheRaysByTheTrueGeometry) {
+  ScratchDir dir;
+  Generate(dir / "port", "plane", "highend", 7, 2, 0.15, "flat");
+  ASSERT_TRUE(fs::exists(dir / "port/gt/port.yaml"));
+  const StereoRig truth = ReadStereoCalibration({dir / "port/gt/true_calibration.yaml"}, "m");
+  const StereoRig given = ReadStereoCalibration({dir / "port/calibration.yaml"}, "m");
+  const FlatPort port;  // the defaults benthic-synth uses, as gt/port.yaml states
+  EXPECT_NE(ReadTextFile(dir / "port/gt/port.yaml").find("n_water: 1.34"), std::string::npos);
+  EXPECT_NEAR(truth.left.Fx() * port.n_water, given.left.Fx(), 1e-9);  // in air vs in water
+  const std::vector<Rigid3d> poses = ReadPoses(dir / "port/gt/poses.txt");
+  const cv::Mat depth = cv::imread(dir / "port/gt/depth/0000.tif", cv::IMREAD_UNCHANGED);
+  const Rigid3d world_from_cam = poses[0].Inverse();
+  int checked = 0;
+  double pinhole_worst = 0;
+  for (int y = 0; y < depth.rows; y += 7) {
+    for (int x = 0; x < depth.cols; x += 7) {
+      const float z = depth.at<float>(y, x);
+      if (!std::isfinite(z)) continue;  // off the board: water only
+      // The refracted ray from the window, followed to the depth along the axis, must land on
+      // the board (world z = 0).
+      const PortRay ray = RefractThroughFlatPort(port, CameraRayFromImage(truth.left, {x + 0.5, y + 0.5}));
+      const Eigen::Vector3d in_camera =
+          ray.origin + ray.direction * ((z - ray.origin.z()) / ray.direction.z());
+      ASSERT_NEAR((world_from_cam * in_camera).z(), 0.0, 1e-5) << x << "," << y;
+      // The in-water pinhole handed to the pipeline only approximates this.
+      const Eigen::Vector2d pinhole = ImageFromCamera(given.left, in_camera);
+      pinhole_worst = std::max(pinhole_worst, (pinhole - Eigen::Vector2d(x + 0.5, y + 0.5)).norm());
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 100);
+  // Refraction is not a pinhole camera: tan(angle in air) / tan(angle in water) grows away
+  // from the axis (paraxially it is n_water), so the corners move by several percent of the
+  // focal length.
+  EXPECT_GT(pinhole_worst, 0.05);
+  EXPECT_LT(pinhole_worst, 0.1 * given.left.Fx());
 }
 
 TEST(SurveyGeneration, RefusesAnExistingFolderWithoutForce) {

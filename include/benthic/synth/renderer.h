@@ -3,6 +3,7 @@
 //
 //   for each pixel, n x n jittered samples (COLMAP pixel convention):
 //     ray      = CameraRayFromImage(true camera, sample)       (OpenCV's distortion, inverted)
+//                (with a flat port: bent through the window into the water, from its exit point)
 //     hit      = the first surface along the ray (Embree)
 //     J_c      = albedo_c / pi * sum over lights of
 //                  I * cos^m(angle off the light's axis) * max(0, n . l) / r^2 * T_c(r) * visible
@@ -25,6 +26,7 @@
 #include <optional>
 #include <vector>
 
+#include "benthic/camera/flat_port.h"
 #include "benthic/camera/rig.h"
 #include "benthic/synth/rig_preset.h"
 #include "benthic/synth/scene.h"
@@ -49,6 +51,9 @@ struct RenderSettings {
   bool vignetting = true;      // natural cos^4 falloff
   bool noise = true;           // photon and read noise
   std::uint64_t seed = 7;
+  // A flat-port housing: camera rays (in air, through the camera's own intrinsics) bend into the
+  // water through the window (camera/flat_port.h); the water path starts at the window.
+  std::optional<FlatPort> port;
 };
 
 struct SurfaceHit {
@@ -89,9 +94,9 @@ class Renderer {
 
   std::optional<SurfaceHit> Cast(const Eigen::Vector3d& origin,
                                  const Eigen::Vector3d& unit_direction) const;
-  // Four rays at once from one origin (Embree's packet traversal); `count` <= 4 are used.
-  // These hits carry no normal (it is zero): WithNormal() adds it when a sample needs shading.
-  void Cast4(const Eigen::Vector3d& origin, const Eigen::Vector3d* unit_directions, int count,
+  // Four rays at once (Embree's packet traversal); `count` <= 4 are used. These hits carry no
+  // normal (it is zero): WithNormal() adds it when a sample needs shading.
+  void Cast4(const Eigen::Vector3d* origins, const Eigen::Vector3d* unit_directions, int count,
              std::optional<SurfaceHit>* hits) const;
   SurfaceHit WithNormal(const SurfaceHit& hit) const;
   // True when a surface lies along the ray closer than `distance`.

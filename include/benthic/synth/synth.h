@@ -26,6 +26,7 @@ struct SynthOptions {
   std::string water = "pure";   // pure, coastal, turbid
   int samples = 2;              // samples per pixel along each axis (2: 4 per pixel)
   bool shadows = true;          // cast shadows from the rig's lights
+  std::string port = "none";    // none, or flat: a flat-port housing bends the rays (gt/port.yaml)
 
   void Register(OptionRegistry& registry);
   void Check() const;
