@@ -221,6 +221,7 @@ SynthSummary GenerateSurvey(const SynthOptions& o, const ToolContext& context) {
   }
   const std::string extension = rs.sensor.jpeg_quality ? ".jpg" : ".png";
   std::uint64_t rays = 0;
+  double write_seconds = 0;
   const RayGrid left_rays(preset.truth.left), right_rays(preset.truth.right);
   Progress progress(context.progress, "synth", "render", static_cast<std::size_t>(frames) * 2);
   for (int i = 0; i < frames; ++i) {
@@ -234,6 +235,7 @@ SynthSummary GenerateSurvey(const SynthOptions& o, const ToolContext& context) {
                                                 static_cast<std::uint64_t>(2 * i + side),
                                                 side == 0);
       rays += view.rays;
+      const auto write_start = std::chrono::steady_clock::now();
       const std::string name = FrameName(i, extension);
       WriteImage8((staging / (side == 0 ? "left" : "right") / name).string(), view.rgb.data(),
                   view.width, view.height, 3, rs.sensor.jpeg_quality);
@@ -243,10 +245,12 @@ SynthSummary GenerateSurvey(const SynthOptions& o, const ToolContext& context) {
         WriteImage8((staging / "gt/albedo" / FrameName(i, ".png")).string(), view.albedo.data(),
                     view.width, view.height, 3);
       }
+      write_seconds += Seconds(write_start);
       progress.Advance();
     }
   }
   progress.Finish();
+  spdlog::debug("synth: {:.2f} s of the rendering time went to writing images", write_seconds);
   spdlog::debug("synth: rendered at {:.2f} s", Seconds(start));
   WriteStereoCalibration(preset.calibration, (staging / "calibration.yaml").string());
   WriteStereoCalibration(preset.truth, (staging / "gt/true_calibration.yaml").string());
