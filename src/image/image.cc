@@ -4,8 +4,8 @@
 
 #include <filesystem>
 
-#include "benthic/core/atomic_file.h"
 #include "benthic/core/error.h"
+#include "oiio_write.h"
 
 namespace benthic {
 
@@ -48,21 +48,12 @@ Image ReadImage(const std::string& path) {
 }
 
 void WriteImage(const std::string& path, const Image& image) {
-  auto out = OIIO::ImageOutput::create(path);
-  if (!out) throw BadInput(path + ": cannot write this image type (" + OIIO::geterror() + ")");
   OIIO::ImageSpec spec = image.format_->spec;  // pixel type and every metadata item
-  if (std::string(out->format_name()) != "jpeg" && spec.format != OIIO::TypeDesc::UINT8 &&
-      spec.format != OIIO::TypeDesc::UINT16 && spec.format != OIIO::TypeDesc::FLOAT) {
-    spec.set_format(OIIO::TypeDesc::UINT16);
+  if (spec.format != OIIO::TypeDesc::UINT8 && spec.format != OIIO::TypeDesc::UINT16 &&
+      spec.format != OIIO::TypeDesc::FLOAT) {
+    spec.set_format(OIIO::TypeDesc::UINT16);  // e.g. 32-bit integers: 16 bits are plenty
   }
-  const std::string temporary = TemporaryPathFor(path);
-  if (!out->open(temporary, spec) ||
-      !out->write_image(OIIO::TypeDesc::FLOAT, image.pixels_.data()) || !out->close()) {
-    std::error_code ec;
-    std::filesystem::remove(temporary, ec);
-    throw BadInput(path + ": cannot write the image (" + out->geterror() + ")");
-  }
-  CommitTemporary(temporary, path);
+  WriteAtomically(path, spec, OIIO::TypeDesc::FLOAT, image.pixels_.data());
 }
 
 }  // namespace benthic

@@ -6,37 +6,49 @@
 
 #include "benthic/core/atomic_file.h"
 #include "benthic/core/error.h"
+#include "oiio_write.h"
 
 namespace benthic {
 namespace {
 
-void Write(const std::string& path, const void* pixels, int width, int height, int channels,
-           OIIO::TypeDesc type, int jpeg_quality) {
-  const std::string temporary = TemporaryPathFor(path);
-  auto out = OIIO::ImageOutput::create(path);
-  if (!out) throw BadInput(path + ": cannot write this image type (" + OIIO::geterror() + ")");
-  OIIO::ImageSpec spec(width, height, channels, type);
-  const std::string format = out->format_name();
+// benthic's own outputs: JPEG at the given quality, zip-compressed TIFF, PNG at level 3 (most of
+// the size gain for a fraction of the time).
+void OutputDefaults(const std::string& format, OIIO::ImageSpec& spec, int jpeg_quality) {
   if (format == "jpeg") {
     spec.attribute("Compression", "jpeg:" + std::to_string(jpeg_quality));
     spec.attribute("jpeg:subsampling", "4:2:0");
   } else if (format == "tiff") {
     spec.attribute("Compression", "zip");
-    // Without a DateTime of its own the TIFF writer stamps the current time, and the same input
-    // would no longer give the same bytes.
-    spec.attribute("DateTime", "");
   } else if (format == "png") {
-    spec.attribute("png:compressionLevel", 3);  // most of the size gain for a fraction of the time
+    spec.attribute("png:compressionLevel", 3);
   }
-  if (!out->open(temporary, spec) || !out->write_image(type, pixels) || !out->close()) {
+}
+
+void Write(const std::string& path, const void* pixels, int width, int height, int channels,
+           OIIO::TypeDesc type, int jpeg_quality) {
+  WriteAtomically(path, OIIO::ImageSpec(width, height, channels, type), type, pixels,
+                  OutputDefaults, jpeg_quality);
+}
+
+}  // namespace
+
+void WriteAtomically(const std::string& path, OIIO::ImageSpec spec, OIIO::TypeDesc pixel_type,
+                     const void* pixels,
+                     void (*defaults)(const std::string& format, OIIO::ImageSpec&, int),
+                     int defaults_argument) {
+  auto out = OIIO::ImageOutput::create(path);
+  if (!out) throw BadInput(path + ": cannot write this image type (" + OIIO::geterror() + ")");
+  const std::string format = out->format_name();
+  if (defaults) defaults(format, spec, defaults_argument);
+  if (format == "tiff" && !spec.find_attribute("DateTime")) spec.attribute("DateTime", "");
+  const std::string temporary = TemporaryPathFor(path);
+  if (!out->open(temporary, spec) || !out->write_image(pixel_type, pixels) || !out->close()) {
     std::error_code ec;
     std::filesystem::remove(temporary, ec);
     throw BadInput(path + ": cannot write the image (" + out->geterror() + ")");
   }
   CommitTemporary(temporary, path);
 }
-
-}  // namespace
 
 void WriteImage8(const std::string& path, const std::uint8_t* pixels, int width, int height,
                  int channels, int jpeg_quality) {
