@@ -8,77 +8,11 @@
 #include "benthic/core/error.h"
 #include "benthic/core/version.h"
 #include "database_schema.h"
+#include "sqlite_statement.h"
 
 namespace benthic {
+using internal::Statement;
 namespace {
-
-// One prepared statement; finalized on destruction.
-class Statement {
- public:
-  Statement(sqlite3* db, const std::string& sql, const std::string& path) : db_(db), path_(path) {
-    if (sqlite3_prepare_v2(db, sql.c_str(), -1, &stmt_, nullptr) != SQLITE_OK) {
-      throw InternalError(path + ": SQL error: " + sqlite3_errmsg(db) + " in: " + sql);
-    }
-  }
-  ~Statement() { sqlite3_finalize(stmt_); }
-  Statement(const Statement&) = delete;
-  Statement& operator=(const Statement&) = delete;
-
-  Statement& Bind(int i, std::int64_t v) { return Check(sqlite3_bind_int64(stmt_, i, v)); }
-  Statement& Bind(int i, double v) { return Check(sqlite3_bind_double(stmt_, i, v)); }
-  Statement& Bind(int i, const std::string& v) {
-    return Check(sqlite3_bind_text(stmt_, i, v.c_str(), static_cast<int>(v.size()),
-                                   SQLITE_TRANSIENT));
-  }
-  Statement& BindBlob(int i, const void* data, std::size_t bytes) {
-    return Check(sqlite3_bind_blob64(stmt_, i, data, bytes, SQLITE_TRANSIENT));
-  }
-  Statement& BindNull(int i) { return Check(sqlite3_bind_null(stmt_, i)); }
-  template <typename Tag>
-  Statement& BindId(int i, Id<Tag> id) {
-    return id.Valid() ? Bind(i, id.value) : BindNull(i);
-  }
-
-  // True while there is a row to read.
-  bool Step() {
-    const int rc = sqlite3_step(stmt_);
-    if (rc == SQLITE_ROW) return true;
-    if (rc == SQLITE_DONE) return false;
-    throw InternalError(path_ + ": SQLite: " + sqlite3_errmsg(db_));
-  }
-  void Run() {
-    while (Step()) {
-    }
-  }
-
-  std::int64_t Int(int col) const { return sqlite3_column_int64(stmt_, col); }
-  double Real(int col) const { return sqlite3_column_double(stmt_, col); }
-  bool IsNull(int col) const { return sqlite3_column_type(stmt_, col) == SQLITE_NULL; }
-  std::string Text(int col) const {
-    const auto* text = sqlite3_column_text(stmt_, col);
-    return text ? reinterpret_cast<const char*>(text) : "";
-  }
-  template <typename T>
-  std::vector<T> Blob(int col) const {
-    const int bytes = sqlite3_column_bytes(stmt_, col);
-    std::vector<T> out(static_cast<std::size_t>(bytes) / sizeof(T));
-    if (bytes > 0) std::memcpy(out.data(), sqlite3_column_blob(stmt_, col), out.size() * sizeof(T));
-    return out;
-  }
-  template <typename Tag>
-  Id<Tag> IdAt(int col) const {
-    return IsNull(col) ? Id<Tag>() : Id<Tag>(Int(col));
-  }
-
- private:
-  Statement& Check(int rc) {
-    if (rc != SQLITE_OK) throw InternalError(path_ + ": SQLite bind: " + sqlite3_errmsg(db_));
-    return *this;
-  }
-  sqlite3* db_;
-  sqlite3_stmt* stmt_ = nullptr;
-  const std::string& path_;
-};
 
 bool TableExists(sqlite3* db, const std::string& path, const std::string& table) {
   Statement s(db, "SELECT 1 FROM sqlite_master WHERE type='table' AND name=?", path);
@@ -373,82 +307,6 @@ std::vector<FrameRow> Database::ReadFrames() const {
     f.left_image_id = ImageId(s.Int(4));
     f.right_image_id = s.IdAt<ImageIdTag>(5);
     out.push_back(f);
-  }
-  return out;
-}
-
-void Database::WriteKeypoints(ImageId image_id, const Keypoints& k) {
-  Ensure(k.data.size() == static_cast<std::size_t>(k.rows) * k.cols, "keypoints: bad shape");
-  Statement s(handle_,
-              "INSERT OR REPLACE INTO keypoints(image_id, rows, cols, data) VALUES(?, ?, ?, ?)",
-              path_);
-  s.Bind(1, image_id.value).Bind(2, std::int64_t{k.rows}).Bind(3, std::int64_t{k.cols});
-  s.BindBlob(4, k.data.data(), k.data.size() * sizeof(float)).Run();
-}
-
-std::optional<Keypoints> Database::ReadKeypoints(ImageId image_id) const {
-  Statement s(handle_, "SELECT rows, cols, data FROM keypoints WHERE image_id = ?", path_);
-  s.Bind(1, image_id.value);
-  if (!s.Step()) return std::nullopt;
-  Keypoints k;
-  k.rows = static_cast<int>(s.Int(0));
-  k.cols = static_cast<int>(s.Int(1));
-  k.data = s.Blob<float>(2);
-  Ensure(k.data.size() == static_cast<std::size_t>(k.rows) * k.cols,
-         path_ + ": keypoints of image " + std::to_string(image_id.value) + " have a bad size");
-  return k;
-}
-
-void Database::WriteDescriptors(ImageId image_id, const Descriptors& d) {
-  Ensure(d.data.size() == static_cast<std::size_t>(d.rows) * d.cols, "descriptors: bad shape");
-  Statement s(handle_,
-              "INSERT OR REPLACE INTO descriptors(image_id, rows, cols, data) VALUES(?, ?, ?, ?)",
-              path_);
-  s.Bind(1, image_id.value).Bind(2, std::int64_t{d.rows}).Bind(3, std::int64_t{d.cols});
-  s.BindBlob(4, d.data.data(), d.data.size()).Run();
-}
-
-std::optional<Descriptors> Database::ReadDescriptors(ImageId image_id) const {
-  Statement s(handle_, "SELECT rows, cols, data FROM descriptors WHERE image_id = ?", path_);
-  s.Bind(1, image_id.value);
-  if (!s.Step()) return std::nullopt;
-  Descriptors d;
-  d.rows = static_cast<int>(s.Int(0));
-  d.cols = static_cast<int>(s.Int(1));
-  d.data = s.Blob<std::uint8_t>(2);
-  Ensure(d.data.size() == static_cast<std::size_t>(d.rows) * d.cols,
-         path_ + ": descriptors of image " + std::to_string(image_id.value) + " have a bad size");
-  return d;
-}
-
-void Database::WriteMatches(ImageId a, ImageId b,
-                            const std::vector<std::pair<std::uint32_t, std::uint32_t>>& matches) {
-  std::vector<std::uint32_t> data;
-  data.reserve(matches.size() * 2);
-  const bool swap = b < a;
-  for (const auto& [ia, ib] : matches) {
-    data.push_back(swap ? ib : ia);
-    data.push_back(swap ? ia : ib);
-  }
-  Statement s(handle_,
-              "INSERT OR REPLACE INTO matches(pair_id, rows, cols, data) VALUES(?, ?, 2, ?)",
-              path_);
-  s.Bind(1, PairIdFromImageIds(a, b)).Bind(2, static_cast<std::int64_t>(matches.size()));
-  s.BindBlob(3, data.data(), data.size() * sizeof(std::uint32_t)).Run();
-}
-
-std::vector<std::pair<std::uint32_t, std::uint32_t>> Database::ReadMatches(ImageId a,
-                                                                           ImageId b) const {
-  Statement s(handle_, "SELECT rows, cols, data FROM matches WHERE pair_id = ?", path_);
-  s.Bind(1, PairIdFromImageIds(a, b));
-  std::vector<std::pair<std::uint32_t, std::uint32_t>> out;
-  if (!s.Step()) return out;
-  const auto data = s.Blob<std::uint32_t>(2);
-  Ensure(s.Int(1) == 2 && data.size() == static_cast<std::size_t>(s.Int(0)) * 2,
-         path_ + ": matches blob has a bad size");
-  const bool swap = b < a;
-  for (std::size_t i = 0; i + 1 < data.size(); i += 2) {
-    out.emplace_back(swap ? data[i + 1] : data[i], swap ? data[i] : data[i + 1]);
   }
   return out;
 }

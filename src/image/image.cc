@@ -24,11 +24,50 @@ std::string Image::Metadata(const std::string& name) const {
   return format_->spec.get_string_attribute(name);
 }
 
-Image ReadImage(const std::string& path) {
+namespace {
+
+std::unique_ptr<OIIO::ImageInput> OpenImage(const std::string& path) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) throw BadInput(path + ": no such image file");
   auto in = OIIO::ImageInput::open(path);
   if (!in) throw BadInput(path + ": not a readable image (" + OIIO::geterror() + ")");
+  return in;
+}
+
+void ReadAll(OIIO::ImageInput& in, const std::string& path, OIIO::TypeDesc type, void* pixels) {
+  const bool ok = in.read_image(0, 0, 0, in.spec().nchannels, type, pixels);
+  if (!ok || in.has_error()) {
+    throw BadInput(path + ": the image data is damaged or truncated (" + in.geterror() + ")");
+  }
+  in.close();
+}
+
+}  // namespace
+
+GreyImage8 ReadGrey8(const std::string& path) {
+  auto in = OpenImage(path);
+  const OIIO::ImageSpec& spec = in->spec();
+  const int channels = spec.nchannels;
+  const std::size_t n = static_cast<std::size_t>(spec.width) * spec.height;
+  std::vector<unsigned char> all(n * channels);
+  ReadAll(*in, path, OIIO::TypeDesc::UINT8, all.data());
+  GreyImage8 grey{spec.width, spec.height, {}};
+  if (channels < 3) {
+    grey.pixels.resize(n);
+    for (std::size_t i = 0; i < n; ++i) grey.pixels[i] = all[i * channels];
+    return grey;
+  }
+  grey.pixels.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const unsigned char* p = &all[i * channels];
+    // Rec. 601 weights in 1/1024ths, rounded.
+    grey.pixels[i] = static_cast<unsigned char>((306 * p[0] + 601 * p[1] + 117 * p[2] + 512) >> 10);
+  }
+  return grey;
+}
+
+Image ReadImage(const std::string& path) {
+  auto in = OpenImage(path);
   Image image;
   image.format_->spec = in->spec();
   const OIIO::ImageSpec& spec = image.format_->spec;
@@ -38,12 +77,7 @@ Image ReadImage(const std::string& path) {
   image.pixels_.resize(static_cast<std::size_t>(spec.width) * spec.height * spec.nchannels);
   // Integer pixels convert to float in [0, 1] (OpenImageIO's rule), so 16-bit data keeps its
   // precision.
-  const bool ok = in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT,
-                                 image.pixels_.data());
-  if (!ok || in->has_error()) {
-    throw BadInput(path + ": the image data is damaged or truncated (" + in->geterror() + ")");
-  }
-  in->close();
+  ReadAll(*in, path, OIIO::TypeDesc::FLOAT, image.pixels_.data());
   return image;
 }
 

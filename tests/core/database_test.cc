@@ -1,6 +1,8 @@
 #include "benthic/core/database.h"
 
 #include <gtest/gtest.h>
+
+#include <cmath>
 #include <sqlite3.h>
 
 #include <cstring>
@@ -376,6 +378,49 @@ TEST(Database, EmptyMatchesRoundTrip) {
   db.WriteMatches(ImageId(1), ImageId(2), {});
   EXPECT_EQ(db.CountRows("matches"), 1);
   EXPECT_TRUE(db.ReadMatches(ImageId(1), ImageId(2)).empty());
+}
+
+TEST(Database, TwoViewGeometryIsStoredInColmapOrder) {
+  ScratchDir dir;
+  // Image 7 -> image 3: x3^T F x7 = 0, pose 3_from_7 (a rotation about z and a translation).
+  TwoViewGeometryRow g;
+  g.config = TwoViewConfig::kCalibrated;
+  g.inliers = {{1, 10}, {2, 20}};
+  g.F = {1, 2, 3, 4, 5, 6, 7, 8, 10};
+  g.E = {0, -3, 2, 3, 0, -1, -2, 1, 0};
+  g.H = {2, 0, 0, 0, 4, 0, 0, 0, 1};
+  const double h = std::sqrt(0.5);
+  g.qvec = {h, 0, 0, h};  // 90 degrees about z
+  g.tvec = {1, 2, 3};
+  {
+    Database db = Database::Create(dir / "db.db");
+    db.WriteTwoViewGeometry(ImageId(7), ImageId(3), g);
+  }
+  Database db = Database::Open(dir / "db.db");
+  EXPECT_EQ(db.ReadTwoViewGeometryPairIds(),
+            (std::vector<std::int64_t>{3 * std::int64_t{2147483647} + 7}));
+  // Read as stored (3 -> 7): transposed matrices, inverted homography and pose.
+  const auto stored = db.ReadTwoViewGeometry(ImageId(3), ImageId(7));
+  ASSERT_TRUE(stored.has_value());
+  EXPECT_EQ(stored->config, TwoViewConfig::kCalibrated);
+  EXPECT_EQ(stored->inliers, (FeatureMatches{{10, 1}, {20, 2}}));
+  EXPECT_EQ(stored->F, (std::array<double, 9>{1, 4, 7, 2, 5, 8, 3, 6, 10}));
+  EXPECT_EQ(stored->E, (std::array<double, 9>{0, 3, -2, -3, 0, 1, 2, -1, 0}));
+  EXPECT_NEAR(stored->H[0], 0.5, 1e-15);
+  EXPECT_NEAR(stored->H[4], 0.25, 1e-15);
+  EXPECT_NEAR(stored->qvec[0], h, 1e-15);
+  EXPECT_NEAR(stored->qvec[3], -h, 1e-15);
+  // 7_from_3 = (R^T, -R^T t) with R = 90 degrees about z: R^T (1, 2, 3) = (2, -1, 3).
+  EXPECT_NEAR(stored->tvec[0], -2, 1e-12);
+  EXPECT_NEAR(stored->tvec[1], 1, 1e-12);
+  EXPECT_NEAR(stored->tvec[2], -3, 1e-12);
+  // Read the way it was written: the same values back.
+  const auto back = db.ReadTwoViewGeometry(ImageId(7), ImageId(3));
+  ASSERT_TRUE(back.has_value());
+  EXPECT_EQ(back->inliers, g.inliers);
+  EXPECT_EQ(back->F, g.F);
+  for (int i = 0; i < 3; ++i) EXPECT_NEAR(back->tvec[i], g.tvec[i], 1e-12);
+  EXPECT_FALSE(db.ReadTwoViewGeometry(ImageId(1), ImageId(2)).has_value());
 }
 
 TEST(Database, OpenMissingFileNamesIt) {

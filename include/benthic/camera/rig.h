@@ -2,6 +2,8 @@
 // A calibrated stereo rig: two cameras and the fixed transform between them. The rig frame is
 // the left camera, so left_from_rig is the identity and right_from_rig = right_from_left
 // (OpenCV stereoCalibrate's R, T: X_right = R * X_left + T).
+#include <map>
+
 #include "benthic/camera/camera.h"
 #include "benthic/camera/rigid3d.h"
 
@@ -20,5 +22,9 @@ struct StereoRig {
 RigCameraRow ToRigCameraRow(RigId rig_id, CameraId camera_id, const std::string& role,
                             const Rigid3d& sensor_from_rig);
 Rigid3d SensorFromRig(const RigCameraRow& row);
+
+// Every rig of a project database with its two cameras; BadInput naming the database when a
+// rig lacks a camera or a camera row is malformed.
+std::map<RigId, StereoRig> ReadStereoRigs(const Database& db);
 
 }  // namespace benthic

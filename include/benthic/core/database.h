@@ -130,6 +130,35 @@ struct Descriptors : FeatureMatrix {
   std::vector<std::uint8_t> data;
 };
 
+using FeatureMatches = std::vector<std::pair<std::uint32_t, std::uint32_t>>;
+
+// COLMAP 3.8's TwoViewGeometry::ConfigurationType values (two_view_geometries.config).
+enum class TwoViewConfig : int {
+  kUndefined = 0,
+  kDegenerate = 1,
+  kCalibrated = 2,    // E (and F) hold; the relative pose is known
+  kUncalibrated = 3,  // only F
+  kPlanar = 4,
+  kPanoramic = 5,
+  kPlanarOrPanoramic = 6,
+  kWatermark = 7,
+  kMultiple = 8,
+};
+
+// The verified geometry of an image pair, stated for (a, b) as passed to WriteTwoViewGeometry:
+// x_b^T F x_a = 0 (pixels, COLMAP convention), y_b^T E y_a = 0 (normalised rays), and the pose
+// b_from_a (unit-length translation when its scale is unknown). Stored in COLMAP's order (the
+// smaller id first, matrices transposed and the pose inverted when b < a), row-major float64.
+struct TwoViewGeometryRow {
+  TwoViewConfig config = TwoViewConfig::kUndefined;
+  FeatureMatches inliers;  // (index in a's keypoints, index in b's)
+  std::array<double, 9> F{};
+  std::array<double, 9> E{};
+  std::array<double, 9> H{};
+  std::array<double, 4> qvec{1, 0, 0, 0};  // b_from_a rotation, w x y z
+  std::array<double, 3> tvec{0, 0, 0};     // b_from_a translation
+};
+
 class Database {
  public:
   // Creates a new database file with every table (the file must not exist).
@@ -182,9 +211,13 @@ class Database {
   void WriteDescriptors(ImageId image_id, const Descriptors& descriptors);
   std::optional<Descriptors> ReadDescriptors(ImageId image_id) const;
   // Matches as (index in a's keypoints, index in b's); stored in COLMAP's order (smaller id first).
-  void WriteMatches(ImageId a, ImageId b,
-                    const std::vector<std::pair<std::uint32_t, std::uint32_t>>& matches);
-  std::vector<std::pair<std::uint32_t, std::uint32_t>> ReadMatches(ImageId a, ImageId b) const;
+  void WriteMatches(ImageId a, ImageId b, const FeatureMatches& matches);
+  FeatureMatches ReadMatches(ImageId a, ImageId b) const;
+  void WriteTwoViewGeometry(ImageId a, ImageId b, const TwoViewGeometryRow& geometry);
+  std::optional<TwoViewGeometryRow> ReadTwoViewGeometry(ImageId a, ImageId b) const;
+  // The images that have a keypoints row, and the pairs that have a two_view_geometries row.
+  std::vector<ImageId> ReadKeypointImageIds() const;
+  std::vector<std::int64_t> ReadTwoViewGeometryPairIds() const;
 
   void SetImageVariant(const ImageVariantRow& row);
   std::vector<ImageVariantRow> ReadImageVariants(const std::string& variant) const;

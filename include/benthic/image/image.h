@@ -36,6 +36,16 @@ class Image {
 // Decodes every pixel; throws BadInput naming `path` when the file is missing, not an image,
 // or damaged (a truncated JPEG, PNG or TIFF).
 Image ReadImage(const std::string& path);
+// An 8-bit grey image, rows top to bottom (what feature detection reads).
+struct GreyImage8 {
+  int width = 0;
+  int height = 0;
+  std::vector<unsigned char> pixels;  // width * height
+};
+// Decodes an image to 8-bit grey: RGB(A) by the Rec. 601 luma (0.299 R + 0.587 G + 0.114 B),
+// grey images as they are, 16-bit data rounded to 8 bits. Throws BadInput like ReadImage.
+GreyImage8 ReadGrey8(const std::string& path);
+
 // Writes with the pixel type and metadata it was read with, atomically; the format follows
 // `path`'s extension. JPEG output uses the quality recorded in the input when there is one.
 void WriteImage(const std::string& path, const Image& image);

@@ -1,0 +1,38 @@
+#pragma once
+// benthic-features: SIFT keypoints and descriptors of every image of a project.
+//
+// The steps, in order:
+//   1. the images to read: the colour-corrected copy where benthic-colour made one (variant
+//      "colour" in image_variants), else the original (--images chooses)
+//   2. for each image, in parallel: decode to 8-bit grey (image/image.h), SIFT through OpenCV
+//      (features/sift.h), converted to COLMAP's keypoint and descriptor layouts
+//   3. each image's keypoints and descriptors written in one transaction, so that a killed run
+//      leaves every image either done or untouched; images already done are skipped unless
+//      --force
+// An image without texture gets zero features and a warning, not a failure.
+#include <string>
+
+#include "benthic/core/options.h"
+#include "benthic/core/tool.h"
+#include "benthic/features/sift.h"
+
+namespace benthic {
+
+struct FeaturesOptions {
+  SiftOptions sift;             // detector and descriptor settings
+  std::string images = "auto";  // auto (colour copy when there is one), colour, original
+
+  void Register(OptionRegistry& registry);
+  void Check() const;
+};
+
+struct FeaturesSummary {
+  int extracted = 0;       // images done by this run
+  int skipped = 0;         // already had features
+  int featureless = 0;     // images in which no feature was found
+  long long features = 0;  // features found by this run
+};
+
+FeaturesSummary ExtractFeatures(const FeaturesOptions& options, const ToolContext& context);
+
+}  // namespace benthic

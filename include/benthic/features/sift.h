@@ -1,0 +1,39 @@
+#pragma once
+// SIFT keypoints and descriptors of one image, through OpenCV's cv::SIFT, converted to COLMAP's
+// storage layout so that `colmap` matches them like its own:
+//   keypoints    float32 rows x 6: x, y (COLMAP pixels: the top-left pixel's centre is 0.5, 0.5)
+//                and the affine shape a11 a12 a21 a22 = scale * [cos o, -sin o; sin o, cos o],
+//                scale = OpenCV's size / 2, o = OpenCV's angle in radians
+//   descriptors  uint8 rows x 128: the unit-length descriptor (SIFT's own normalisation, or
+//                RootSIFT: L1-normalised, square-rooted) times 512, rounded, clamped at 255
+//                (COLMAP's FeatureDescriptorsToUnsignedByte rule)
+// OpenCV's default contrast threshold (0.04 over 3 layers) is the same peak threshold as
+// COLMAP's default (0.02 / 3 on [0, 1] images), so feature counts are comparable.
+#include "benthic/core/database.h"
+#include "benthic/core/options.h"
+#include "benthic/image/image.h"
+
+namespace benthic {
+
+struct SiftOptions {
+  int max_features = 8192;          // keep at most this many, the strongest first; 0: all
+  int octave_layers = 3;            // layers per octave of the scale space
+  double contrast_threshold = 0.04;  // OpenCV's: smaller finds more, weaker features
+  double edge_threshold = 10;       // larger keeps more edge-like features
+  double sigma = 1.6;               // blur of the first octave
+  bool root_sift = true;            // RootSIFT descriptors (COLMAP's default normalisation)
+  bool upright = false;             // no orientation: every feature at angle 0
+
+  void Register(OptionRegistry& registry);
+  void Check() const;
+};
+
+struct FeatureSet {
+  Keypoints keypoints;      // rows x 6, COLMAP's layout (above)
+  Descriptors descriptors;  // rows x 128
+};
+
+// Detects and describes; an image without texture gives an empty set.
+FeatureSet ExtractSift(const GreyImage8& image, const SiftOptions& options);
+
+}  // namespace benthic

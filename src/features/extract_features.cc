@@ -1,0 +1,118 @@
+#include <tbb/parallel_for.h>
+
+#include <filesystem>
+#include <map>
+#include <mutex>
+#include <set>
+
+#include "benthic/core/digest.h"
+#include "benthic/core/error.h"
+#include "benthic/core/logging.h"
+#include "benthic/core/progress.h"
+#include "benthic/core/project.h"
+#include "benthic/features/features.h"
+
+namespace fs = std::filesystem;
+
+namespace benthic {
+namespace {
+
+constexpr const char* kStage = "features";
+
+// The file each image's features are computed from, by --images.
+std::map<ImageId, std::string> SourcePaths(const Project& project,
+                                           const std::vector<ImageRow>& images,
+                                           const std::string& which) {
+  std::map<ImageId, std::string> colour;
+  if (which != "original") {
+    for (const auto& v : project.Db().ReadImageVariants("colour")) {
+      colour[v.image_id] = (fs::path(project.Dir()) / v.path).string();
+    }
+  }
+  std::map<ImageId, std::string> paths;
+  for (const auto& image : images) {
+    const auto it = colour.find(image.image_id);
+    if (it != colour.end()) {
+      paths[image.image_id] = it->second;
+    } else if (which == "colour") {
+      throw BadInput(project.Dir() + ": image " + image.name +
+                     " has no colour-corrected copy (run benthic-colour, or pass --images auto)");
+    } else {
+      paths[image.image_id] = project.ImagePath(image);
+    }
+  }
+  return paths;
+}
+
+}  // namespace
+
+FeaturesSummary ExtractFeatures(const FeaturesOptions& o, const ToolContext& context) {
+  Project project = Project::Open(context.common.project);
+  Database& db = project.Db();
+  const std::vector<ImageRow> images = db.ReadImages();
+  if (images.empty()) {
+    throw BadInput(context.common.project + ": the project has no images (was benthic-init run?)");
+  }
+  const std::map<ImageId, std::string> paths = SourcePaths(project, images, o.images);
+  Digest digest;
+  for (const auto& [id, path] : paths) digest.UpdateFileStamp(path);
+  StageRunRecord record(db, context.run, digest.Hex());
+  try {
+    FeaturesSummary summary;
+    std::vector<ImageRow> todo;
+    const std::vector<ImageId> done_ids = db.ReadKeypointImageIds();
+    const std::set<ImageId> done(done_ids.begin(), done_ids.end());
+    for (const auto& image : images) {
+      if (!context.common.force && done.count(image.image_id)) {
+        ++summary.skipped;
+      } else {
+        todo.push_back(image);
+      }
+    }
+    if (summary.skipped > 0) {
+      spdlog::info("features: {} image(s) already have features (--force redoes them)",
+                   summary.skipped);
+    }
+    std::mutex mutex;
+    std::vector<std::string> problems;
+    Progress progress(context.progress, kStage, "extract", todo.size());
+    tbb::parallel_for(std::size_t{0}, todo.size(), std::size_t{1}, [&](std::size_t i) {
+      const ImageRow& image = todo[i];
+      const std::string& path = paths.at(image.image_id);
+      try {
+        const FeatureSet features = ExtractSift(ReadGrey8(path), o.sift);
+        std::lock_guard<std::mutex> lock(mutex);
+        Database::Transaction transaction(db);
+        db.WriteKeypoints(image.image_id, features.keypoints);
+        db.WriteDescriptors(image.image_id, features.descriptors);
+        transaction.Commit();
+        summary.features += features.keypoints.rows;
+        ++summary.extracted;
+        if (features.keypoints.rows == 0) {
+          ++summary.featureless;
+          spdlog::warn("{}: no features found (an image without texture?)", path);
+        }
+      } catch (const BadInput& e) {
+        std::lock_guard<std::mutex> lock(mutex);
+        problems.push_back(e.what());
+      }
+      progress.Advance();
+    });
+    progress.Finish();
+    if (!problems.empty()) {
+      std::string list;
+      for (const auto& p : problems) list += "\n  " + p;
+      throw BadInput(std::to_string(problems.size()) + " image(s) cannot be read:" + list +
+                     "\nthe others have their features; a rerun does only the missing ones");
+    }
+    record.Finish("success", std::to_string(summary.extracted) + " images, " +
+                                 std::to_string(summary.features) + " features, " +
+                                 std::to_string(summary.skipped) + " already done");
+    return summary;
+  } catch (const BadInput& e) {
+    record.Finish("bad-input", e.what());
+    throw;
+  }
+}
+
+}  // namespace benthic

@@ -1,0 +1,7 @@
+benthic_module(matching
+  SOURCES descriptor_matcher.cc match_across.cc match_project.cc match_stereo.cc
+          band_estimate.cc matching_options.cc pair_selection.cc stereo_check.cc stereo_geometry.cc stereo_matcher.cc
+          two_view.cc
+          vocabulary.cc
+  PUBLIC_DEPS benthic::core benthic::camera
+  PRIVATE_DEPS TBB::tbb opencv_core opencv_calib3d PkgConfig::FLANN)

@@ -1,0 +1,111 @@
+#include <algorithm>
+#include <set>
+
+#include "benthic/camera/rig.h"
+#include "benthic/core/digest.h"
+#include "benthic/core/error.h"
+#include "benthic/core/logging.h"
+#include "benthic/core/project.h"
+#include "benthic/matching/matching.h"
+#include "match_steps.h"
+
+namespace benthic {
+namespace {
+
+// Every image that takes part must have features.
+void CheckFeatures(const Project& project, const std::vector<ImageRow>& images) {
+  const std::vector<ImageId> with = project.Db().ReadKeypointImageIds();
+  const std::set<ImageId> have(with.begin(), with.end());
+  std::vector<std::string> missing;
+  for (const auto& image : images) {
+    if (!have.count(image.image_id)) missing.push_back(image.name);
+  }
+  if (missing.empty()) return;
+  std::string list;
+  for (std::size_t i = 0; i < missing.size() && i < 5; ++i) list += " " + missing[i];
+  throw BadInput(project.Dir() + ": " + std::to_string(missing.size()) + " of " +
+                 std::to_string(images.size()) + " images have no features (" + list +
+                 (missing.size() > 5 ? " ..." : "") + " ); run benthic-features first");
+}
+
+// The matching units of each mode, in survey (frame) order.
+std::vector<std::vector<ImageId>> Units(const std::vector<FrameRow>& frames, bool stereo,
+                                        bool all_images) {
+  std::vector<std::vector<ImageId>> units;
+  for (const auto& f : frames) {
+    std::vector<ImageId> unit{f.left_image_id};
+    if (f.right_image_id.Valid() && (!stereo || all_images)) unit.push_back(f.right_image_id);
+    units.push_back(unit);
+  }
+  return units;
+}
+
+std::string InputsDigest(const Database& db, const std::vector<ImageRow>& images) {
+  Digest digest;
+  for (const auto& image : images) {
+    digest.Update(image.image_id.value);
+    const auto k = db.ReadKeypoints(image.image_id);
+    digest.Update(k ? std::int64_t{k->rows} : std::int64_t{-1});
+  }
+  return digest.Hex();
+}
+
+}  // namespace
+
+MatchSummary MatchProject(const MatchOptions& o, const ToolContext& tool) {
+  Project project = Project::Open(tool.common.project);
+  Database& db = project.Db();
+  const std::string project_mode = project.Mode();
+  if (o.stereo && project_mode != "stereo") {
+    throw BadInput(tool.common.project + ": --stereo needs a stereo project; this one is " +
+                   project_mode + " (it has no calibrated rig)");
+  }
+  MatchSummary summary;
+  summary.mode = (project_mode == "stereo" && !o.mono) ? "stereo" : "mono";
+  const bool stereo = summary.mode == "stereo";
+  std::vector<FrameRow> frames = db.ReadFrames();
+  const std::vector<ImageRow> images = db.ReadImages();
+  if (images.empty() || frames.empty()) {
+    throw BadInput(tool.common.project + ": the project has no images (was benthic-init run?)");
+  }
+  CheckFeatures(project, images);
+  MatchContext context{db, o, tool.common.force, tool.progress, {}, {}};
+  for (const auto& row : db.ReadCameras()) {
+    context.cameras.emplace(row.camera_id, FromCameraRow(row, db.Path()));
+  }
+  for (const auto& image : images) context.camera_of[image.image_id] = image.camera_id;
+  StageRunRecord record(db, tool.run, InputsDigest(db, images));
+  try {
+    if (stereo) {
+      std::map<RigId, StereoGeometry> rigs;
+      for (const auto& [id, rig] : ReadStereoRigs(db)) rigs.emplace(id, StereoGeometry(rig));
+      const StereoStepResult s = MatchStereoFrames(context, frames, rigs);
+      summary.stereo_frames = s.frames;
+      summary.stereo_matches = s.matches;
+      summary.skipped += s.skipped;
+      summary.min_depth = s.min_depth;
+      summary.max_depth = s.max_depth;
+      summary.row_offset = s.offset;
+      summary.row_spread_px = s.row_spread_px;
+    }
+    if (frames.size() >= 2 || !stereo) {
+      const AcrossStepResult a =
+          MatchAcrossFrames(context, Units(frames, stereo, o.all_images), !stereo);
+      summary.pairs_matched = a.pairs;
+      summary.pairs_verified = a.verified;
+      summary.verified_matches = a.inliers;
+      summary.skipped += a.skipped;
+    }
+    record.Finish("success", summary.mode + ": " + std::to_string(summary.stereo_frames) +
+                                 " stereo frames, " + std::to_string(summary.pairs_verified) +
+                                 " of " + std::to_string(summary.pairs_matched) +
+                                 " pairs verified, " + std::to_string(summary.skipped) +
+                                 " already done");
+    return summary;
+  } catch (const BadInput& e) {
+    record.Finish("bad-input", e.what());
+    throw;
+  }
+}
+
+}  // namespace benthic

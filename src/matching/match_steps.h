@@ -1,0 +1,50 @@
+#pragma once
+// The two steps of benthic-match (internal to the matching module; see matching/matching.h).
+#include <map>
+#include <vector>
+
+#include "benthic/camera/camera.h"
+#include "benthic/core/database.h"
+#include "benthic/core/progress.h"
+#include "benthic/matching/matching.h"
+#include "benthic/matching/stereo_geometry.h"
+
+namespace benthic {
+
+// What both steps share: the database (one writer at a time) and the run's settings.
+struct MatchContext {
+  Database& db;
+  const MatchOptions& options;
+  bool force = false;
+  ProgressSink& progress;
+  std::map<CameraId, Camera> cameras;
+  std::map<ImageId, CameraId> camera_of;
+};
+
+struct StereoStepResult {
+  int frames = 0;
+  long long matches = 0;
+  int skipped = 0;
+  double min_depth = 0, max_depth = 0;
+  RowOffset offset;          // the calibration's row error that was removed
+  double row_spread_px = 0;  // the first pass's row residual spread
+};
+
+// Stereo-matches every frame of `frames` whose pair is not done yet.
+StereoStepResult MatchStereoFrames(MatchContext& context, const std::vector<FrameRow>& frames,
+                                   const std::map<RigId, StereoGeometry>& rigs);
+
+struct AcrossStepResult {
+  int pairs = 0;
+  int verified = 0;
+  long long inliers = 0;
+  int skipped = 0;
+};
+
+// Matches across frames: `units` are the frames in survey order, each with the images that
+// take part; `within_units` also pairs the images of one unit (mono mode).
+AcrossStepResult MatchAcrossFrames(MatchContext& context,
+                                   const std::vector<std::vector<ImageId>>& units,
+                                   bool within_units);
+
+}  // namespace benthic

@@ -1,0 +1,57 @@
+#include "benthic/matching/stereo_check.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace benthic {
+namespace {
+
+float DepthAt(const DepthMap& map, int x, int y) {
+  x = std::clamp(x, 0, map.width - 1);
+  y = std::clamp(y, 0, map.height - 1);
+  return map.depth[static_cast<std::size_t>(y) * map.width + x];
+}
+
+// The ground truth seen at COLMAP pixel (u, v), judged against depth z with tolerance `tol`.
+double TruthNear(const DepthMap& map, double u, double v, double z, double tol) {
+  // Pixel centres are at integer + 0.5: the four around (u, v).
+  const double x = u - 0.5, y = v - 0.5;
+  const int x0 = static_cast<int>(std::floor(x)), y0 = static_cast<int>(std::floor(y));
+  const double fx = x - x0, fy = y - y0;
+  const float d[4] = {DepthAt(map, x0, y0), DepthAt(map, x0 + 1, y0), DepthAt(map, x0, y0 + 1),
+                      DepthAt(map, x0 + 1, y0 + 1)};
+  const auto [lo, hi] = std::minmax({d[0], d[1], d[2], d[3]});
+  if (std::isfinite(lo) && std::isfinite(hi) && hi - lo <= tol) {
+    return (1 - fy) * ((1 - fx) * d[0] + fx * d[1]) + fy * ((1 - fx) * d[2] + fx * d[3]);
+  }
+  double best = std::numeric_limits<double>::quiet_NaN();
+  for (float c : d) {
+    if (std::isfinite(c) && (!std::isfinite(best) || std::abs(c - z) < std::abs(best - z))) best = c;
+  }
+  return best;
+}
+
+}  // namespace
+
+StereoCheck CheckStereoMatches(const StereoGeometry& g, const Keypoints& left,
+                               const Keypoints& right, const FeatureMatches& matches,
+                               const DepthMap& truth, double disparity_sigma_px, double k) {
+  StereoCheck check;
+  for (const auto& [i, j] : matches) {
+    ++check.matches;
+    const Eigen::Vector2d l(left.data[i * left.cols], left.data[i * left.cols + 1]);
+    const Eigen::Vector2d r(right.data[j * right.cols], right.data[j * right.cols + 1]);
+    const double z = g.Triangulate(l, r).z();
+    const double sigma = z * z * disparity_sigma_px / (g.FocalPx() * g.BaselineM());
+    const double t = TruthNear(truth, l.x(), l.y(), z, k * sigma);
+    if (!std::isfinite(t)) {
+      ++check.no_ground_truth;
+    } else if (std::isfinite(z) && std::abs(z - t) <= k * sigma) {
+      ++check.within;
+    }
+  }
+  return check;
+}
+
+}  // namespace benthic

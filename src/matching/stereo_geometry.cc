@@ -1,0 +1,152 @@
+#include "benthic/matching/stereo_geometry.h"
+
+#include <opencv2/calib3d.hpp>
+#include <opencv2/core/eigen.hpp>
+
+#include <cmath>
+#include <limits>
+
+#include "benthic/core/error.h"
+
+namespace benthic {
+namespace {
+
+Eigen::Matrix3d Skew(const Eigen::Vector3d& t) {
+  Eigen::Matrix3d m;
+  m << 0, -t.z(), t.y(), t.z(), 0, -t.x(), -t.y(), t.x(), 0;
+  return m;
+}
+
+// The pinhole part of a camera in COLMAP's pixel convention.
+Eigen::Matrix3d PinholeMatrix(const Camera& c) {
+  Eigen::Matrix3d K;
+  K << c.Fx(), 0, c.Cx(), 0, c.Fy(), c.Cy(), 0, 0, 1;
+  return K;
+}
+
+template <typename Row>
+std::array<double, 9> RowMajor(const Row& m) {
+  std::array<double, 9> out{};
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) out[3 * r + c] = m(r, c);
+  }
+  return out;
+}
+
+}  // namespace
+
+StereoGeometry::StereoGeometry(const StereoRig& rig) : rig_(rig) {
+  Ensure(rig.BaselineM() > 0, "StereoGeometry: the rig has no baseline");
+  const Eigen::Matrix3d R = rig.right_from_left.rotation.toRotationMatrix();
+  const Eigen::Vector3d t = rig.right_from_left.translation;
+  cv::Mat cvR, cvT;
+  cv::eigen2cv(R, cvR);
+  cv::eigen2cv(t, cvT);
+  // Rays are undistorted already, so identity cameras suffice for the rotations; the rectified
+  // focal length and principal point are set below.
+  const cv::Mat I = cv::Mat::eye(3, 3, CV_64F);
+  cv::Mat R1, R2, P1, P2, Q;
+  cv::stereoRectify(I, cv::noArray(), I, cv::noArray(), cv::Size(rig.left.width, rig.left.height),
+                    cvR, cvT, R1, R2, P1, P2, Q, cv::CALIB_ZERO_DISPARITY, -1);
+  cv::cv2eigen(R1, left_rect_from_camera_);
+  cv::cv2eigen(R2, right_rect_from_camera_);
+  focal_px_ = 0.25 * (rig.left.Fx() + rig.left.Fy() + rig.right.Fx() + rig.right.Fy());
+  cx_ = rig.left.Cx() - 0.5;
+  cy_ = rig.left.Cy() - 0.5;
+  // Both rectified frames are parallel (R2 R = R1), so a point X of the left camera is at
+  // R1 X in the left's and R1 X + R2 t in the right's: the offset R2 t lies along one axis.
+  const Eigen::Vector3d offset = right_rect_from_camera_ * t;
+  vertical_ = std::abs(offset.y()) > std::abs(offset.x());
+  const double along = vertical_ ? offset.y() : offset.x();
+  baseline_m_ = std::abs(along);
+  disparity_sign_ = along < 0 ? 1 : -1;
+}
+
+RectifiedPoint StereoGeometry::Rectify(const Camera& camera, const Eigen::Matrix3d& rect_from_camera,
+                                       const Eigen::Vector2d& pixel) const {
+  const Eigen::Vector3d ray = rect_from_camera * CameraRayFromImage(camera, pixel);
+  const double u = focal_px_ * ray.x() / ray.z() + cx_;
+  const double v = focal_px_ * ray.y() / ray.z() + cy_;
+  RectifiedPoint p;
+  p.row = static_cast<float>(vertical_ ? u : v);
+  p.column = static_cast<float>(disparity_sign_ * (vertical_ ? v : u));
+  return p;
+}
+
+RectifiedPoint StereoGeometry::RectifyLeft(const Eigen::Vector2d& pixel) const {
+  return Rectify(rig_.left, left_rect_from_camera_, pixel);
+}
+
+RectifiedPoint StereoGeometry::RectifyRight(const Eigen::Vector2d& pixel) const {
+  return Rectify(rig_.right, right_rect_from_camera_, pixel);
+}
+
+namespace {
+
+// Scale and orientation from COLMAP's keypoint columns.
+void SetShape(const float* row, int cols, RectifiedPoint& p) {
+  if (cols == 4) {
+    p.scale = row[2];
+    p.angle = row[3];
+  } else if (cols >= 6) {
+    p.scale = std::hypot(row[2], row[4]);
+    p.angle = std::atan2(row[4], row[2]);
+  }
+}
+
+}  // namespace
+
+std::vector<RectifiedPoint> StereoGeometry::RectifyLeft(const Keypoints& k) const {
+  std::vector<RectifiedPoint> out(k.rows);
+  for (int i = 0; i < k.rows; ++i) {
+    const float* row = &k.data[std::size_t(i) * k.cols];
+    out[i] = RectifyLeft(Eigen::Vector2d(row[0], row[1]));
+    SetShape(row, k.cols, out[i]);
+  }
+  return out;
+}
+
+std::vector<RectifiedPoint> StereoGeometry::RectifyRight(const Keypoints& k) const {
+  std::vector<RectifiedPoint> out(k.rows);
+  for (int i = 0; i < k.rows; ++i) {
+    const float* row = &k.data[std::size_t(i) * k.cols];
+    out[i] = RectifyRight(Eigen::Vector2d(row[0], row[1]));
+    SetShape(row, k.cols, out[i]);
+  }
+  return out;
+}
+
+Eigen::Vector3d StereoGeometry::Triangulate(const Eigen::Vector2d& left_pixel,
+                                            const Eigen::Vector2d& right_pixel) const {
+  const Rigid3d left_from_right = rig_.right_from_left.Inverse();
+  const Eigen::Vector3d a = CameraRayFromImage(rig_.left, left_pixel).normalized();
+  const Eigen::Vector3d b =
+      (left_from_right.rotation * CameraRayFromImage(rig_.right, right_pixel)).normalized();
+  const Eigen::Vector3d c = left_from_right.translation;  // right centre, left coordinates
+  // Closest points s a and c + u b: minimise |s a - c - u b|^2.
+  const double ab = a.dot(b), ac = a.dot(c), bc = b.dot(c);
+  const double denominator = 1 - ab * ab;
+  if (denominator < 1e-15) return Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
+  const double s = (ac - ab * bc) / denominator;
+  const double u = (ab * ac - bc) / denominator;
+  return 0.5 * (s * a + c + u * b);
+}
+
+TwoViewGeometryRow StereoGeometry::PairGeometry(const FeatureMatches& inliers) const {
+  const Eigen::Matrix3d R = rig_.right_from_left.rotation.toRotationMatrix();
+  const Eigen::Vector3d& t = rig_.right_from_left.translation;
+  const Eigen::Matrix3d E = Skew(t) * R;
+  const Eigen::Matrix3d F =
+      PinholeMatrix(rig_.right).inverse().transpose() * E * PinholeMatrix(rig_.left).inverse();
+  TwoViewGeometryRow g;
+  g.config = TwoViewConfig::kCalibrated;
+  g.inliers = inliers;
+  g.E = RowMajor(E);
+  g.F = RowMajor(F / F.norm());
+  const Eigen::Quaterniond& q = rig_.right_from_left.rotation;
+  g.qvec = {q.w(), q.x(), q.y(), q.z()};
+  g.tvec = {t.x(), t.y(), t.z()};
+  return g;
+}
+
+}  // namespace benthic

@@ -1,0 +1,82 @@
+#include "benthic/matching/two_view.h"
+
+#include <opencv2/calib3d.hpp>
+#include <opencv2/core/eigen.hpp>
+
+#include <Eigen/Geometry>
+
+namespace benthic {
+namespace {
+
+template <typename M>
+std::array<double, 9> RowMajor(const M& m) {
+  std::array<double, 9> out{};
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) out[3 * r + c] = m(r, c);
+  }
+  return out;
+}
+
+Eigen::Matrix3d PinholeMatrix(const Camera& c) {
+  Eigen::Matrix3d K;
+  K << c.Fx(), 0, c.Cx(), 0, c.Fy(), c.Cy(), 0, 0, 1;
+  return K;
+}
+
+}  // namespace
+
+std::vector<Eigen::Vector2d> KeypointRays(const Camera& camera, const Keypoints& k) {
+  std::vector<Eigen::Vector2d> rays(k.rows);
+  for (int i = 0; i < k.rows; ++i) {
+    rays[i] = CameraRayFromImage(camera, {k.data[i * k.cols], k.data[i * k.cols + 1]}).head<2>();
+  }
+  return rays;
+}
+
+TwoViewGeometryRow VerifyCalibrated(const Camera& camera_a, const std::vector<Eigen::Vector2d>& rays_a,
+                                    const Camera& camera_b, const std::vector<Eigen::Vector2d>& rays_b,
+                                    const FeatureMatches& matches, const VerifyOptions& o) {
+  TwoViewGeometryRow g;
+  g.config = TwoViewConfig::kDegenerate;
+  if (static_cast<int>(matches.size()) < std::max(o.min_inliers, 5)) return g;
+  const double f = 0.25 * (camera_a.Fx() + camera_a.Fy() + camera_b.Fx() + camera_b.Fy());
+  const double cx = 0.5 * (camera_a.Cx() + camera_b.Cx());
+  const double cy = 0.5 * (camera_a.Cy() + camera_b.Cy());
+  std::vector<cv::Point2d> pa, pb;
+  pa.reserve(matches.size());
+  pb.reserve(matches.size());
+  for (const auto& [i, j] : matches) {
+    pa.emplace_back(f * rays_a[i].x() + cx, f * rays_a[i].y() + cy);
+    pb.emplace_back(f * rays_b[j].x() + cx, f * rays_b[j].y() + cy);
+  }
+  const cv::Matx33d K(f, 0, cx, 0, f, cy, 0, 0, 1);
+  cv::Mat mask;
+  const cv::Mat E = cv::findEssentialMat(pa, pb, K, cv::USAC_ACCURATE, o.confidence,
+                                         o.max_error_px, o.max_iterations, mask);
+  if (E.rows != 3 || E.cols != 3 || cv::countNonZero(mask) < o.min_inliers) return g;
+  cv::Mat R, t;
+  cv::recoverPose(E, pa, pb, K, R, t, mask);
+  FeatureMatches inliers;
+  for (std::size_t k = 0; k < matches.size(); ++k) {
+    if (mask.at<unsigned char>(static_cast<int>(k)) != 0) inliers.push_back(matches[k]);
+  }
+  if (static_cast<int>(inliers.size()) < o.min_inliers) return g;
+  Eigen::Matrix3d e, r;
+  Eigen::Vector3d tv;
+  cv::cv2eigen(E, e);
+  cv::cv2eigen(R, r);
+  cv::cv2eigen(t, tv);
+  const Eigen::Matrix3d F =
+      PinholeMatrix(camera_b).inverse().transpose() * e * PinholeMatrix(camera_a).inverse();
+  g.config = TwoViewConfig::kCalibrated;
+  g.inliers = std::move(inliers);
+  g.E = RowMajor(e);
+  g.F = RowMajor(F / F.norm());
+  const Eigen::Quaterniond q(r);
+  g.qvec = {q.w(), q.x(), q.y(), q.z()};
+  tv.normalize();
+  g.tvec = {tv.x(), tv.y(), tv.z()};
+  return g;
+}
+
+}  // namespace benthic

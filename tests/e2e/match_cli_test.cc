@@ -1,0 +1,255 @@
+// benthic-features and benthic-match on a small synthetic survey, as a user runs them, and the
+// real colmap reading what they store.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <map>
+
+#include "benthic/camera/rig.h"
+#include "benthic/core/database.h"
+#include "benthic/core/project.h"
+#include "benthic/image/image.h"
+#include "benthic/image/image_io.h"
+#include "benthic/matching/stereo_check.h"
+#include "testing/testing.h"
+
+namespace fs = std::filesystem;
+
+namespace benthic {
+namespace {
+
+using namespace benthic::testing;
+
+std::string Stage(const std::string& tool, const std::string& project, const std::string& extra = "") {
+  return Quote(Tool(tool)) + " --progress none --project " + Quote(project) + " " + extra;
+}
+
+std::string InitStereo(const std::string& project, const std::string& survey) {
+  return Quote(Tool("benthic-init")) + " --progress none --project " + Quote(project) +
+         " --left " + Quote(survey + "/left") + " --right " + Quote(survey + "/right") +
+         " --calibration " + Quote(survey + "/calibration.yaml");
+}
+
+// One survey for the whole suite: 12 frames of the tank at 340 x 256, colour-corrected.
+class MatchCli : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = new ScratchDir;
+    survey_ = *dir_ / "survey";
+    base_ = *dir_ / "base";
+    const auto run = [](const std::string& command) {
+      const CommandResult r = RunCommand(command);
+      ASSERT_EQ(r.exit_code, 0) << command << "\n" << r.err;
+    };
+    run(Quote(Tool("benthic-synth")) + " --progress none --scene tank --rig highend --scale 0.25 "
+        "--frames 12 --out " + Quote(survey_));
+    run(InitStereo(base_, survey_));
+    run(Stage("benthic-colour", base_));
+  }
+  static void TearDownTestSuite() { delete dir_; }
+
+  // A copy of the colour-corrected project for one test.
+  std::string FreshProject(const std::string& name) {
+    const std::string p = scratch_ / name;
+    fs::copy(base_, p, fs::copy_options::recursive);
+    return p;
+  }
+
+  static ScratchDir* dir_;
+  static std::string survey_, base_;
+  ScratchDir scratch_;
+};
+ScratchDir* MatchCli::dir_ = nullptr;
+std::string MatchCli::survey_;
+std::string MatchCli::base_;
+
+TEST_F(MatchCli, FeaturesForEveryImageThenSkippedUnlessForced) {
+  const std::string p = FreshProject("p");
+  const CommandResult r = RunCommand(Stage("benthic-features", p));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  Database db = Database::Open(DatabasePathOf(p));
+  ASSERT_EQ(db.ReadKeypointImageIds().size(), 24u);
+  for (const auto& image : db.ReadImages()) {
+    const auto k = db.ReadKeypoints(image.image_id);
+    const auto d = db.ReadDescriptors(image.image_id);
+    ASSERT_TRUE(k && d);
+    EXPECT_GT(k->rows, 50) << image.name;
+    EXPECT_EQ(k->cols, 6);
+    EXPECT_EQ(d->rows, k->rows);
+    EXPECT_EQ(d->cols, 128);
+  }
+  const auto first = db.ReadKeypoints(ImageId(1))->data;
+  db.Close();
+  const CommandResult again = RunCommand(Stage("benthic-features", p));
+  ASSERT_EQ(again.exit_code, 0);
+  EXPECT_NE(again.err.find("0 image(s) done"), std::string::npos) << again.err;
+  ASSERT_EQ(RunCommand(Stage("benthic-features", p, "--force")).exit_code, 0);
+  Database after = Database::Open(DatabasePathOf(p));
+  EXPECT_EQ(after.ReadKeypoints(ImageId(1))->data, first);  // deterministic
+  EXPECT_EQ(after.ReadStageRuns().back().stage, "features");
+  EXPECT_EQ(after.ReadStageRuns().back().outcome, "success");
+}
+
+TEST_F(MatchCli, StereoMatchesLieOnTheGroundTruthSurface) {
+  const std::string p = FreshProject("p");
+  ASSERT_EQ(RunCommand(Stage("benthic-features", p)).exit_code, 0);
+  const CommandResult r = RunCommand(Stage("benthic-match", p));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  Project project = Project::Open(p);
+  const Database& db = project.Db();
+  const StereoGeometry geometry(ReadStereoRigs(db).begin()->second);
+  std::map<ImageId, std::string> names;
+  for (const auto& image : db.ReadImages()) names[image.image_id] = image.name;
+  StereoCheck total;
+  for (const auto& frame : db.ReadFrames()) {
+    const auto matches = db.ReadTwoViewGeometry(frame.left_image_id, frame.right_image_id);
+    ASSERT_TRUE(matches.has_value());
+    EXPECT_EQ(matches->config, TwoViewConfig::kCalibrated);
+    const std::string stem = fs::path(names.at(frame.left_image_id)).stem().string();
+    const Image depth = ReadImage(survey_ + "/gt/depth/" + stem + ".tif");
+    const DepthMap truth{depth.Width(), depth.Height(), depth.Pixels()};
+    const StereoCheck c = CheckStereoMatches(geometry, *db.ReadKeypoints(frame.left_image_id),
+                                             *db.ReadKeypoints(frame.right_image_id),
+                                             matches->inliers, truth);
+    total.matches += c.matches;
+    total.within += c.within;
+    total.no_ground_truth += c.no_ground_truth;
+  }
+  EXPECT_GT(total.matches, 12 * 100);
+  // 99.3 % on the full-size survey (benchmarks/matching); these 340 x 256 images lose a little.
+  EXPECT_GE(total.Fraction(), 0.98) << total.within << " of " << total.matches;
+  // Across frames: consecutive left images overlap, so their pairs verify.
+  const auto frames = db.ReadFrames();
+  const auto next = db.ReadTwoViewGeometry(frames[0].left_image_id, frames[1].left_image_id);
+  ASSERT_TRUE(next.has_value());
+  EXPECT_EQ(next->config, TwoViewConfig::kCalibrated);
+  EXPECT_GT(next->inliers.size(), 50u);
+  // Left images only: no right-right pair across frames.
+  EXPECT_FALSE(db.ReadTwoViewGeometry(frames[0].right_image_id, frames[1].right_image_id));
+}
+
+TEST_F(MatchCli, RerunSkipsWhatIsDoneAndModesAndPairsChange) {
+  const std::string p = FreshProject("p");
+  ASSERT_EQ(RunCommand(Stage("benthic-features", p)).exit_code, 0);
+  ASSERT_EQ(RunCommand(Stage("benthic-match", p, "--pairs sequential --overlap 2")).exit_code, 0);
+  // 12 stereo pairs + 11 + 10 sequential pairs.
+  EXPECT_EQ(Database::Open(DatabasePathOf(p)).CountRows("two_view_geometries"), 12 + 21);
+  const CommandResult again = RunCommand(Stage("benthic-match", p, "--pairs sequential --overlap 2"));
+  ASSERT_EQ(again.exit_code, 0);
+  EXPECT_NE(again.err.find("33 pairs already done"), std::string::npos) << again.err;
+  // Mono: every image its own camera: all 24 * 23 / 2 pairs.
+  ASSERT_EQ(RunCommand(Stage("benthic-match", p, "--mono")).exit_code, 0);
+  EXPECT_EQ(Database::Open(DatabasePathOf(p)).CountRows("two_view_geometries"), 276);
+}
+
+TEST_F(MatchCli, RetrievalAndAllImages) {
+  const std::string p = FreshProject("p");
+  ASSERT_EQ(RunCommand(Stage("benthic-features", p)).exit_code, 0);
+  const CommandResult r =
+      RunCommand(Stage("benthic-match", p, "--pairs retrieval --retrieval-k 2 --all-images"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("visual words"), std::string::npos);
+  Database db = Database::Open(DatabasePathOf(p));
+  const auto frames = db.ReadFrames();
+  // Each frame's two most similar frames, 4 image pairs per frame pair: at most 12 * 2 * 4.
+  const std::int64_t rows = db.CountRows("two_view_geometries") - 12;
+  EXPECT_GE(rows, 11 * 4);  // at least a chain through all frames
+  EXPECT_LE(rows, 12 * 2 * 4);
+  EXPECT_EQ(rows % 4, 0);
+}
+
+TEST_F(MatchCli, ColmapMatchesOurFeaturesAndMapsOurMatches) {
+  if (Colmap().empty()) GTEST_SKIP() << "colmap is not installed: skipping";
+  const std::string p = FreshProject("p");
+  ASSERT_EQ(RunCommand(Stage("benthic-features", p)).exit_code, 0);
+  // colmap's own matcher on benthic's features (a copy of the database).
+  const std::string copy = scratch_ / "colmap.db";
+  fs::copy_file(DatabasePathOf(p), copy);
+  const CommandResult m = RunCommand(Quote(Colmap()) + " exhaustive_matcher --database_path " +
+                                     Quote(copy) + " --SiftMatching.use_gpu 0 --SiftMatching.num_threads 2");
+  ASSERT_EQ(m.exit_code, 0) << m.err;
+  EXPECT_GT(Database::Open(copy).CountRows("two_view_geometries"), 20);
+  // colmap's mapper on benthic's matches.
+  ASSERT_EQ(RunCommand(Stage("benthic-match", p)).exit_code, 0);
+  fs::create_directories(scratch_ / "sparse");
+  const std::string root = *Database::Open(DatabasePathOf(p)).Meta("image_root");
+  const CommandResult map = RunCommand(
+      Quote(Colmap()) + " mapper --database_path " + Quote(DatabasePathOf(p)) + " --image_path " +
+      Quote(root) + " --output_path " + Quote(scratch_ / "sparse") +
+      " --Mapper.num_threads 2 --Mapper.multiple_models 0 --Mapper.extract_colors 0 "
+      "--Mapper.ba_global_max_num_iterations 10 --Mapper.ba_local_max_num_iterations 10");
+  ASSERT_EQ(map.exit_code, 0) << map.err;
+  const CommandResult analysed = RunCommand(Quote(Colmap()) + " model_analyzer --path " +
+                                            Quote(scratch_ / "sparse/0"));
+  ASSERT_EQ(analysed.exit_code, 0) << analysed.err;
+  const std::string text = analysed.out + analysed.err;
+  const auto at = text.find("Registered images: ");
+  ASSERT_NE(at, std::string::npos) << text;
+  EXPECT_GE(std::stoi(text.substr(at + 19)), 12) << text;  // of 24 (all, in the runs here)
+}
+
+TEST_F(MatchCli, ImageWithoutTextureHasNoFeaturesAndAWarning) {
+  // A survey of one textured frame and one uniform grey frame.
+  const std::string survey = scratch_ / "blank";
+  const Image source = ReadImage(survey_ + "/left/0001.png");
+  const std::vector<std::uint8_t> grey(std::size_t(source.Width()) * source.Height() * 3, 100);
+  for (const std::string side : {"left", "right"}) {
+    fs::create_directories(survey + "/" + side);
+    fs::copy_file(survey_ + "/" + side + "/0005.png", survey + "/" + side + "/0000.png");
+    WriteImage8(survey + "/" + side + "/0001.png", grey.data(), source.Width(), source.Height(), 3);
+  }
+  fs::copy_file(survey_ + "/calibration.yaml", survey + "/calibration.yaml");
+  const std::string p = scratch_ / "p";
+  ASSERT_EQ(RunCommand(InitStereo(p, survey)).exit_code, 0);
+  const CommandResult r = RunCommand(Stage("benthic-features", p));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("left/0001.png: no features found"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("2 without any"), std::string::npos) << r.err;
+  Database db = Database::Open(DatabasePathOf(p));
+  for (const auto& image : db.ReadImages()) {
+    const auto k = db.ReadKeypoints(image.image_id);
+    ASSERT_TRUE(k.has_value()) << image.name;  // recorded as done, with no rows
+    EXPECT_EQ(k->rows == 0, image.name.find("0001") != std::string::npos) << image.name;
+  }
+  db.Close();
+  const CommandResult m = RunCommand(Stage("benthic-match", p, "--min-depth 0.5 --max-depth 3"));
+  EXPECT_EQ(m.exit_code, 0) << m.err;
+  EXPECT_NE(m.err.find("no stereo matches"), std::string::npos) << m.err;
+}
+
+TEST_F(MatchCli, BadInput) {
+  const std::string p = FreshProject("p");
+  // Matching before features: exit 2, naming what to run.
+  CommandResult r = RunCommand(Stage("benthic-match", p));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("no features"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("benthic-features"), std::string::npos) << r.err;
+  ASSERT_EQ(RunCommand(Stage("benthic-features", p)).exit_code, 0);
+  // An empty depth range.
+  r = RunCommand(Stage("benthic-match", p, "--min-depth 3 --max-depth 2"));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("depth range"), std::string::npos) << r.err;
+  EXPECT_EQ(Database::Open(DatabasePathOf(p)).CountRows("matches"), 0);
+  // Stereo asked for in a mono project.
+  const std::string mono = scratch_ / "mono";
+  ASSERT_EQ(RunCommand(Quote(Tool("benthic-init")) + " --progress none --project " + Quote(mono) +
+                       " --images " + Quote(survey_ + "/left"))
+                .exit_code,
+            0);
+  ASSERT_EQ(RunCommand(Stage("benthic-features", mono)).exit_code, 0);
+  r = RunCommand(Stage("benthic-match", mono, "--stereo"));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("stereo project"), std::string::npos) << r.err;
+  EXPECT_EQ(Database::Open(DatabasePathOf(mono)).CountRows("matches"), 0);
+  // The mono project matches in mono mode.
+  r = RunCommand(Stage("benthic-match", mono));
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(Database::Open(DatabasePathOf(mono)).CountRows("two_view_geometries"), 66);
+  // A project that is not one.
+  r = RunCommand(Stage("benthic-features", scratch_ / "nowhere"));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("nowhere"), std::string::npos) << r.err;
+}
+
+}  // namespace
+}  // namespace benthic

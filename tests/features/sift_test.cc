@@ -1,0 +1,116 @@
+#include "benthic/features/sift.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+namespace benthic {
+namespace {
+
+// Grey noise blobs at many scales: plenty of SIFT features.
+GreyImage8 Textured(int width, int height, unsigned seed) {
+  GreyImage8 image{width, height, std::vector<unsigned char>(std::size_t(width) * height, 128)};
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(0, 1);
+  std::vector<double> v(image.pixels.size(), 0.5);
+  for (int blob = 0; blob < 300; ++blob) {
+    const double cx = u(rng) * width, cy = u(rng) * height, r = 2 + 10 * u(rng);
+    const double amplitude = u(rng) - 0.5;
+    for (int y = std::max(0, int(cy - 3 * r)); y < std::min(height, int(cy + 3 * r)); ++y) {
+      for (int x = std::max(0, int(cx - 3 * r)); x < std::min(width, int(cx + 3 * r)); ++x) {
+        v[std::size_t(y) * width + x] +=
+            amplitude * std::exp(-((x - cx) * (x - cx) + (y - cy) * (y - cy)) / (2 * r * r));
+      }
+    }
+  }
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    image.pixels[i] = static_cast<unsigned char>(std::clamp(v[i], 0.0, 1.0) * 255 + 0.5);
+  }
+  return image;
+}
+
+double DescriptorNorm(const Descriptors& d, int row) {
+  double sum = 0;
+  for (int i = 0; i < 128; ++i) sum += double(d.data[row * 128 + i]) * d.data[row * 128 + i];
+  return std::sqrt(sum);
+}
+
+TEST(Sift, FindsFeaturesInColmapLayout) {
+  const FeatureSet f = ExtractSift(Textured(320, 240, 1), SiftOptions{});
+  ASSERT_GT(f.keypoints.rows, 100);
+  EXPECT_EQ(f.keypoints.cols, 6);
+  EXPECT_EQ(f.descriptors.rows, f.keypoints.rows);
+  EXPECT_EQ(f.descriptors.cols, 128);
+  for (int i = 0; i < f.keypoints.rows; ++i) {
+    const float* k = &f.keypoints.data[i * 6];
+    EXPECT_GE(k[0], 0);
+    EXPECT_LE(k[0], 320);
+    // The affine shape is a scaled rotation.
+    EXPECT_NEAR(k[2], k[5], 1e-4);
+    EXPECT_NEAR(k[3], -k[4], 1e-4);
+    EXPECT_GT(std::hypot(k[2], k[4]), 0.5);
+    // RootSIFT bytes are 512 x a unit vector, less what rounding and the 255 cap take.
+    EXPECT_NEAR(DescriptorNorm(f.descriptors, i), 512, 12);
+  }
+}
+
+TEST(Sift, KeypointOfABlobSitsAtItsCentreInColmapPixels) {
+  // One dark disc on white, centred on OpenCV pixel (40, 30): COLMAP's (40.5, 30.5).
+  GreyImage8 image{81, 61, std::vector<unsigned char>(81 * 61, 255)};
+  for (int y = 0; y < 61; ++y) {
+    for (int x = 0; x < 81; ++x) {
+      const double r2 = (x - 40.0) * (x - 40.0) + (y - 30.0) * (y - 30.0);
+      image.pixels[y * 81 + x] = static_cast<unsigned char>(255 - 200 * std::exp(-r2 / 18.0) + 0.5);
+    }
+  }
+  const FeatureSet f = ExtractSift(image, SiftOptions{});
+  ASSERT_GE(f.keypoints.rows, 1);
+  EXPECT_NEAR(f.keypoints.data[0], 40.5, 0.05);
+  EXPECT_NEAR(f.keypoints.data[1], 30.5, 0.05);
+}
+
+TEST(Sift, PlainSiftDescriptorsAreUnitLengthToo) {
+  SiftOptions o;
+  o.root_sift = false;
+  const FeatureSet f = ExtractSift(Textured(200, 160, 2), o);
+  ASSERT_GT(f.descriptors.rows, 10);
+  for (int i = 0; i < f.descriptors.rows; ++i) EXPECT_NEAR(DescriptorNorm(f.descriptors, i), 512, 4);
+}
+
+TEST(Sift, BlankImageHasNoFeatures) {
+  const GreyImage8 blank{64, 48, std::vector<unsigned char>(64 * 48, 90)};
+  const FeatureSet f = ExtractSift(blank, SiftOptions{});
+  EXPECT_EQ(f.keypoints.rows, 0);
+  EXPECT_EQ(f.descriptors.rows, 0);
+  EXPECT_TRUE(f.keypoints.data.empty());
+}
+
+TEST(Sift, MaxFeaturesKeepsTheStrongest) {
+  SiftOptions o;
+  o.max_features = 50;
+  const FeatureSet f = ExtractSift(Textured(320, 240, 3), o);
+  EXPECT_EQ(f.keypoints.rows, 50);
+}
+
+TEST(Sift, UprightFeaturesHaveNoRotation) {
+  SiftOptions o;
+  o.upright = true;
+  const FeatureSet f = ExtractSift(Textured(320, 240, 4), o);
+  ASSERT_GT(f.keypoints.rows, 50);
+  for (int i = 0; i < f.keypoints.rows; ++i) {
+    EXPECT_EQ(f.keypoints.data[i * 6 + 3], 0.0f);  // -scale sin(0)
+    EXPECT_EQ(f.keypoints.data[i * 6 + 4], 0.0f);
+  }
+}
+
+TEST(Sift, SameImageSameFeatures) {
+  const GreyImage8 image = Textured(320, 240, 5);
+  const FeatureSet a = ExtractSift(image, SiftOptions{});
+  const FeatureSet b = ExtractSift(image, SiftOptions{});
+  EXPECT_EQ(a.keypoints.data, b.keypoints.data);
+  EXPECT_EQ(a.descriptors.data, b.descriptors.data);
+}
+
+}  // namespace
+}  // namespace benthic

@@ -1,0 +1,1 @@
+benthic_test(features sift DEPS benthic::features)

@@ -1,0 +1,64 @@
+#include "benthic/matching/stereo_geometry.h"
+
+#include <gtest/gtest.h>
+
+#include "synthetic_rig.h"
+
+namespace benthic {
+namespace {
+
+using testing::PointsInView;
+using testing::TestRig;
+
+void ExpectRowsAgreeAndDepthsTriangulate(const StereoRig& rig) {
+  const StereoGeometry g(rig);
+  EXPECT_NEAR(g.BaselineM(), 0.12004, 1e-4);
+  for (const auto& p : PointsInView(rig, 200, 0.5, 4.0, 1)) {
+    const Eigen::Vector2d l = ImageFromCamera(rig.left, p);
+    const Eigen::Vector2d r = ImageFromCamera(rig.right, rig.right_from_left * p);
+    const RectifiedPoint a = g.RectifyLeft(l), b = g.RectifyRight(r);
+    EXPECT_NEAR(a.row, b.row, 2e-3);  // float storage of ~500 px values
+    const double disparity = a.column - b.column;
+    ASSERT_GT(disparity, 0);
+    // Depth along the rectified axis: the point's distance along a direction within a few
+    // degrees of the left optical axis.
+    EXPECT_NEAR(g.DepthFromDisparity(disparity), p.z(), 0.03 * p.z());
+    EXPECT_LT((g.Triangulate(l, r) - p).norm(), 1e-9 * p.norm());
+  }
+}
+
+TEST(StereoGeometry, HorizontalRig) { ExpectRowsAgreeAndDepthsTriangulate(TestRig(false)); }
+TEST(StereoGeometry, VerticalRig) { ExpectRowsAgreeAndDepthsTriangulate(TestRig(true)); }
+
+TEST(StereoGeometry, DepthIsExactForAParallelRig) {
+  StereoRig rig = TestRig();
+  rig.right = rig.left;
+  rig.right_from_left = Rigid3d(Eigen::Quaterniond::Identity(), Eigen::Vector3d(-0.1, 0, 0));
+  const StereoGeometry g(rig);
+  for (const auto& p : PointsInView(rig, 50, 0.5, 3.0, 2)) {
+    const RectifiedPoint a = g.RectifyLeft(ImageFromCamera(rig.left, p));
+    const RectifiedPoint b = g.RectifyRight(ImageFromCamera(rig.right, rig.right_from_left * p));
+    EXPECT_NEAR(g.DepthFromDisparity(a.column - b.column), p.z(), 2e-5 * p.z() * p.z() * 100);
+  }
+}
+
+TEST(StereoGeometry, PairGeometryHoldsForCorrespondences) {
+  StereoRig rig = TestRig();
+  for (Camera* c : {&rig.left, &rig.right}) {
+    for (int i = 4; i < 8; ++i) c->params[i] = 0;  // F is exact for undistorted pixels
+  }
+  const StereoGeometry g(rig);
+  const TwoViewGeometryRow geometry = g.PairGeometry({});
+  EXPECT_EQ(geometry.config, TwoViewConfig::kCalibrated);
+  const Eigen::Matrix<double, 3, 3, Eigen::RowMajor> F(geometry.F.data()), E(geometry.E.data());
+  for (const auto& p : PointsInView(rig, 50, 0.5, 3.0, 3)) {
+    const Eigen::Vector3d q = rig.right_from_left * p;
+    const Eigen::Vector2d l = ImageFromCamera(rig.left, p), r = ImageFromCamera(rig.right, q);
+    EXPECT_NEAR(r.homogeneous().dot(F * l.homogeneous()), 0, 1e-9);
+    EXPECT_NEAR((q / q.z()).dot(E * (p / p.z())), 0, 1e-12);
+  }
+  EXPECT_NEAR(Eigen::Vector3d(geometry.tvec[0], geometry.tvec[1], geometry.tvec[2]).norm(), 0.12004, 1e-4);
+}
+
+}  // namespace
+}  // namespace benthic

@@ -1,0 +1,6 @@
+benthic_test(matching stereo_geometry DEPS benthic::matching)
+benthic_test(matching stereo_matcher DEPS benthic::matching)
+benthic_test(matching descriptor_matcher DEPS benthic::matching)
+benthic_test(matching two_view DEPS benthic::matching)
+benthic_test(matching retrieval DEPS benthic::matching)
+benthic_test(matching band_estimate DEPS benthic::matching)
