@@ -3,3 +3,8 @@ add_executable(bench_colour colour/bench_colour.cc)
 target_link_libraries(bench_colour PRIVATE benthic::colour benthic::image benthic::camera
                       benthic::water yaml-cpp)
 benthic_warnings(bench_colour)
+
+add_executable(bench_stereo matching/bench_stereo.cc)
+target_link_libraries(bench_stereo PRIVATE benthic::matching benthic::image benthic::camera
+                      opencv_core opencv_calib3d)
+benthic_warnings(bench_stereo)

@@ -4,9 +4,9 @@
 #
 # Today's main job is what exists of the pipeline: benthic-synth renders a small tank survey
 # with exact ground truth, benthic-init makes a project of it, benthic-colour corrects its
-# colours, and the real colmap program extracts features into that project's database
-# (showing that COLMAP reads our format). The later stages (features, matching, sfm, eval)
-# join this script as they land.
+# colours, benthic-features and benthic-match find and match features, and the real colmap
+# mapper reconstructs a sparse model from benthic's matches (showing that COLMAP reads our
+# format). benthic-sfm and benthic-eval join this script as they land.
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 "$root/tools/setup.sh"
@@ -31,15 +31,24 @@ echo
 echo "== benthic-colour: Greyworld colour correction into the project"
 "$bin/benthic-colour" --project "$project"
 
+echo
+echo "== benthic-features: SIFT on the corrected images"
+"$bin/benthic-features" --project "$project"
+
+echo
+echo "== benthic-match: stereo frames along the calibrated epipolar lines, left images across frames"
+"$bin/benthic-match" --project "$project" --pairs sequential --overlap 5
+
 db="$project/database.db"
+sparse="$out/colmap-sparse"
 if command -v colmap >/dev/null; then
   echo
-  echo "== colmap feature_extractor on benthic's database (COLMAP reads and extends our projects)"
-  # Only the project's images: the survey folder also holds gt/albedo/*.png.
-  sqlite3 "$db" "SELECT name FROM images ORDER BY image_id" > "$out/image-list.txt"
-  colmap feature_extractor --database_path "$db" --image_path "$survey" \
-    --image_list_path "$out/image-list.txt" --SiftExtraction.use_gpu 0 --SiftExtraction.num_threads "$(nproc)" > "$out/colmap.log" 2>&1 \
+  echo "== colmap mapper on benthic's matches (COLMAP reads our projects)"
+  rm -rf "$sparse" && mkdir -p "$sparse"
+  colmap mapper --database_path "$db" --image_path "$survey" --output_path "$sparse" \
+    --Mapper.num_threads "$(nproc)" --Mapper.multiple_models 0 > "$out/colmap.log" 2>&1 \
     || { echo "colmap failed; its log: $out/colmap.log" >&2; exit 1; }
+  colmap model_analyzer --path "$sparse/0" 2>&1 | grep -E "Registered images|Points|Mean reprojection" || true
 fi
 
 echo
@@ -50,7 +59,9 @@ sqlite3 -header -column "$db" "
          (SELECT printf('%.4f m', baseline_m) FROM rigs) AS baseline,
          (SELECT count(*) FROM image_variants WHERE variant = 'colour') AS colour_corrected,
          (SELECT count(*) FROM keypoints) AS images_with_keypoints,
-         (SELECT ifnull(sum(rows), 0) FROM keypoints) AS keypoints;"
+         (SELECT ifnull(sum(rows), 0) FROM keypoints) AS keypoints,
+         (SELECT count(*) FROM two_view_geometries WHERE config = 2) AS verified_pairs,
+         (SELECT ifnull(sum(rows), 0) FROM two_view_geometries WHERE config = 2) AS inlier_matches;"
 echo
 sqlite3 -header -column "$db" "SELECT run_id, stage, outcome, message, started_at FROM stage_runs;"
 cat <<TXT
@@ -62,6 +73,6 @@ Results:
   project           $project
   colour-corrected  $project/images/colour/
   database          $db  (COLMAP 3.8 schema + benthic's rig, frames, stage_runs)
-  colmap log        $out/colmap.log
+  colmap model      $sparse/0  (cameras.bin, images.bin, points3D.bin; log $out/colmap.log)
 Look inside:        sqlite3 $db '.tables'
 TXT

@@ -9,7 +9,8 @@ void SiftOptions::Register(OptionRegistry& r) {
   r.Add("max-features", &max_features, "keep at most this many features per image, the strongest; 0: all");
   r.Add("octave-layers", &octave_layers, "SIFT layers per octave of the scale space");
   r.Add("contrast-threshold", &contrast_threshold,
-        "SIFT contrast threshold (OpenCV's); smaller finds more, weaker features");
+        "SIFT contrast threshold (OpenCV's; 0.02 is COLMAP's default): smaller finds more, "
+        "weaker features");
   r.Add("edge-threshold", &edge_threshold, "SIFT edge threshold; larger keeps more edge-like features");
   r.Add("sigma", &sigma, "SIFT blur of the first octave");
   r.Add("root-sift", &root_sift, "RootSIFT descriptors (L1-normalised, square-rooted), as COLMAP's default");

@@ -7,8 +7,9 @@
 //   descriptors  uint8 rows x 128: the unit-length descriptor (SIFT's own normalisation, or
 //                RootSIFT: L1-normalised, square-rooted) times 512, rounded, clamped at 255
 //                (COLMAP's FeatureDescriptorsToUnsignedByte rule)
-// OpenCV's default contrast threshold (0.04 over 3 layers) is the same peak threshold as
-// COLMAP's default (0.02 / 3 on [0, 1] images), so feature counts are comparable.
+// OpenCV drops extrema whose DoG contrast is below contrast_threshold / octave_layers (on
+// [0, 1] images): its default 0.04 is twice COLMAP's default peak threshold (0.02 / 3), so
+// --contrast-threshold 0.02 finds about as many features as colmap feature_extractor.
 #include "benthic/core/database.h"
 #include "benthic/core/options.h"
 #include "benthic/image/image.h"
