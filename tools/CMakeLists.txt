@@ -9,6 +9,7 @@ endfunction()
 benthic_tool(benthic-init DEPS benthic::init)
 benthic_tool(benthic-synth DEPS benthic::synth)
 benthic_tool(benthic-colour DEPS benthic::colour)
+benthic_tool(benthic-eval DEPS benthic::eval)
 
 # Every executable, for tools/demo.sh (which needs no tests).
-add_custom_target(benthic-tools DEPENDS benthic-init benthic-synth benthic-colour)
+add_custom_target(benthic-tools DEPENDS benthic-init benthic-synth benthic-colour benthic-eval)

@@ -46,7 +46,9 @@ void AddToCli(CLI::App& app, OptionSpec& spec) {
           return app.add_flag(flag, *target, spec.help)
               ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
         } else if constexpr (std::is_same_v<T, std::vector<std::string>>) {
-          return app.add_option(flag, *target, spec.help);  // repeated flags accumulate
+          // Repeated flags accumulate; a positional list also takes the bare words.
+          return app.add_option(spec.positional ? flag + "," + spec.name : flag, *target,
+                                spec.help);
         } else {  // a repeated flag: the last one wins, as in most Unix tools
           return app.add_option(flag, *target, spec.help)
               ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);

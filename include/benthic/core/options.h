@@ -22,6 +22,7 @@ struct OptionSpec {
   std::vector<std::string> choices;  // when non-empty, the value must be one of these
   std::string group;                 // section in --help ("Common" or the stage's own)
   bool config_key = true;            // false for --config itself and one-shot actions
+  bool positional = false;           // also (or only) given as bare words after the flags
   bool given_on_cli = false;         // set by parsing
 };
 

@@ -1,0 +1,45 @@
+#pragma once
+// Camera poses on both sides: the model's from a COLMAP images.txt (cam_from_world per image),
+// the ground truth's from benthic-synth's gt/poses.txt (rig_from_world per frame, the rig frame
+// being the left camera). An image matches frame N when its name lies under a folder called
+// "left" (or has "left" in its name) and the last number in its name is N; right images are
+// not matched (their true pose needs the true rig).
+#include <map>
+#include <string>
+#include <vector>
+
+#include "benthic/camera/rigid3d.h"
+#include "benthic/eval/similarity.h"
+
+namespace benthic {
+
+struct NamedPose {
+  std::string name;         // COLMAP image name, or the frame number for the ground truth
+  Rigid3d cam_from_world;
+};
+
+std::vector<NamedPose> ReadColmapImages(const std::string& path);
+std::map<int, Rigid3d> ReadGroundTruthPoses(const std::string& path);
+
+struct PosePair {
+  std::string name;
+  int frame = 0;
+  Rigid3d model_cam_from_world;
+  Rigid3d gt_cam_from_world;
+};
+std::vector<PosePair> MatchPoses(const std::vector<NamedPose>& model,
+                                 const std::map<int, Rigid3d>& gt);
+
+// The camera centre in world coordinates.
+Eigen::Vector3d CameraCentre(const Rigid3d& cam_from_world);
+
+struct PoseErrors {
+  std::size_t cameras = 0;
+  double position_mean = 0, position_median = 0, position_max = 0;  // metres
+  double rotation_mean = 0, rotation_median = 0, rotation_max = 0;  // degrees
+};
+// Errors of the model's cameras after mapping them into the ground truth's frame with
+// gt_from_model: the centre distance and the angle between the camera orientations.
+PoseErrors ComparePoses(const std::vector<PosePair>& pairs, const Sim3d& gt_from_model);
+
+}  // namespace benthic

@@ -1,0 +1,89 @@
+#include <filesystem>
+#include <sstream>
+
+#include "benthic/core/error.h"
+#include "benthic/eval/eval.h"
+
+namespace fs = std::filesystem;
+
+namespace benthic {
+
+void EvalOptions::Register(OptionRegistry& r) {
+  r.Add("model", &model, "the reconstruction: a .ply mesh or point cloud, an .obj mesh, or a "
+                         "COLMAP sparse model's points3D.txt");
+  r.Add("gt", &gt, "the ground-truth mesh (.ply or .obj; manifold), e.g. a survey's gt/mesh.ply");
+  r.Add("out", &out, "the folder to write metrics.json, table.md/.csv, errors.ply, "
+                     "histogram.svg and heatmap.png into");
+  r.AddChoice("scale", &scale, {"fixed", "free"},
+              "fixed (stereo: the model is metric) or free (mono: also fit a scale)");
+  r.Add("init", &init, "coarse alignment: identity, poses (fit the model's camera centres to "
+                       "the ground truth's), global (FPFH + RANSAC) or a FILE.txt holding a "
+                       "row-major 4x4 gt_from_model");
+  r.AddChoice("crop", &crop, {"gt-bbox", "none"},
+              "gt-bbox: measure only model samples over the ground truth's x-y bounding box; "
+              "none: all");
+  r.Add("label", &label, "the run's name in tables; default: the model's file name");
+  r.Add("icp", &icp, "refine the coarse alignment with robust point-to-plane ICP");
+  r.Add("samples", &samples, "uniform area samples on each side, besides the vertices");
+  r.Add("seed", &seed, "seed of the area sampling and of RANSAC");
+  r.Add("max-distance", &max_distance,
+        "metres: ICP's correspondence limit; fewer than 1% of samples this close is 'no "
+        "overlap'");
+  r.Add("thresholds", &thresholds, "millimetres, comma-separated: the accuracy, completeness "
+                                   "and F-score thresholds");
+  r.Add("clip", &clip, "metres: the top of the error colour scale (errors.ply, heatmap.png)");
+  r.Add("model-poses", &model_poses, "COLMAP images.txt of the model's cameras; default: "
+                                     "images.txt beside a points3D.txt model");
+  r.Add("gt-poses", &gt_poses, "benthic-synth poses.txt; default: poses.txt beside --gt");
+  r.Add("heatmap-size", &heatmap_size, "pixels along the heatmap's longer side");
+  r.Add("bins", &bins, "histogram bars between 0 and --clip (one more for larger errors)");
+}
+
+std::vector<double> EvalOptions::ThresholdsMetres() const {
+  std::vector<double> values;
+  std::stringstream list(thresholds);
+  std::string item;
+  while (std::getline(list, item, ',')) {
+    double mm = 0;
+    try {
+      std::size_t used = 0;
+      mm = std::stod(item, &used);
+      if (item.find_first_not_of(" ", used) != std::string::npos) throw std::invalid_argument(item);
+    } catch (const std::exception&) {
+      throw BadInput("--thresholds '" + thresholds + "': '" + item + "' is not a number of mm");
+    }
+    if (!(mm > 0)) throw BadInput("--thresholds '" + thresholds + "': each must be above 0 mm");
+    values.push_back(mm / 1000);
+  }
+  if (values.empty()) throw BadInput("--thresholds is empty; give e.g. 5,10,20 (mm)");
+  return values;
+}
+
+std::string EvalOptions::Label() const {
+  return label.empty() ? fs::path(model).filename().string() : label;
+}
+
+void EvalOptions::Check() const {
+  if (model.empty()) throw BadInput("--model is required: the reconstruction to evaluate");
+  if (gt.empty()) throw BadInput("--gt is required: the ground-truth mesh");
+  if (out.empty()) throw BadInput("--out is required: the folder to write the reports into");
+  const bool named = init == "identity" || init == "poses" || init == "global";
+  if (!named && fs::path(init).extension() != ".txt") {
+    throw BadInput("--init '" + init + "': must be identity, poses, global or a FILE.txt with a "
+                   "4x4 matrix");
+  }
+  if (samples < 0) throw BadInput("--samples must be 0 or more, got " + std::to_string(samples));
+  if (seed < 0) throw BadInput("--seed must not be negative, got " + std::to_string(seed));
+  if (!(max_distance > 0)) throw BadInput("--max-distance must be above 0 m");
+  if (!(clip > 0)) throw BadInput("--clip must be above 0 m");
+  if (heatmap_size < 64 || heatmap_size > 8192) {
+    throw BadInput("--heatmap-size must be between 64 and 8192, got " +
+                   std::to_string(heatmap_size));
+  }
+  if (bins < 1 || bins > 1000) {
+    throw BadInput("--bins must be between 1 and 1000, got " + std::to_string(bins));
+  }
+  ThresholdsMetres();
+}
+
+}  // namespace benthic

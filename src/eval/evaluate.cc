@@ -1,0 +1,206 @@
+// The benthic-eval stage: read, align, measure, write (the steps of eval.h).
+#include <filesystem>
+#include <limits>
+
+#include "benthic/core/atomic_file.h"
+#include "benthic/core/error.h"
+#include "benthic/core/logging.h"
+#include "benthic/eval/coarse_alignment.h"
+#include "benthic/eval/crop.h"
+#include "benthic/eval/eval.h"
+#include "benthic/eval/report.h"
+#include "benthic/eval/sampling.h"
+
+namespace fs = std::filesystem;
+
+namespace benthic {
+namespace {
+
+constexpr std::size_t kIcpPoints = 50000;  // ICP uses an even subset of the model samples
+
+struct Inputs {
+  Model model, gt;
+  std::vector<PosePair> poses;  // matched cameras; empty when either side has none
+};
+
+std::string DefaultModelPoses(const EvalOptions& o) {
+  if (!o.model_poses.empty()) return o.model_poses;
+  const fs::path beside = fs::path(o.model).parent_path() / "images.txt";
+  return fs::exists(beside) ? beside.string() : "";
+}
+
+std::string DefaultGtPoses(const EvalOptions& o) {
+  if (!o.gt_poses.empty()) return o.gt_poses;
+  const fs::path beside = fs::path(o.gt).parent_path() / "poses.txt";
+  return fs::exists(beside) ? beside.string() : "";
+}
+
+Inputs ReadInputs(const EvalOptions& o) {
+  Inputs in;
+  in.gt = ReadModel(o.gt);
+  CheckManifoldMesh(in.gt);
+  in.model = ReadModel(o.model);
+  const std::string model_poses = DefaultModelPoses(o), gt_poses = DefaultGtPoses(o);
+  if (o.init == "poses" && (model_poses.empty() || gt_poses.empty())) {
+    throw BadInput("--init poses needs the model's COLMAP images.txt (--model-poses) and the "
+                   "ground truth's poses.txt (--gt-poses); " +
+                   std::string(model_poses.empty() ? "--model-poses" : "--gt-poses") +
+                   " is not given and not found beside the file");
+  }
+  if (!model_poses.empty() && !gt_poses.empty()) {
+    in.poses = MatchPoses(ReadColmapImages(model_poses), ReadGroundTruthPoses(gt_poses));
+  }
+  return in;
+}
+
+Sim3d CoarseAlign(const EvalOptions& o, const Inputs& in, const SurfaceSamples& model_samples,
+                  EvalResult& result) {
+  if (o.init == "identity") return Sim3d();
+  if (o.init == "poses") return FitCameraCentres(in.poses, o.FreeScale());
+  if (o.init == "global") {
+    GlobalRegistrationOptions g;
+    g.seed = static_cast<std::uint64_t>(o.seed);
+    result.global = RegisterGlobally(model_samples.points, SampleSurface(in.gt, 100000, o.seed + 2).points, g);
+    return result.global->gt_from_model;
+  }
+  return ReadTransformFile(o.init);
+}
+
+std::vector<Eigen::Vector3d> EvenSubset(const std::vector<Eigen::Vector3d>& points,
+                                        std::size_t count) {
+  if (points.size() <= count) return points;
+  std::vector<Eigen::Vector3d> subset;
+  subset.reserve(count);
+  for (std::size_t k = 0; k < count; ++k) subset.push_back(points[k * points.size() / count]);
+  return subset;
+}
+
+Model Transformed(const Model& model, const Sim3d& gt_from_model) {
+  Model moved = model;
+  for (auto& v : moved.vertices) v = gt_from_model * v;
+  return moved;
+}
+
+// The RGB distance between a model sample's colour and the ground truth's at its closest point.
+double ColourDistance(const Model& gt, const SurfaceHit& hit, const Eigen::Vector3f& colour) {
+  const Eigen::Vector3i& f = gt.faces[hit.face];
+  const Eigen::Vector3d a = gt.vertices[f[0]], b = gt.vertices[f[1]], c = gt.vertices[f[2]];
+  const Eigen::Vector3d n = (b - a).cross(c - a);
+  const double area = n.squaredNorm();
+  const double wb = (hit.point - a).cross(c - a).dot(n) / area;
+  const double wc = (b - a).cross(hit.point - a).dot(n) / area;
+  const Eigen::Vector3f gt_colour = static_cast<float>(1 - wb - wc) * gt.colours[f[0]] +
+                                    static_cast<float>(wb) * gt.colours[f[1]] +
+                                    static_cast<float>(wc) * gt.colours[f[2]];
+  return (gt_colour - colour).norm();
+}
+
+struct Measured {
+  std::vector<double> vertex_errors;  // NaN where cropped out
+  std::vector<double> model_to_gt, gt_to_model, photometric;
+};
+
+Measured Measure(const EvalOptions& o, const Inputs& in, const TriangleSurface& gt_surface,
+                 const Model& aligned, const SurfaceSamples& samples, const Sim3d& gt_from_model,
+                 const ToolContext& context, EvalResult& result) {
+  Measured m;
+  std::vector<Eigen::Vector3d> moved(samples.points.size());
+  for (std::size_t i = 0; i < moved.size(); ++i) moved[i] = gt_from_model * samples.points[i];
+  std::vector<bool> keep(moved.size(), true);
+  if (o.crop == "gt-bbox") keep = CropToFootprint(moved, FootprintOf(in.gt));
+  const std::vector<SurfaceHit> hits =
+      gt_surface.Closest(moved, {&context.progress, "eval", "distances model -> gt"});
+  m.vertex_errors.assign(samples.vertex_count, std::numeric_limits<double>::quiet_NaN());
+  const bool colour = samples.colours.size() == moved.size() && in.gt.HasColour();
+  std::size_t near = 0;
+  for (std::size_t i = 0; i < hits.size(); ++i) {
+    if (!keep[i]) continue;
+    if (i < samples.vertex_count) m.vertex_errors[i] = hits[i].distance;
+    m.model_to_gt.push_back(hits[i].distance);
+    near += hits[i].distance <= o.max_distance;
+    if (colour) m.photometric.push_back(ColourDistance(in.gt, hits[i], samples.colours[i]));
+  }
+  result.cropped_out = moved.size() - m.model_to_gt.size();
+  if (m.model_to_gt.empty() || near < std::max<std::size_t>(1, m.model_to_gt.size() / 100)) {
+    throw BadInput("no overlap after alignment: " + std::to_string(near) + " of " +
+                   std::to_string(m.model_to_gt.size()) + " model samples (after --crop " +
+                   o.crop + ") lie within --max-distance of " + o.gt + " (model " + o.model +
+                   "); check --init and --scale");
+  }
+  const SurfaceSamples gt_samples = SampleSurface(in.gt, o.samples, o.seed + 1);
+  const QueryProgress reverse{&context.progress, "eval", "distances gt -> model"};
+  const std::vector<SurfaceHit> back =
+      aligned.IsMesh() ? TriangleSurface(aligned).Closest(gt_samples.points, reverse)
+                       : PointCloudIndex(aligned.vertices).Nearest(gt_samples.points, reverse);
+  for (const auto& hit : back) m.gt_to_model.push_back(hit.distance);
+  return m;
+}
+
+void WriteReports(const EvalOptions& o, const EvalResult& result, const Model& aligned,
+                  const Measured& m) {
+  fs::create_directories(o.out);
+  const fs::path out(o.out);
+  const std::string metrics = MetricsJson(result);
+  const std::vector<TableEntry> rows = {TableEntryOf(metrics, "this run")};
+  WriteFileAtomic((out / "metrics.json").string(), metrics);
+  WriteFileAtomic((out / "table.md").string(), TableMarkdown(rows));
+  WriteFileAtomic((out / "table.csv").string(), TableCsv(rows));
+  WriteErrorsPly((out / "errors.ply").string(), aligned, m.vertex_errors, o.clip);
+  WriteFileAtomic((out / "histogram.svg").string(),
+                  HistogramSvg(m.model_to_gt, o.clip, o.bins, result.label + ": model to ground truth"));
+  WriteHeatmap((out / "heatmap.png").string(),
+               RenderHeatmap(aligned, m.vertex_errors, o.clip, o.heatmap_size));
+}
+
+void CheckOutput(const EvalOptions& o, bool force) {
+  if (!force && fs::exists(fs::path(o.out) / "metrics.json")) {
+    throw BadInput("--out " + o.out + " already holds a benthic-eval run (metrics.json); pass "
+                   "--force to replace it");
+  }
+  CheckDirectoryCanBeWritten(o.out);
+}
+
+}  // namespace
+
+EvalSummary Evaluate(const EvalOptions& o, const ToolContext& context) {
+  CheckOutput(o, context.common.force);
+  const Inputs in = ReadInputs(o);
+  EvalResult result;
+  result.label = o.Label();
+  result.model_path = o.model;
+  result.gt_path = o.gt;
+  result.options_json = context.run.options_json;
+  result.init = o.init;
+  result.scale_mode = o.scale;
+  result.crop = o.crop;
+  result.clip = o.clip;
+  result.model_is_mesh = in.model.IsMesh();
+  const SurfaceSamples samples = SampleSurface(in.model, o.samples, o.seed);
+  result.coarse_gt_from_model = CoarseAlign(o, in, samples, result);
+  result.gt_from_model = result.coarse_gt_from_model;
+  const TriangleSurface gt_surface(in.gt);
+  if (o.icp) {
+    IcpOptions icp;
+    icp.free_scale = o.FreeScale();
+    icp.max_distance = o.max_distance;
+    icp.progress = &context.progress;
+    result.icp = RefineAlignment(gt_surface, EvenSubset(samples.points, kIcpPoints),
+                                 result.coarse_gt_from_model, icp);
+    result.gt_from_model = result.icp->gt_from_model;
+  }
+  const Model aligned = Transformed(in.model, result.gt_from_model);
+  const Measured m = Measure(o, in, gt_surface, aligned, samples, result.gt_from_model, context, result);
+  result.model_samples = m.model_to_gt.size();
+  result.gt_samples = m.gt_to_model.size();
+  result.model_to_gt = Summarise(m.model_to_gt);
+  result.gt_to_model = Summarise(m.gt_to_model);
+  result.hausdorff = std::max(result.model_to_gt.max, result.gt_to_model.max);
+  for (double t : o.ThresholdsMetres()) result.scores.push_back(ScoreAt(m.model_to_gt, m.gt_to_model, t));
+  if (!m.photometric.empty()) result.photometric = Summarise(m.photometric);
+  if (!in.poses.empty()) result.poses = ComparePoses(in.poses, result.gt_from_model);
+  WriteReports(o, result, aligned, m);
+  return {result.model_to_gt.mean, result.model_to_gt.std, result.hausdorff,
+          result.gt_from_model.scale, result.model_samples, result.gt_samples};
+}
+
+}  // namespace benthic

@@ -1,0 +1,119 @@
+// histogram.svg: the distribution of the model -> gt distances, bars coloured by the error
+// scale, with the mean and the median marked.
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "benthic/eval/colour_map.h"
+#include "benthic/eval/report.h"
+#include "benthic/eval/statistics.h"
+
+namespace benthic {
+namespace {
+
+constexpr double kWidth = 760, kHeight = 400, kLeft = 70, kRight = 90, kTop = 44, kBottom = 56;
+
+std::string Hex(const Eigen::Vector3f& c) {
+  char text[8];
+  std::snprintf(text, sizeof text, "#%02x%02x%02x", static_cast<int>(std::lround(c.x() * 255)),
+                static_cast<int>(std::lround(c.y() * 255)),
+                static_cast<int>(std::lround(c.z() * 255)));
+  return text;
+}
+
+std::string Escape(const std::string& text) {
+  std::string out;
+  for (char c : text) {
+    if (c == '<') out += "&lt;";
+    else if (c == '>') out += "&gt;";
+    else if (c == '&') out += "&amp;";
+    else if (c == '"') out += "&quot;";
+    else out += c;
+  }
+  return out;
+}
+
+std::string Short(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3g", value);
+  return text;
+}
+
+// A round step for about `count` ticks up to `top`.
+double NiceStep(double top, int count) {
+  const double raw = top / count;
+  const double power = std::pow(10, std::floor(std::log10(raw)));
+  for (double m : {1.0, 2.0, 2.5, 5.0, 10.0}) {
+    if (m * power >= raw) return m * power;
+  }
+  return 10 * power;
+}
+
+}  // namespace
+
+std::string HistogramSvg(const std::vector<double>& errors, double clip, int bins,
+                         const std::string& title) {
+  std::vector<double> counts(bins + 1, 0);  // the last: at or above clip
+  for (double e : errors) counts[std::min(bins, static_cast<int>(e / clip * bins))] += 1;
+  const double total = std::max<double>(1, static_cast<double>(errors.size()));
+  for (double& c : counts) c = 100 * c / total;  // percent
+  const double top = std::max(1e-9, *std::max_element(counts.begin(), counts.end()));
+  const double step = NiceStep(top, 5), y_max = std::ceil(top / step) * step;
+  const double plot_w = kWidth - kLeft - kRight, plot_h = kHeight - kTop - kBottom;
+  const double bar_w = plot_w / (bins + 1.5);
+  const auto x_of = [&](double error) { return kLeft + error / clip * bins * bar_w; };
+  const auto y_of = [&](double percent) { return kTop + plot_h * (1 - percent / y_max); };
+
+  std::ostringstream svg;
+  svg << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << kWidth << "\" height=\""
+      << kHeight << "\" viewBox=\"0 0 " << kWidth << " " << kHeight
+      << "\" font-family=\"sans-serif\" font-size=\"12\">\n"
+      << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n"
+      << "<text x=\"" << kWidth / 2 << "\" y=\"24\" text-anchor=\"middle\" font-size=\"15\">"
+      << Escape(title) << "</text>\n";
+  for (double y = 0; y <= y_max + 1e-12; y += step) {  // horizontal grid and y labels
+    svg << "<line x1=\"" << kLeft << "\" x2=\"" << kLeft + plot_w << "\" y1=\"" << y_of(y)
+        << "\" y2=\"" << y_of(y) << "\" stroke=\"#dddddd\"/>\n"
+        << "<text x=\"" << kLeft - 6 << "\" y=\"" << y_of(y) + 4 << "\" text-anchor=\"end\">"
+        << y << "</text>\n";
+  }
+  for (int b = 0; b <= bins; ++b) {
+    const double x = b < bins ? kLeft + b * bar_w : kLeft + (bins + 0.5) * bar_w;
+    const double error = b < bins ? (b + 0.5) * clip / bins : clip;
+    svg << "<rect x=\"" << x << "\" y=\"" << y_of(counts[b]) << "\" width=\"" << bar_w * 0.92
+        << "\" height=\"" << y_of(0) - y_of(counts[b]) << "\" fill=\""
+        << Hex(ErrorColour(error, clip)) << "\"/>\n";
+  }
+  for (int t = 0; t <= 4; ++t) {  // x ticks at the legend's stops
+    const double e = clip * t / 4;
+    svg << "<line x1=\"" << x_of(e) << "\" x2=\"" << x_of(e) << "\" y1=\"" << y_of(0)
+        << "\" y2=\"" << y_of(0) + 5 << "\" stroke=\"black\"/>\n"
+        << "<text x=\"" << x_of(e) << "\" y=\"" << y_of(0) + 19 << "\" text-anchor=\"middle\">"
+        << e << "</text>\n";
+  }
+  svg << "<text x=\"" << kLeft + (bins + 1) * bar_w << "\" y=\"" << y_of(0) + 19
+      << "\" text-anchor=\"middle\">&#8805;" << clip << "</text>\n"
+      << "<line x1=\"" << kLeft << "\" x2=\"" << kLeft + plot_w << "\" y1=\"" << y_of(0)
+      << "\" y2=\"" << y_of(0) << "\" stroke=\"black\"/>\n"
+      << "<line x1=\"" << kLeft << "\" x2=\"" << kLeft << "\" y1=\"" << kTop << "\" y2=\""
+      << y_of(0) << "\" stroke=\"black\"/>\n"
+      << "<text x=\"" << kLeft + plot_w / 2 << "\" y=\"" << kHeight - 12
+      << "\" text-anchor=\"middle\">distance to the ground truth [m]</text>\n"
+      << "<text transform=\"translate(18," << kTop + plot_h / 2
+      << ") rotate(-90)\" text-anchor=\"middle\">samples [%]</text>\n";
+  const ErrorStats stats = Summarise(errors);
+  const std::pair<const char*, double> marks[] = {{"mean", stats.mean}, {"median", stats.median}};
+  for (int k = 0; k < 2; ++k) {
+    const double x = x_of(std::min(marks[k].second, clip));
+    svg << "<line x1=\"" << x << "\" x2=\"" << x << "\" y1=\"" << kTop << "\" y2=\"" << y_of(0)
+        << "\" stroke=\"black\" stroke-dasharray=\"" << (k ? "2,3" : "6,3") << "\"/>\n"
+        << "<text x=\"" << kWidth - kRight + 8 << "\" y=\"" << kTop + 14 + 18 * k << "\">"
+        << (k ? "&#183;&#183; " : "-- ") << marks[k].first << " " << Short(marks[k].second)
+        << " m</text>\n";
+  }
+  svg << "<text x=\"" << kWidth - kRight + 8 << "\" y=\"" << kTop + 50 << "\">n = "
+      << errors.size() << "</text>\n</svg>\n";
+  return svg.str();
+}
+
+}  // namespace benthic

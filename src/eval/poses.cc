@@ -1,0 +1,87 @@
+// Ground-truth poses, matching model images to frames, and camera-pose errors.
+#include "benthic/eval/poses.h"
+
+#include <algorithm>
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+#include "benthic/core/error.h"
+#include "benthic/eval/statistics.h"
+
+namespace benthic {
+
+std::map<int, Rigid3d> ReadGroundTruthPoses(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw BadInput(path + ": cannot be read (missing or not readable)");
+  std::string line;
+  std::getline(in, line);
+  if (line.rfind("# benthic-synth poses", 0) != 0) {
+    throw BadInput(path + ": not a benthic-synth poses file (its first line must be "
+                   "'# benthic-synth poses 1')");
+  }
+  std::map<int, Rigid3d> poses;
+  std::size_t number = 1;
+  while (std::getline(in, line)) {
+    ++number;
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream words(line);
+    int frame;
+    double qw, qx, qy, qz, tx, ty, tz;
+    if (!(words >> frame >> qw >> qx >> qy >> qz >> tx >> ty >> tz)) {
+      throw BadInput(path + " line " + std::to_string(number) +
+                     ": expected FRAME QW QX QY QZ TX TY TZ");
+    }
+    poses[frame] = Rigid3d(Eigen::Quaterniond(qw, qx, qy, qz).normalized(), {tx, ty, tz});
+  }
+  return poses;
+}
+
+std::vector<PosePair> MatchPoses(const std::vector<NamedPose>& model,
+                                 const std::map<int, Rigid3d>& gt) {
+  static const std::regex kLastNumber(R"((\d+)\D*$)");
+  std::vector<PosePair> pairs;
+  for (const NamedPose& pose : model) {
+    std::string lower = pose.name;
+    std::transform(lower.begin(), lower.end(), lower.begin(), ::tolower);
+    if (lower.find("left") == std::string::npos) continue;
+    std::smatch match;
+    if (!std::regex_search(pose.name, match, kLastNumber)) continue;
+    const int frame = std::stoi(match[1]);
+    const auto it = gt.find(frame);
+    if (it == gt.end()) continue;
+    pairs.push_back({pose.name, frame, pose.cam_from_world, it->second});
+  }
+  return pairs;
+}
+
+Eigen::Vector3d CameraCentre(const Rigid3d& cam_from_world) {
+  return cam_from_world.Inverse().translation;
+}
+
+PoseErrors ComparePoses(const std::vector<PosePair>& pairs, const Sim3d& gt_from_model) {
+  std::vector<double> positions, rotations;
+  for (const PosePair& p : pairs) {
+    const Eigen::Vector3d centre = gt_from_model * CameraCentre(p.model_cam_from_world);
+    positions.push_back((centre - CameraCentre(p.gt_cam_from_world)).norm());
+    // The model camera's orientation in the gt frame: R_cam_from_model * R_gt_from_model^T.
+    const Eigen::Matrix3d model_in_gt =
+        p.model_cam_from_world.rotation.toRotationMatrix() * gt_from_model.rotation.transpose();
+    const Eigen::Matrix3d difference =
+        model_in_gt * p.gt_cam_from_world.rotation.toRotationMatrix().transpose();
+    rotations.push_back(Eigen::AngleAxisd(difference).angle() * 180 / M_PI);
+  }
+  PoseErrors errors;
+  errors.cameras = pairs.size();
+  if (pairs.empty()) return errors;
+  const ErrorStats position = Summarise(positions), rotation = Summarise(rotations);
+  errors.position_mean = position.mean;
+  errors.position_median = position.median;
+  errors.position_max = position.max;
+  errors.rotation_mean = rotation.mean;
+  errors.rotation_median = rotation.median;
+  errors.rotation_max = rotation.max;
+  return errors;
+}
+
+}  // namespace benthic

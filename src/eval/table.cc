@@ -1,0 +1,159 @@
+// The study-style table: one run from its metrics.json, or several (benthic-eval table).
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "benthic/core/atomic_file.h"
+#include "benthic/core/error.h"
+#include "benthic/eval/eval.h"
+#include "benthic/eval/report.h"
+
+namespace fs = std::filesystem;
+
+namespace benthic {
+namespace {
+
+std::vector<std::string> Header(const std::vector<double>& thresholds) {
+  std::vector<std::string> h = {"System",     "Mean [m]",     "Std Dev [m]", "RMS [m]",
+                                "Median [m]", "P95 [m]",      "Max [m]",     "Hausdorff [m]",
+                                "GT->Model Mean [m]"};
+  for (double t : thresholds) {
+    std::ostringstream name;
+    name << "F@" << std::lround(t * 1000) << "mm";
+    h.push_back(name.str());
+  }
+  h.push_back("Scale");
+  return h;
+}
+
+std::string Format(double value, const char* format) {
+  char text[64];
+  std::snprintf(text, sizeof text, format, value);
+  return text;
+}
+
+std::string CsvField(const std::string& text) {
+  if (text.find_first_of(",\"\n") == std::string::npos) return text;
+  std::string quoted = "\"";
+  for (char c : text) quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return quoted + "\"";
+}
+
+void CheckSameThresholds(const std::vector<TableEntry>& rows) {
+  for (const TableEntry& row : rows) {
+    if (row.thresholds != rows.front().thresholds) {
+      throw BadInput("run '" + row.label + "' used other --thresholds than run '" +
+                     rows.front().label + "'; a table needs the same thresholds in every row");
+    }
+  }
+}
+
+}  // namespace
+
+TableEntry TableEntryOf(const std::string& metrics_json, const std::string& source) {
+  TableEntry e;
+  try {
+    const nlohmann::json j = nlohmann::json::parse(metrics_json);
+    if (j.value("format", "") != "benthic-eval-metrics") {
+      throw BadInput(source + ": not a benthic-eval metrics.json (no format "
+                     "'benthic-eval-metrics')");
+    }
+    if (j.at("version").get<int>() > 1) {
+      throw BadInput(source + ": metrics version " + std::to_string(j.at("version").get<int>()) +
+                     " is newer than this benthic-eval reads (1); update benthic");
+    }
+    e.label = j.at("label").get<std::string>();
+    const auto& m = j.at("model_to_gt");
+    e.values = {m.at("mean"),   m.at("std"), m.at("rms"),
+                m.at("median"), m.at("p95"), m.at("max"),
+                j.at("hausdorff").at("symmetric"), j.at("gt_to_model").at("mean")};
+    for (const auto& t : j.at("thresholds")) {
+      e.thresholds.push_back(t.at("threshold_m"));
+      e.values.push_back(t.at("f_score"));
+    }
+    e.values.push_back(j.at("alignment").at("gt_from_model").at("scale"));
+  } catch (const nlohmann::json::exception& error) {
+    throw BadInput(source + ": not a valid benthic-eval metrics.json (" + error.what() + ")");
+  }
+  return e;
+}
+
+std::string TableMarkdown(const std::vector<TableEntry>& rows) {
+  if (rows.empty()) return "";
+  CheckSameThresholds(rows);
+  const std::vector<std::string> header = Header(rows.front().thresholds);
+  std::string out = "|";
+  for (const auto& h : header) out += " " + h + " |";
+  out += "\n|---|";
+  for (std::size_t i = 1; i < header.size(); ++i) out += "---:|";
+  out += "\n";
+  for (const TableEntry& row : rows) {
+    out += "| " + row.label + " |";
+    for (std::size_t i = 0; i < row.values.size(); ++i) {
+      const bool fraction = i + 1 < row.values.size() && i >= 8;  // F-scores
+      out += ' ';
+      out += Format(row.values[i], i + 1 == row.values.size() ? "%.5f" : fraction ? "%.3f" : "%.4f");
+      out += " |";
+    }
+    out += "\n";
+  }
+  return out;
+}
+
+std::string TableCsv(const std::vector<TableEntry>& rows) {
+  if (rows.empty()) return "";
+  CheckSameThresholds(rows);
+  std::string out;
+  const std::vector<std::string> header = Header(rows.front().thresholds);
+  for (std::size_t i = 0; i < header.size(); ++i) {
+    if (i) out += ',';
+    out += CsvField(header[i]);
+  }
+  out += "\n";
+  for (const TableEntry& row : rows) {
+    out += CsvField(row.label);
+    for (double v : row.values) {
+      out += ',';
+      out += Format(v, "%.9g");
+    }
+    out += "\n";
+  }
+  return out;
+}
+
+void TableOptions::Register(OptionRegistry& r) {
+  r.Add("runs", &runs, "benthic-eval output folders (or their metrics.json), one row each")
+      .positional = true;
+  r.Add("out", &out, "the Markdown table to write (table.csv is written beside it)");
+}
+
+void TableOptions::Check() const {
+  if (runs.empty()) throw BadInput("benthic-eval table: give one or more eval folders");
+  if (out.empty()) throw BadInput("--out is required: the table.md to write");
+  if (fs::path(out).extension() != ".md") {
+    throw BadInput("--out " + out + ": the table must be a .md file (the .csv goes beside it)");
+  }
+}
+
+std::size_t AssembleTable(const TableOptions& options) {
+  std::vector<TableEntry> rows;
+  for (const std::string& run : options.runs) {
+    const std::string path = fs::is_directory(run) ? (fs::path(run) / "metrics.json").string() : run;
+    std::ifstream in(path);
+    if (!in) throw BadInput(path + ": cannot be read (is " + run + " a benthic-eval --out folder?)");
+    std::stringstream text;
+    text << in.rdbuf();
+    rows.push_back(TableEntryOf(text.str(), path));
+  }
+  const std::string markdown = TableMarkdown(rows), csv = TableCsv(rows);
+  CheckDirectoryCanBeWritten(fs::path(options.out).parent_path().empty()
+                                 ? "."
+                                 : fs::path(options.out).parent_path().string());
+  WriteFileAtomic(options.out, markdown);
+  WriteFileAtomic(fs::path(options.out).replace_extension(".csv").string(), csv);
+  return rows.size();
+}
+
+}  // namespace benthic
