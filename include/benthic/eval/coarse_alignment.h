@@ -14,8 +14,12 @@ namespace benthic {
 // similarity. Throws BadInput naming the file otherwise.
 Sim3d ReadTransformFile(const std::string& path);
 
-// gt_from_model minimising sum |c_gt - S c_model|^2 over the matched cameras (Umeyama); scale
-// 1 unless `free_scale`. Throws BadInput when fewer than 3 cameras match or they are collinear.
+// gt_from_model from the matched cameras, scale 1 unless `free_scale`. When the centres span a
+// plane (second singular value >= 5% of the first): Umeyama's fit minimising
+// sum |c_gt - S c_model|^2. When they lie (nearly) on a line, a straight transect, the rotation
+// about the line is not fixed by the centres: the rotation is then the chordal mean of the
+// camera orientations and only scale and translation come from the centres (least squares).
+// Throws BadInput when fewer than 2 cameras match or all sit in one place.
 Sim3d FitCameraCentres(const std::vector<PosePair>& pairs, bool free_scale);
 
 }  // namespace benthic

@@ -1,0 +1,132 @@
+// The reports: metrics.json and the table made from it, errors.ply colours, the histogram's
+// bars and the heatmap's pixels.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+#include <regex>
+
+#include "benthic/eval/colour_map.h"
+#include "benthic/eval/report.h"
+#include "eval/shapes.h"
+#include "testing/testing.h"
+
+namespace benthic {
+namespace {
+
+using namespace benthic::testing;
+
+EvalResult Result(const std::string& label, double mean) {
+  EvalResult r;
+  r.label = label;
+  r.init = "identity";
+  r.scale_mode = "fixed";
+  r.crop = "none";
+  r.model_to_gt.mean = mean;
+  r.model_to_gt.std = 0.02;
+  r.model_to_gt.max = 0.3;
+  r.gt_to_model.max = 0.4;
+  r.hausdorff = 0.4;
+  r.scores = {{0.005, 0.1, 0.2, 0.1333}, {0.01, 0.5, 0.5, 0.5}};
+  r.gt_from_model.scale = 1.25;
+  return r;
+}
+
+TEST(Report, MetricsJsonCarriesTheFiguresAndTheLegend) {
+  const nlohmann::json j = nlohmann::json::parse(MetricsJson(Result("stereo", 0.021)));
+  EXPECT_EQ(j["format"], "benthic-eval-metrics");
+  EXPECT_EQ(j["version"], 1);
+  EXPECT_DOUBLE_EQ(j["model_to_gt"]["mean"].get<double>(), 0.021);
+  EXPECT_DOUBLE_EQ(j["hausdorff"]["symmetric"].get<double>(), 0.4);
+  EXPECT_DOUBLE_EQ(j["alignment"]["gt_from_model"]["scale"].get<double>(), 1.25);
+  EXPECT_DOUBLE_EQ(j["legend"]["clip_m"].get<double>(), 0.12);
+  EXPECT_EQ(j["legend"]["stops"][4]["rgb"], nlohmann::json({255, 0, 0}));
+  EXPECT_TRUE(j["photometric"].is_null());
+}
+
+TEST(Report, TableInTheStudysLayout) {
+  const std::vector<TableEntry> rows = {
+      TableEntryOf(MetricsJson(Result("Low-cost open source stereo", 0.021)), "a"),
+      TableEntryOf(MetricsJson(Result("High-end open source mono", 0.032)), "b")};
+  const std::string md = TableMarkdown(rows);
+  EXPECT_EQ(md.rfind("| System | Mean [m] | Std Dev [m] |", 0), 0u) << md;
+  EXPECT_NE(md.find("| Low-cost open source stereo | 0.0210 | 0.0200 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| High-end open source mono | 0.0320 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("F@5mm | F@10mm | Scale |"), std::string::npos) << md;
+  const std::string csv = TableCsv(rows);
+  EXPECT_EQ(csv.substr(0, csv.find('\n')),
+            "System,Mean [m],Std Dev [m],RMS [m],Median [m],P95 [m],Max [m],Hausdorff [m],"
+            "GT->Model Mean [m],F@5mm,F@10mm,Scale");
+  EXPECT_NE(csv.find("\nHigh-end open source mono,0.032,0.02,"), std::string::npos) << csv;
+  EvalResult other = Result("other", 0.01);
+  other.scores.pop_back();
+  const std::vector<TableEntry> mixed = {rows[0], TableEntryOf(MetricsJson(other), "c")};
+  EXPECT_NE(BadInputMessage([&] { TableMarkdown(mixed); }).find("thresholds"), std::string::npos);
+  EXPECT_NE(BadInputMessage([&] { TableEntryOf("{\"a\": 1}", "x.json"); }).find("x.json"),
+            std::string::npos);
+  EXPECT_NE(BadInputMessage([&] { TableEntryOf("not json", "y.json"); }).find("y.json"),
+            std::string::npos);
+}
+
+TEST(Report, HistogramBarsHoldTheSamples) {
+  std::vector<double> errors(300, 0.001);        // first bar
+  errors.insert(errors.end(), 100, 0.5);         // beyond the clip
+  const std::string svg = HistogramSvg(errors, 0.12, 12, "a <test>");
+  EXPECT_EQ(svg.rfind("<svg", 0), 0u);
+  EXPECT_NE(svg.find("a &lt;test&gt;"), std::string::npos);
+  // 13 bars; the first is 75% high, the overflow bar 25%: heights in the ratio 3:1.
+  const std::regex bar("<rect x=\"[0-9.]+\" y=\"[0-9.]+\" width=\"[0-9.]+\" height=\"([0-9.e+-]+)\" fill");
+  std::vector<double> heights;
+  for (auto it = std::sregex_iterator(svg.begin(), svg.end(), bar); it != std::sregex_iterator(); ++it) {
+    heights.push_back(std::stod((*it)[1]));
+  }
+  ASSERT_EQ(heights.size(), 13u);
+  EXPECT_NEAR(heights.front() / heights.back(), 3.0, 1e-6);
+  for (std::size_t i = 1; i + 1 < heights.size(); ++i) EXPECT_EQ(heights[i], 0);
+  EXPECT_NE(svg.find("n = 400"), std::string::npos);
+}
+
+TEST(Report, HeatmapColoursTheSurfaceFromAbove) {
+  Model m = MakeGrid(10, 1.0, [](double, double) { return 0.0; });
+  std::vector<double> errors(m.vertices.size());
+  for (std::size_t i = 0; i < errors.size(); ++i) errors[i] = m.vertices[i].x() < 0.5 ? 0 : 0.12;
+  Model two_layers = m;  // a second, higher sheet over the left half hides the first
+  for (std::size_t i = 0; i < m.vertices.size(); ++i) {
+    two_layers.vertices.push_back(m.vertices[i] * 0.4 + Eigen::Vector3d(0, 0, 1));
+    errors.push_back(0.06);
+  }
+  for (const auto& f : m.faces) two_layers.faces.push_back(f.array() + static_cast<int>(m.vertices.size()));
+  const Raster r = RenderHeatmap(two_layers, errors, 0.12, 200);
+  EXPECT_EQ(r.width, 200 + 130);
+  EXPECT_EQ(r.height, 240);
+  const auto pixel = [&](int x, int y) {
+    const std::uint8_t* p = &r.rgb[3 * (y * r.width + x)];
+    return Eigen::Vector3i(p[0], p[1], p[2]);
+  };
+  const int top = (240 - 200) / 2;
+  const Eigen::Vector3i right = pixel(180, top + 100), hidden = pixel(40, top + 180),
+                        left = pixel(40, top + 60);
+  EXPECT_GT(right.x(), 100);  // red (error at the clip), shaded
+  EXPECT_EQ(right.y() + right.z(), 0);
+  EXPECT_GT(hidden.y(), 100);  // green: the upper sheet (0.06 m)
+  EXPECT_EQ(hidden.x() + hidden.z(), 0);
+  EXPECT_GT(left.z(), 100);  // blue: the lower sheet where it is visible
+  EXPECT_EQ(left.x() + left.y(), 0);
+  EXPECT_EQ(pixel(205, 5), Eigen::Vector3i(255, 255, 255));  // background
+}
+
+TEST(Report, ErrorsPlyIsTheModelColouredByError) {
+  ScratchDir dir;
+  Model m = MakeGrid(1, 1.0, [](double, double) { return 0.0; });
+  WriteErrorsPly(dir / "e.ply", m, {0, 0.06, 0.2, std::nan("")}, 0.12);
+  const Model e = ReadPly(dir / "e.ply");
+  ASSERT_TRUE(e.HasColour());
+  EXPECT_EQ(e.faces, m.faces);
+  EXPECT_EQ(e.colours[0], Eigen::Vector3f(0, 0, 1));
+  EXPECT_EQ(e.colours[1], Eigen::Vector3f(0, 1, 0));
+  EXPECT_EQ(e.colours[2], Eigen::Vector3f(1, 0, 0));
+  EXPECT_NEAR(e.colours[3].x(), 128 / 255.f, 1e-6);
+  EXPECT_NE(ReadTextFile(dir / "e.ply").find("red >= 0.12 m"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace benthic
