@@ -3,3 +3,7 @@ add_executable(bench_colour colour/bench_colour.cc)
 target_link_libraries(bench_colour PRIVATE benthic::colour benthic::image benthic::camera
                       benthic::water yaml-cpp)
 benthic_warnings(bench_colour)
+
+add_executable(bench_eval eval/bench_eval.cc)
+target_link_libraries(bench_eval PRIVATE benthic::eval TBB::tbb)
+benthic_warnings(bench_eval)

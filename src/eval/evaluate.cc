@@ -1,4 +1,5 @@
 // The benthic-eval stage: read, align, measure, write (the steps of eval.h).
+#include <chrono>
 #include <filesystem>
 #include <limits>
 
@@ -17,6 +18,19 @@ namespace benthic {
 namespace {
 
 constexpr std::size_t kIcpPoints = 50000;  // ICP uses an even subset of the model samples
+
+// Logs (at debug level) how long each step took.
+class Stopwatch {
+ public:
+  void Log(const std::string& step) {
+    const auto now = std::chrono::steady_clock::now();
+    spdlog::debug("eval: {} in {:.2f} s", step, std::chrono::duration<double>(now - last_).count());
+    last_ = now;
+  }
+
+ private:
+  std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
+};
 
 struct Inputs {
   Model model, gt;
@@ -164,7 +178,9 @@ void CheckOutput(const EvalOptions& o, bool force) {
 
 EvalSummary Evaluate(const EvalOptions& o, const ToolContext& context) {
   CheckOutput(o, context.common.force);
+  Stopwatch clock;
   const Inputs in = ReadInputs(o);
+  clock.Log("read the model and the ground truth");
   EvalResult result;
   result.label = o.Label();
   result.model_path = o.model;
@@ -176,20 +192,29 @@ EvalSummary Evaluate(const EvalOptions& o, const ToolContext& context) {
   result.clip = o.clip;
   result.model_is_mesh = in.model.IsMesh();
   const SurfaceSamples samples = SampleSurface(in.model, o.samples, o.seed);
+  clock.Log("sampled the model");
   result.coarse_gt_from_model = CoarseAlign(o, in, samples, result);
   result.gt_from_model = result.coarse_gt_from_model;
+  clock.Log("coarse alignment (" + o.init + ")");
   const TriangleSurface gt_surface(in.gt);
+  clock.Log("built the ground truth's AABB tree");
   if (o.icp) {
     IcpOptions icp;
     icp.free_scale = o.FreeScale();
     icp.max_distance = o.max_distance;
     icp.progress = &context.progress;
-    result.icp = RefineAlignment(gt_surface, EvenSubset(samples.points, kIcpPoints),
-                                 result.coarse_gt_from_model, icp);
+    try {
+      result.icp = RefineAlignment(gt_surface, EvenSubset(samples.points, kIcpPoints),
+                                   result.coarse_gt_from_model, icp);
+    } catch (const BadInput& e) {
+      throw BadInput(o.model + " against " + o.gt + ": " + e.what());
+    }
     result.gt_from_model = result.icp->gt_from_model;
   }
+  clock.Log("ICP");
   const Model aligned = Transformed(in.model, result.gt_from_model);
   const Measured m = Measure(o, in, gt_surface, aligned, samples, result.gt_from_model, context, result);
+  clock.Log("distances both ways");
   result.model_samples = m.model_to_gt.size();
   result.gt_samples = m.gt_to_model.size();
   result.model_to_gt = Summarise(m.model_to_gt);
@@ -199,6 +224,7 @@ EvalSummary Evaluate(const EvalOptions& o, const ToolContext& context) {
   if (!m.photometric.empty()) result.photometric = Summarise(m.photometric);
   if (!in.poses.empty()) result.poses = ComparePoses(in.poses, result.gt_from_model);
   WriteReports(o, result, aligned, m);
+  clock.Log("wrote the reports");
   return {result.model_to_gt.mean, result.model_to_gt.std, result.hausdorff,
           result.gt_from_model.scale, result.model_samples, result.gt_samples};
 }

@@ -10,3 +10,6 @@ add_dependencies(test_e2e_synth_cli benthic-synth benthic-init)
 benthic_test(e2e colour_cli DEPS benthic::core opencv_core opencv_imgcodecs opencv_imgproc
              opencv_features2d)
 add_dependencies(test_e2e_colour_cli benthic-colour benthic-init benthic-synth)
+benthic_test(e2e eval_cli DEPS benthic::eval nlohmann_json::nlohmann_json opencv_core
+             opencv_imgcodecs)
+add_dependencies(test_e2e_eval_cli benthic-eval benthic-synth)

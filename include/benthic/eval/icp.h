@@ -21,7 +21,7 @@ struct IcpOptions {
   bool free_scale = false;     // also estimate a scale (mono models)
   int max_iterations = 60;     // at most this many linearisations
   double max_distance = 0.1;   // metres; farther pairs are no correspondence
-  double tolerance = 1e-10;    // stop when the largest point motion / spread falls below this
+  double tolerance = 1e-6;     // stop when the largest point motion / spread falls below this
   ProgressSink* progress = nullptr;  // reports iterations (step "icp") when given
 };
 

@@ -1,0 +1,253 @@
+// benthic-eval as a user runs it, on a real benthic-synth survey: the ground truth against
+// itself after known random motions (poses and global initialisation), a sparse cloud, the
+// table subcommand, and every kind of bad input.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <random>
+
+#include "benthic/eval/model.h"
+#include "benthic/eval/poses.h"
+#include "eval/shapes.h"
+#include "testing/testing.h"
+
+namespace fs = std::filesystem;
+
+namespace benthic {
+namespace {
+
+using namespace benthic::testing;
+using nlohmann::json;
+
+std::string Eval(const std::string& args) {
+  return Quote(Tool("benthic-eval")) + " --progress none " + args;
+}
+
+std::string EvalTable(const std::string& args) {
+  return Quote(Tool("benthic-eval")) + " table --progress none " + args;
+}
+
+json ReadJson(const std::string& path) { return json::parse(ReadTextFile(path)); }
+
+// A COLMAP images.txt of the survey's left cameras seen in a model frame model_from_gt.
+void WriteModelImages(const std::string& path, const std::string& gt_poses, const Sim3d& model_from_gt) {
+  std::ofstream out(path);
+  out.precision(17);
+  out << "# Image list with two lines of data per image:\n";
+  int id = 1;
+  for (const auto& [frame, cam_from_gt] : ReadGroundTruthPoses(gt_poses)) {
+    const Eigen::Matrix3d r = cam_from_gt.rotation.toRotationMatrix() * model_from_gt.rotation.transpose();
+    const Eigen::Vector3d centre = model_from_gt * CameraCentre(cam_from_gt);
+    const Eigen::Quaterniond q(r);
+    const Eigen::Vector3d t = -(r * centre);
+    char name[32];
+    std::snprintf(name, sizeof name, "left/%04d.png", frame);
+    out << id++ << " " << q.w() << " " << q.x() << " " << q.y() << " " << q.z() << " " << t.x()
+        << " " << t.y() << " " << t.z() << " 1 " << name << "\n\n";
+  }
+}
+
+class EvalCli : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = new ScratchDir;
+    survey_ = *dir_ / "tank";
+    const CommandResult r = RunCommand(Quote(Tool("benthic-synth")) + " --progress none --scene "
+                                       "tank --rig highend --scale 0.25 --frames 4 --out " +
+                                       Quote(survey_));
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    gt_ = ReadModel(survey_ + "/gt/mesh.ply");
+  }
+  static void TearDownTestSuite() { delete dir_; }
+
+  static std::string Gt() { return survey_ + "/gt/mesh.ply"; }
+
+  static inline ScratchDir* dir_ = nullptr;
+  static inline std::string survey_;
+  static inline Model gt_;
+  ScratchDir scratch_;
+};
+
+TEST_F(EvalCli, GroundTruthAgainstItselfAfterARandomSimilarity) {
+  std::mt19937 rng(2026);
+  std::uniform_real_distribution<double> u(-1, 1);
+  const Sim3d model_from_gt = MakeSim(1 + 0.3 * u(rng), {u(rng), u(rng), u(rng)}, 20 * u(rng),
+                                      {0.5 * u(rng), 0.5 * u(rng), 0.5 * u(rng)});
+  const std::string model = scratch_ / "model.ply";
+  WritePly(model, Moved(gt_, model_from_gt));
+  WriteModelImages(scratch_ / "images.txt", survey_ + "/gt/poses.txt", model_from_gt);
+  const CommandResult r = RunCommand(Eval(
+      "--model " + Quote(model) + " --gt " + Quote(Gt()) + " --init poses --scale free "
+      "--model-poses " + Quote(scratch_ / "images.txt") + " --samples 20000 --label self "
+      "--out " + Quote(scratch_ / "eval")));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const json m = ReadJson(scratch_ / "eval/metrics.json");
+  EXPECT_LT(m["model_to_gt"]["max"].get<double>(), 1e-4);
+  EXPECT_LT(m["gt_to_model"]["max"].get<double>(), 1e-4);
+  EXPECT_LT(m["hausdorff"]["symmetric"].get<double>(), 1e-4);
+  EXPECT_NEAR(m["alignment"]["gt_from_model"]["scale"].get<double>(), 1 / model_from_gt.scale, 1e-5);
+  EXPECT_EQ(m["poses"]["cameras"], 4);
+  EXPECT_LT(m["poses"]["position_m"]["max"].get<double>(), 1e-4);
+  EXPECT_DOUBLE_EQ(m["thresholds"][0]["f_score"].get<double>(), 1.0);
+  EXPECT_EQ(m["label"], "self");
+  std::printf("synth self-test: scale %.4f, model->gt max %.3g m, mean %.3g m\n",
+              model_from_gt.scale, m["model_to_gt"]["max"].get<double>(),
+              m["model_to_gt"]["mean"].get<double>());
+  for (const char* name : {"metrics.json", "table.md", "table.csv", "errors.ply", "histogram.svg",
+                           "heatmap.png"}) {
+    EXPECT_TRUE(fs::exists(scratch_ / ("eval/" + std::string(name)))) << name;
+  }
+  EXPECT_EQ(ReadModel(scratch_ / "eval/errors.ply").vertices.size(), gt_.vertices.size());
+  EXPECT_EQ(cv::imread(scratch_ / "eval/heatmap.png").cols, 1024 + 130);
+  EXPECT_NE(ReadTextFile(scratch_ / "eval/table.md").find("| self | 0.0000 |"), std::string::npos);
+  // A second run into the same folder needs --force.
+  const std::string again = Eval("--model " + Quote(Gt()) + " --gt " + Quote(Gt()) + " --out " +
+                                 Quote(scratch_ / "eval"));
+  const CommandResult refused = RunCommand(again);
+  EXPECT_EQ(refused.exit_code, 2);
+  EXPECT_NE(refused.err.find("--force"), std::string::npos) << refused.err;
+}
+
+TEST_F(EvalCli, GlobalRegistrationFindsARigidMotion) {
+  const Sim3d model_from_gt = MakeSim(1, {0.1, -0.2, 1}, 35, {0.4, -0.25, 0.1});
+  const std::string model = scratch_ / "moved.ply";
+  WritePly(model, Moved(gt_, model_from_gt));
+  const CommandResult r = RunCommand(Eval("--model " + Quote(model) + " --gt " + Quote(Gt()) +
+                                          " --init global --samples 20000 --out " +
+                                          Quote(scratch_ / "eval")));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const json m = ReadJson(scratch_ / "eval/metrics.json");
+  EXPECT_LT(m["model_to_gt"]["max"].get<double>(), 1e-4);
+  EXPECT_DOUBLE_EQ(m["alignment"]["gt_from_model"]["scale"].get<double>(), 1);
+  EXPECT_GT(m["alignment"]["global"]["fitness"].get<double>(), 0.5);
+  EXPECT_TRUE(m["poses"].is_null());
+}
+
+TEST_F(EvalCli, SparsePointsAgainstTheGroundTruth) {
+  // Every 50th vertex, 2 mm off the surface, as a COLMAP points3D.txt with images.txt beside.
+  fs::create_directories(scratch_ / "sparse");
+  std::ofstream points(scratch_ / "sparse/points3D.txt");
+  points << "# 3D point list\n";
+  for (std::size_t i = 0; i < gt_.vertices.size(); i += 50) {
+    const Eigen::Vector3d p = gt_.vertices[i] + Eigen::Vector3d(0, 0, 0.002);
+    points << i + 1 << " " << p.x() << " " << p.y() << " " << p.z() << " 128 128 128 0.5 1 1\n";
+  }
+  points.close();
+  WriteModelImages(scratch_ / "sparse/images.txt", survey_ + "/gt/poses.txt", Sim3d());
+  const CommandResult r = RunCommand(Eval("--model " + Quote(scratch_ / "sparse/points3D.txt") +
+                                          " --gt " + Quote(Gt()) + " --init poses --icp=false "
+                                          "--samples 20000 --out " + Quote(scratch_ / "eval")));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const json m = ReadJson(scratch_ / "eval/metrics.json");
+  EXPECT_EQ(m["model"]["kind"], "point cloud");
+  EXPECT_LE(m["model_to_gt"]["max"].get<double>(), 0.002 + 1e-6);
+  EXPECT_GT(m["model_to_gt"]["median"].get<double>(), 0.0015);
+  EXPECT_GT(m["gt_to_model"]["mean"].get<double>(), 0.002);  // a sparse cloud is incomplete
+  EXPECT_LT(m["thresholds"][0]["completeness"].get<double>(), 1.0);
+  EXPECT_DOUBLE_EQ(m["thresholds"][0]["accuracy"].get<double>(), 1.0);
+  EXPECT_FALSE(m["photometric"].is_null());  // both sides have colour
+  EXPECT_EQ(m["poses"]["cameras"], 4);
+}
+
+TEST_F(EvalCli, TableOfSeveralRuns) {
+  const Model small = MakeTerrain(40);
+  WritePly(scratch_ / "gt.ply", small);
+  WritePly(scratch_ / "up.ply", Moved(small, MakeSim(1, {0, 0, 1}, 0, {0, 0, 0.01})));
+  const std::string common = " --gt " + Quote(scratch_ / "gt.ply") + " --samples 2000 --icp=false";
+  ASSERT_EQ(RunCommand(Eval("--model " + Quote(scratch_ / "gt.ply") + common + " --label 'High-end "
+                            "stereo' --out " + Quote(scratch_ / "a"))).exit_code, 0);
+  ASSERT_EQ(RunCommand(Eval("--model " + Quote(scratch_ / "up.ply") + common + " --label 'Low-cost, "
+                            "mono' --out " + Quote(scratch_ / "b"))).exit_code, 0);
+  const CommandResult r = RunCommand(EvalTable( Quote(scratch_ / "a") + " " +
+                                          Quote(scratch_ / "b/metrics.json") + " --out " +
+                                          Quote(scratch_ / "t.md")));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string md = ReadTextFile(scratch_ / "t.md");
+  const auto first = md.find("| High-end stereo | 0.0000 |"), second = md.find("| Low-cost, mono |");
+  EXPECT_NE(first, std::string::npos) << md;
+  EXPECT_NE(second, std::string::npos) << md;
+  EXPECT_LT(first, second);
+  EXPECT_NE(ReadTextFile(scratch_ / "t.csv").find("\"Low-cost, mono\",0.00"), std::string::npos);
+  const CommandResult missing = RunCommand(EvalTable( Quote(scratch_ / "nothing") + " --out " +
+                                                Quote(scratch_ / "u.md")));
+  EXPECT_EQ(missing.exit_code, 2);
+  EXPECT_NE(missing.err.find(scratch_ / "nothing"), std::string::npos) << missing.err;
+  EXPECT_FALSE(fs::exists(scratch_ / "u.md"));
+}
+
+TEST_F(EvalCli, BadInputExitsTwoNamingTheFileAndWritesNothing) {
+  const Model small = MakeTerrain(20);
+  WritePly(scratch_ / "gt.ply", small);
+  WritePly(scratch_ / "far.ply", Moved(small, MakeSim(1, {0, 0, 1}, 0, {0, 0, 50})));
+  WriteTextFile(scratch_ / "empty.ply", "ply\nformat ascii 1.0\nelement vertex 0\nproperty float "
+                                        "x\nproperty float y\nproperty float z\nend_header\n");
+  WriteTextFile(scratch_ / "fin.ply", "ply\nformat ascii 1.0\nelement vertex 5\nproperty float x\n"
+                                      "property float y\nproperty float z\nelement face 3\n"
+                                      "property list uchar int vertex_indices\nend_header\n"
+                                      "0 0 0\n1 0 0\n0 1 0\n0 -1 0\n0 0 1\n3 0 1 2\n3 1 0 3\n"
+                                      "3 0 1 4\n");
+  WriteTextFile(scratch_ / "nan.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n"
+                                      "property float y\nproperty float z\nend_header\n"
+                                      "0 0 0\nnan 0 0\n0 1 0\n");
+  WriteTextFile(scratch_ / "notes.txt", "not a mesh\n");
+  WriteTestImage(scratch_ / "photo.png", 8, 8);  // an image named .ply
+  fs::copy_file(scratch_ / "photo.png", scratch_ / "image.ply");
+  const std::string gt = Quote(scratch_ / "gt.ply");
+  const std::vector<std::tuple<std::string, std::string, std::string>> cases = {
+      {"--model " + gt + " --gt " + Quote(scratch_ / "empty.ply"), "empty.ply", "empty"},
+      {"--model " + gt + " --gt " + Quote(scratch_ / "fin.ply"), "fin.ply", "not a manifold"},
+      {"--model " + Quote(scratch_ / "notes.txt") + " --gt " + gt, "notes.txt", "not a PLY or OBJ"},
+      {"--model " + Quote(scratch_ / "image.ply") + " --gt " + gt, "image.ply", "not a PLY file"},
+      {"--model " + Quote(scratch_ / "nan.ply") + " --gt " + gt, "nan.ply", "non-finite"},
+      {"--model " + Quote(scratch_ / "far.ply") + " --gt " + gt, "far.ply against", "no overlap after alignment"},
+      {"--model " + Quote(scratch_ / "far.ply") + " --gt " + gt + " --icp=false", "far.ply",
+       "no overlap after alignment"},
+      {"--model " + gt + " --gt " + gt + " --init " + Quote(scratch_ / "notes.txt"), "notes.txt",
+       "not a number"},
+      {"--model " + gt + " --gt " + gt + " --init poses", "--model-poses", "--init poses needs"},
+      {"--model " + gt + " --gt " + gt + " --thresholds 5,x", "--thresholds", "not a number"},
+  };
+  for (const auto& [args, file, needle] : cases) {
+    const CommandResult r = RunCommand(Eval(args + " --out " + Quote(scratch_ / "out")));
+    EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.err;
+    EXPECT_NE(r.err.find(file), std::string::npos) << args << "\n" << r.err;
+    EXPECT_NE(r.err.find(needle), std::string::npos) << args << "\n" << r.err;
+    EXPECT_FALSE(fs::exists(scratch_ / "out")) << args;
+  }
+  // A bad run aimed at an earlier run's folder with --force leaves it as it was.
+  ASSERT_EQ(RunCommand(Eval("--model " + gt + " --gt " + gt + " --samples 500 --out " +
+                            Quote(scratch_ / "done"))).exit_code, 0);
+  const auto before = FileNames(scratch_ / "done");
+  const std::string metrics = ReadTextFile(scratch_ / "done/metrics.json");
+  const CommandResult r = RunCommand(Eval("--force --model " + Quote(scratch_ / "far.ply") +
+                                          " --gt " + gt + " --out " + Quote(scratch_ / "done")));
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_EQ(FileNames(scratch_ / "done"), before);
+  EXPECT_EQ(ReadTextFile(scratch_ / "done/metrics.json"), metrics);
+}
+
+TEST_F(EvalCli, HelpListsEveryOption) {
+  const CommandResult help = RunCommand(Eval("--help"));
+  EXPECT_EQ(help.exit_code, 0);
+  for (const char* option : {"--model", "--gt", "--out", "--scale", "--init", "--crop", "--label",
+                             "--icp", "--samples", "--max-distance", "--thresholds", "--clip",
+                             "--model-poses", "--gt-poses", "benthic-eval table"}) {
+    EXPECT_NE(help.out.find(option), std::string::npos) << option;
+  }
+  EXPECT_EQ(help.out.find("--project"), std::string::npos);
+  const CommandResult table = RunCommand(EvalTable("--help"));
+  EXPECT_EQ(table.exit_code, 0);
+  EXPECT_NE(table.out.find("runs"), std::string::npos) << table.out;
+  const CommandResult dump = RunCommand(Eval("--dump-config --scale free"));
+  EXPECT_EQ(dump.exit_code, 0);
+  EXPECT_NE(dump.out.find("scale: \"free\""), std::string::npos) << dump.out;
+  const CommandResult bad = RunCommand(Eval("--scale sometimes --model a --gt b --out c"));
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("--scale"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace benthic
