@@ -11,7 +11,9 @@
 namespace benthic {
 namespace {
 
-constexpr double kWidth = 760, kHeight = 400, kLeft = 70, kRight = 90, kTop = 44, kBottom = 56;
+constexpr double kWidth = 760, kHeight = 400, kLeft = 70, kRight = 24, kTop = 44, kBottom = 56;
+// The bar of errors at or above the clip stands apart, this many bar widths after the last.
+constexpr double kGap = 4;
 
 std::string Hex(const Eigen::Vector3f& c) {
   char text[8];
@@ -60,7 +62,7 @@ std::string HistogramSvg(const std::vector<double>& errors, double clip, int bin
   const double top = std::max(1e-9, *std::max_element(counts.begin(), counts.end()));
   const double step = NiceStep(top, 5), y_max = std::ceil(top / step) * step;
   const double plot_w = kWidth - kLeft - kRight, plot_h = kHeight - kTop - kBottom;
-  const double bar_w = plot_w / (bins + 1.5);
+  const double bar_w = plot_w / (bins + kGap + 1);
   const auto x_of = [&](double error) { return kLeft + error / clip * bins * bar_w; };
   const auto y_of = [&](double percent) { return kTop + plot_h * (1 - percent / y_max); };
 
@@ -78,7 +80,7 @@ std::string HistogramSvg(const std::vector<double>& errors, double clip, int bin
         << y << "</text>\n";
   }
   for (int b = 0; b <= bins; ++b) {
-    const double x = b < bins ? kLeft + b * bar_w : kLeft + (bins + 0.5) * bar_w;
+    const double x = kLeft + (b < bins ? b : bins + kGap) * bar_w;
     const double error = b < bins ? (b + 0.5) * clip / bins : clip;
     svg << "<rect x=\"" << x << "\" y=\"" << y_of(counts[b]) << "\" width=\"" << bar_w * 0.92
         << "\" height=\"" << y_of(0) - y_of(counts[b]) << "\" fill=\""
@@ -91,7 +93,7 @@ std::string HistogramSvg(const std::vector<double>& errors, double clip, int bin
         << "<text x=\"" << x_of(e) << "\" y=\"" << y_of(0) + 19 << "\" text-anchor=\"middle\">"
         << e << "</text>\n";
   }
-  svg << "<text x=\"" << kLeft + (bins + 1) * bar_w << "\" y=\"" << y_of(0) + 19
+  svg << "<text x=\"" << kLeft + (bins + kGap + 0.5) * bar_w << "\" y=\"" << y_of(0) + 19
       << "\" text-anchor=\"middle\">&#8805;" << clip << "</text>\n"
       << "<line x1=\"" << kLeft << "\" x2=\"" << kLeft + plot_w << "\" y1=\"" << y_of(0)
       << "\" y2=\"" << y_of(0) << "\" stroke=\"black\"/>\n"
@@ -107,11 +109,11 @@ std::string HistogramSvg(const std::vector<double>& errors, double clip, int bin
     const double x = x_of(std::min(marks[k].second, clip));
     svg << "<line x1=\"" << x << "\" x2=\"" << x << "\" y1=\"" << kTop << "\" y2=\"" << y_of(0)
         << "\" stroke=\"black\" stroke-dasharray=\"" << (k ? "2,3" : "6,3") << "\"/>\n"
-        << "<text x=\"" << kWidth - kRight + 8 << "\" y=\"" << kTop + 14 + 18 * k << "\">"
+        << "<text x=\"" << kWidth - kRight - 170 << "\" y=\"" << kTop + 14 + 18 * k << "\">"
         << (k ? "&#183;&#183; " : "-- ") << marks[k].first << " " << Short(marks[k].second)
         << " m</text>\n";
   }
-  svg << "<text x=\"" << kWidth - kRight + 8 << "\" y=\"" << kTop + 50 << "\">n = "
+  svg << "<text x=\"" << kWidth - kRight - 170 << "\" y=\"" << kTop + 50 << "\">n = "
       << errors.size() << "</text>\n</svg>\n";
   return svg.str();
 }
