@@ -33,8 +33,10 @@ void EvalOptions::Register(OptionRegistry& r) {
                                    "and F-score thresholds");
   r.Add("clip", &clip, "metres: the top of the error colour scale (errors.ply, heatmap.png)");
   r.Add("model-poses", &model_poses, "COLMAP images.txt of the model's cameras; default: "
-                                     "images.txt beside a points3D.txt model");
+                                     "images.txt beside --model");
   r.Add("gt-poses", &gt_poses, "benthic-synth poses.txt; default: poses.txt beside --gt");
+  r.Add("gt-rig", &gt_rig, "the true stereo calibration, for the right images' poses; default: "
+                           "true_calibration.yaml beside --gt");
   r.Add("heatmap-size", &heatmap_size, "pixels along the heatmap's longer side");
   r.Add("bins", &bins, "histogram bars between 0 and --clip (one more for larger errors)");
 }

@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <limits>
 
+#include "benthic/camera/calibration.h"
 #include "benthic/core/atomic_file.h"
 #include "benthic/core/error.h"
 #include "benthic/core/logging.h"
@@ -37,15 +38,11 @@ struct Inputs {
   std::vector<PosePair> poses;  // matched cameras; empty when either side has none
 };
 
-std::string DefaultModelPoses(const EvalOptions& o) {
-  if (!o.model_poses.empty()) return o.model_poses;
-  const fs::path beside = fs::path(o.model).parent_path() / "images.txt";
-  return fs::exists(beside) ? beside.string() : "";
-}
-
-std::string DefaultGtPoses(const EvalOptions& o) {
-  if (!o.gt_poses.empty()) return o.gt_poses;
-  const fs::path beside = fs::path(o.gt).parent_path() / "poses.txt";
+// `given`, or the file `name` beside `neighbour` when it exists, or "".
+std::string GivenOrBeside(const std::string& given, const std::string& neighbour,
+                          const char* name) {
+  if (!given.empty()) return given;
+  const fs::path beside = fs::path(neighbour).parent_path() / name;
   return fs::exists(beside) ? beside.string() : "";
 }
 
@@ -54,7 +51,9 @@ Inputs ReadInputs(const EvalOptions& o) {
   in.gt = ReadModel(o.gt);
   CheckManifoldMesh(in.gt);
   in.model = ReadModel(o.model);
-  const std::string model_poses = DefaultModelPoses(o), gt_poses = DefaultGtPoses(o);
+  const std::string model_poses = GivenOrBeside(o.model_poses, o.model, "images.txt");
+  const std::string gt_poses = GivenOrBeside(o.gt_poses, o.gt, "poses.txt");
+  const std::string gt_rig = GivenOrBeside(o.gt_rig, o.gt, "true_calibration.yaml");
   if (o.init == "poses" && (model_poses.empty() || gt_poses.empty())) {
     throw BadInput("--init poses needs the model's COLMAP images.txt (--model-poses) and the "
                    "ground truth's poses.txt (--gt-poses); " +
@@ -62,7 +61,10 @@ Inputs ReadInputs(const EvalOptions& o) {
                    " is not given and not found beside the file");
   }
   if (!model_poses.empty() && !gt_poses.empty()) {
-    in.poses = MatchPoses(ReadColmapImages(model_poses), ReadGroundTruthPoses(gt_poses));
+    std::optional<Rigid3d> right_from_left;
+    if (!gt_rig.empty()) right_from_left = ReadStereoCalibration({gt_rig}, "m").right_from_left;
+    in.poses = MatchPoses(ReadColmapImages(model_poses), ReadGroundTruthPoses(gt_poses),
+                          right_from_left);
   }
   return in;
 }

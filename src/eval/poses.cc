@@ -38,19 +38,21 @@ std::map<int, Rigid3d> ReadGroundTruthPoses(const std::string& path) {
 }
 
 std::vector<PosePair> MatchPoses(const std::vector<NamedPose>& model,
-                                 const std::map<int, Rigid3d>& gt) {
+                                 const std::map<int, Rigid3d>& gt,
+                                 const std::optional<Rigid3d>& right_from_left) {
   static const std::regex kLastNumber(R"((\d+)\D*$)");
   std::vector<PosePair> pairs;
   for (const NamedPose& pose : model) {
     std::string lower = pose.name;
     std::transform(lower.begin(), lower.end(), lower.begin(), ::tolower);
-    if (lower.find("left") == std::string::npos) continue;
+    const bool right = lower.find("right") != std::string::npos;
+    if (right ? !right_from_left : lower.find("left") == std::string::npos) continue;
     std::smatch match;
     if (!std::regex_search(pose.name, match, kLastNumber)) continue;
-    const int frame = std::stoi(match[1]);
-    const auto it = gt.find(frame);
+    const auto it = gt.find(std::stoi(match[1]));
     if (it == gt.end()) continue;
-    pairs.push_back({pose.name, frame, pose.cam_from_world, it->second});
+    const Rigid3d truth = right ? *right_from_left * it->second : it->second;
+    pairs.push_back({pose.name, it->first, pose.cam_from_world, truth});
   }
   return pairs;
 }

@@ -163,6 +163,38 @@ TEST(RunTool, ToolWithoutProjectHasNoProjectOption) {
   EXPECT_EQ(HelpLine(RunWith({"--help"}, options, nothing, true, info).out, "--project"), "");
 }
 
+// A list option registered as positional takes the bare words as well as its flag.
+struct PositionalOptions {
+  std::vector<std::string> runs;
+  std::string out;
+  void Register(OptionRegistry& r) {
+    r.Add("runs", &runs, "the runs").positional = true;
+    r.Add("out", &out, "where");
+  }
+  void Check() const {}
+};
+
+TEST(RunTool, PositionalListTakesBareWords) {
+  const ToolInfo info{"benthic-list", "list", "Lists.", false};
+  for (const auto& args : std::vector<std::vector<std::string>>{
+           {"a/", "b/", "--out", "t.md"}, {"--out", "t.md", "a/", "b/"}, {"--runs", "a/", "b/",
+                                                                         "--out", "t.md"}}) {
+    spdlog::drop("benthic");
+    PositionalOptions options;
+    std::vector<std::string> storage = {"benthic-list"};
+    storage.insert(storage.end(), args.begin(), args.end());
+    storage.push_back("--progress");
+    storage.push_back("none");
+    std::vector<char*> argv;
+    for (auto& s : storage) argv.push_back(s.data());
+    const int code = RunTool(static_cast<int>(argv.size()), argv.data(), info, options,
+                             [](ToolContext&) {});
+    EXPECT_EQ(code, 0);
+    EXPECT_EQ(options.runs, (std::vector<std::string>{"a/", "b/"}));
+    EXPECT_EQ(options.out, "t.md");
+  }
+}
+
 TEST(RunTool, NegativeThreadsIsExitTwo) {
   TestOptions options;
   bool ran = false;

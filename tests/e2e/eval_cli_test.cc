@@ -9,6 +9,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <random>
 
+#include "benthic/camera/calibration.h"
 #include "benthic/eval/model.h"
 #include "benthic/eval/poses.h"
 #include "eval/shapes.h"
@@ -32,21 +33,28 @@ std::string EvalTable(const std::string& args) {
 
 json ReadJson(const std::string& path) { return json::parse(ReadTextFile(path)); }
 
-// A COLMAP images.txt of the survey's left cameras seen in a model frame model_from_gt.
-void WriteModelImages(const std::string& path, const std::string& gt_poses, const Sim3d& model_from_gt) {
+// A COLMAP images.txt of the survey's left and right cameras seen in a model frame
+// model_from_gt (the right ones through the true rig).
+void WriteModelImages(const std::string& path, const std::string& survey, const Sim3d& model_from_gt) {
+  const Rigid3d right_from_left =
+      ReadStereoCalibration({survey + "/gt/true_calibration.yaml"}, "m").right_from_left;
   std::ofstream out(path);
   out.precision(17);
   out << "# Image list with two lines of data per image:\n";
   int id = 1;
-  for (const auto& [frame, cam_from_gt] : ReadGroundTruthPoses(gt_poses)) {
-    const Eigen::Matrix3d r = cam_from_gt.rotation.toRotationMatrix() * model_from_gt.rotation.transpose();
-    const Eigen::Vector3d centre = model_from_gt * CameraCentre(cam_from_gt);
-    const Eigen::Quaterniond q(r);
-    const Eigen::Vector3d t = -(r * centre);
-    char name[32];
-    std::snprintf(name, sizeof name, "left/%04d.png", frame);
-    out << id++ << " " << q.w() << " " << q.x() << " " << q.y() << " " << q.z() << " " << t.x()
-        << " " << t.y() << " " << t.z() << " 1 " << name << "\n\n";
+  for (const auto& [frame, rig_from_gt] : ReadGroundTruthPoses(survey + "/gt/poses.txt")) {
+    for (const char* side : {"left", "right"}) {
+      const Rigid3d cam_from_gt = side[0] == 'l' ? rig_from_gt : right_from_left * rig_from_gt;
+      const Eigen::Matrix3d r =
+          cam_from_gt.rotation.toRotationMatrix() * model_from_gt.rotation.transpose();
+      const Eigen::Vector3d centre = model_from_gt * CameraCentre(cam_from_gt);
+      const Eigen::Quaterniond q(r);
+      const Eigen::Vector3d t = -(r * centre);
+      char name[32];
+      std::snprintf(name, sizeof name, "%s/%04d.png", side, frame);
+      out << id++ << " " << q.w() << " " << q.x() << " " << q.y() << " " << q.z() << " " << t.x()
+          << " " << t.y() << " " << t.z() << " 1 " << name << "\n\n";
+    }
   }
 }
 
@@ -78,7 +86,7 @@ TEST_F(EvalCli, GroundTruthAgainstItselfAfterARandomSimilarity) {
                                       {0.5 * u(rng), 0.5 * u(rng), 0.5 * u(rng)});
   const std::string model = scratch_ / "model.ply";
   WritePly(model, Moved(gt_, model_from_gt));
-  WriteModelImages(scratch_ / "images.txt", survey_ + "/gt/poses.txt", model_from_gt);
+  WriteModelImages(scratch_ / "images.txt", survey_, model_from_gt);
   const CommandResult r = RunCommand(Eval(
       "--model " + Quote(model) + " --gt " + Quote(Gt()) + " --init poses --scale free "
       "--model-poses " + Quote(scratch_ / "images.txt") + " --samples 20000 --label self "
@@ -89,8 +97,9 @@ TEST_F(EvalCli, GroundTruthAgainstItselfAfterARandomSimilarity) {
   EXPECT_LT(m["gt_to_model"]["max"].get<double>(), 1e-4);
   EXPECT_LT(m["hausdorff"]["symmetric"].get<double>(), 1e-4);
   EXPECT_NEAR(m["alignment"]["gt_from_model"]["scale"].get<double>(), 1 / model_from_gt.scale, 1e-5);
-  EXPECT_EQ(m["poses"]["cameras"], 4);
+  EXPECT_EQ(m["poses"]["cameras"], 8);  // 4 frames, left and right
   EXPECT_LT(m["poses"]["position_m"]["max"].get<double>(), 1e-4);
+  EXPECT_LT(m["poses"]["rotation_deg"]["max"].get<double>(), 1e-3);
   EXPECT_DOUBLE_EQ(m["thresholds"][0]["f_score"].get<double>(), 1.0);
   EXPECT_EQ(m["label"], "self");
   std::printf("synth self-test: scale %.4f, model->gt max %.3g m, mean %.3g m\n",
@@ -136,7 +145,7 @@ TEST_F(EvalCli, SparsePointsAgainstTheGroundTruth) {
     points << i + 1 << " " << p.x() << " " << p.y() << " " << p.z() << " 128 128 128 0.5 1 1\n";
   }
   points.close();
-  WriteModelImages(scratch_ / "sparse/images.txt", survey_ + "/gt/poses.txt", Sim3d());
+  WriteModelImages(scratch_ / "sparse/images.txt", survey_, Sim3d());
   const CommandResult r = RunCommand(Eval("--model " + Quote(scratch_ / "sparse/points3D.txt") +
                                           " --gt " + Quote(Gt()) + " --init poses --icp=false "
                                           "--samples 20000 --out " + Quote(scratch_ / "eval")));
@@ -149,7 +158,7 @@ TEST_F(EvalCli, SparsePointsAgainstTheGroundTruth) {
   EXPECT_LT(m["thresholds"][0]["completeness"].get<double>(), 1.0);
   EXPECT_DOUBLE_EQ(m["thresholds"][0]["accuracy"].get<double>(), 1.0);
   EXPECT_FALSE(m["photometric"].is_null());  // both sides have colour
-  EXPECT_EQ(m["poses"]["cameras"], 4);
+  EXPECT_EQ(m["poses"]["cameras"], 8);  // 4 frames, left and right
 }
 
 TEST_F(EvalCli, TableOfSeveralRuns) {
@@ -159,8 +168,13 @@ TEST_F(EvalCli, TableOfSeveralRuns) {
   const std::string common = " --gt " + Quote(scratch_ / "gt.ply") + " --samples 2000 --icp=false";
   ASSERT_EQ(RunCommand(Eval("--model " + Quote(scratch_ / "gt.ply") + common + " --label 'High-end "
                             "stereo' --out " + Quote(scratch_ / "a"))).exit_code, 0);
-  ASSERT_EQ(RunCommand(Eval("--model " + Quote(scratch_ / "up.ply") + common + " --label 'Low-cost, "
-                            "mono' --out " + Quote(scratch_ / "b"))).exit_code, 0);
+  const CommandResult b = RunCommand(Eval("--model " + Quote(scratch_ / "up.ply") + common +
+                                          " --label 'Low-cost, mono' --progress jsonl --out " +
+                                          Quote(scratch_ / "b")));
+  ASSERT_EQ(b.exit_code, 0) << b.err;
+  for (const char* step : {"distances model -> gt", "distances gt -> model"}) {  // JSON lines
+    EXPECT_NE(b.out.find("\"step\":\"" + std::string(step) + "\""), std::string::npos) << b.out;
+  }
   const CommandResult r = RunCommand(EvalTable( Quote(scratch_ / "a") + " " +
                                           Quote(scratch_ / "b/metrics.json") + " --out " +
                                           Quote(scratch_ / "t.md")));

@@ -107,6 +107,13 @@ TEST(Poses, ReadBothSidesAndMatchLeftImagesByFrameNumber) {
   ASSERT_EQ(pairs.size(), 2u);
   EXPECT_EQ(pairs[1].frame, 1);
   EXPECT_LT((CameraCentre(pairs[0].gt_cam_from_world) - Eigen::Vector3d(0, 0, -1)).norm(), 1e-12);
+  // With the true rig the right image matches too, at right_from_left * rig_from_world.
+  const Rigid3d right_from_left(Eigen::Quaterniond::Identity(), {-0.1, 0, 0});
+  const auto with_right = MatchPoses(model, gt, right_from_left);
+  ASSERT_EQ(with_right.size(), 3u);
+  EXPECT_EQ(with_right[1].name, "right/0000.png");
+  EXPECT_LT((CameraCentre(with_right[1].gt_cam_from_world) - Eigen::Vector3d(0.1, 0, -1)).norm(),
+            1e-12);
   WriteTextFile(dir / "bad.txt", "0 1 0 0 0 0 0 1\n");
   EXPECT_NE(BadInputMessage([&] { ReadGroundTruthPoses(dir / "bad.txt"); }).find("bad.txt"),
             std::string::npos);

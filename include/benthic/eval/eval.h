@@ -40,8 +40,10 @@ struct EvalOptions {
   double max_distance = 0.1;        // metres: ICP's correspondence limit and the overlap test
   std::string thresholds = "5,10,20";  // mm: accuracy / completeness / F-score thresholds
   double clip = 0.12;               // metres: the top of the error colour scale
-  std::string model_poses;          // COLMAP images.txt; default: images.txt beside points3D.txt
+  std::string model_poses;          // COLMAP images.txt; default: images.txt beside --model
   std::string gt_poses;             // benthic-synth poses.txt; default: poses.txt beside --gt
+  std::string gt_rig;               // the true stereo calibration (right images' poses);
+                                    // default: true_calibration.yaml beside --gt
   int heatmap_size = 1024;          // pixels along the heatmap's longer side
   int bins = 60;                    // histogram bins between 0 and --clip
 

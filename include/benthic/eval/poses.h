@@ -1,10 +1,12 @@
 #pragma once
 // Camera poses on both sides: the model's from a COLMAP images.txt (cam_from_world per image),
 // the ground truth's from benthic-synth's gt/poses.txt (rig_from_world per frame, the rig frame
-// being the left camera). An image matches frame N when its name lies under a folder called
-// "left" (or has "left" in its name) and the last number in its name is N; right images are
-// not matched (their true pose needs the true rig).
+// being the left camera). An image matches frame N when the last number in its name is N and
+// its name has "left" in it (left/0007.png), or "right" when the true rig is known
+// (right_from_left from gt/true_calibration.yaml): the right camera's true pose is
+// right_from_left * rig_from_world.
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -28,7 +30,8 @@ struct PosePair {
   Rigid3d gt_cam_from_world;
 };
 std::vector<PosePair> MatchPoses(const std::vector<NamedPose>& model,
-                                 const std::map<int, Rigid3d>& gt);
+                                 const std::map<int, Rigid3d>& gt,
+                                 const std::optional<Rigid3d>& right_from_left = std::nullopt);
 
 // The camera centre in world coordinates.
 Eigen::Vector3d CameraCentre(const Rigid3d& cam_from_world);
