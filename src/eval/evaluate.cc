@@ -168,6 +168,20 @@ void WriteReports(const EvalOptions& o, const EvalResult& result, const Model& a
                RenderHeatmap(aligned, m.vertex_errors, o.clip, o.heatmap_size));
 }
 
+EvalResult StartResult(const EvalOptions& o, const ToolContext& context, const Inputs& in) {
+  EvalResult result;
+  result.label = o.Label();
+  result.model_path = o.model;
+  result.gt_path = o.gt;
+  result.options_json = context.run.options_json;
+  result.init = o.init;
+  result.scale_mode = o.scale;
+  result.crop = o.crop;
+  result.clip = o.clip;
+  result.model_is_mesh = in.model.IsMesh();
+  return result;
+}
+
 void CheckOutput(const EvalOptions& o, bool force) {
   if (!force && fs::exists(fs::path(o.out) / "metrics.json")) {
     throw BadInput("--out " + o.out + " already holds a benthic-eval run (metrics.json); pass "
@@ -183,16 +197,7 @@ EvalSummary Evaluate(const EvalOptions& o, const ToolContext& context) {
   Stopwatch clock;
   const Inputs in = ReadInputs(o);
   clock.Log("read the model and the ground truth");
-  EvalResult result;
-  result.label = o.Label();
-  result.model_path = o.model;
-  result.gt_path = o.gt;
-  result.options_json = context.run.options_json;
-  result.init = o.init;
-  result.scale_mode = o.scale;
-  result.crop = o.crop;
-  result.clip = o.clip;
-  result.model_is_mesh = in.model.IsMesh();
+  EvalResult result = StartResult(o, context, in);
   const SurfaceSamples samples = SampleSurface(in.model, o.samples, o.seed);
   clock.Log("sampled the model");
   result.coarse_gt_from_model = CoarseAlign(o, in, samples, result);

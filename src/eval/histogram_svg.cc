@@ -53,68 +53,96 @@ double NiceStep(double top, int count) {
 
 }  // namespace
 
-std::string HistogramSvg(const std::vector<double>& errors, double clip, int bins,
-                         const std::string& title) {
-  std::vector<double> counts(bins + 1, 0);  // the last: at or above clip
-  for (double e : errors) counts[std::min(bins, static_cast<int>(e / clip * bins))] += 1;
-  const double total = std::max<double>(1, static_cast<double>(errors.size()));
-  for (double& c : counts) c = 100 * c / total;  // percent
-  const double top = std::max(1e-9, *std::max_element(counts.begin(), counts.end()));
-  const double step = NiceStep(top, 5), y_max = std::ceil(top / step) * step;
-  const double plot_w = kWidth - kLeft - kRight, plot_h = kHeight - kTop - kBottom;
-  const double bar_w = plot_w / (bins + kGap + 1);
-  const auto x_of = [&](double error) { return kLeft + error / clip * bins * bar_w; };
-  const auto y_of = [&](double percent) { return kTop + plot_h * (1 - percent / y_max); };
+namespace {
 
-  std::ostringstream svg;
+// The plot's geometry: bars of `bin` metres from 0 to the clip, then the overflow bar apart.
+struct Plot {
+  double clip = 0;
+  int bins = 0;
+  double step = 1, y_max = 1;  // y grid step and top, percent
+  double width = kWidth - kLeft - kRight, height = kHeight - kTop - kBottom;
+  double bar = 1;              // pixels per bar
+  double X(double error) const { return kLeft + error / clip * bins * bar; }
+  double Y(double percent) const { return kTop + height * (1 - percent / y_max); }
+};
+
+void WriteFrame(std::ostringstream& svg, const Plot& p, const std::string& title) {
   svg << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << kWidth << "\" height=\""
       << kHeight << "\" viewBox=\"0 0 " << kWidth << " " << kHeight
       << "\" font-family=\"sans-serif\" font-size=\"12\">\n"
       << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n"
       << "<text x=\"" << kWidth / 2 << "\" y=\"24\" text-anchor=\"middle\" font-size=\"15\">"
       << Escape(title) << "</text>\n";
-  for (double y = 0; y <= y_max + 1e-12; y += step) {  // horizontal grid and y labels
-    svg << "<line x1=\"" << kLeft << "\" x2=\"" << kLeft + plot_w << "\" y1=\"" << y_of(y)
-        << "\" y2=\"" << y_of(y) << "\" stroke=\"#dddddd\"/>\n"
-        << "<text x=\"" << kLeft - 6 << "\" y=\"" << y_of(y) + 4 << "\" text-anchor=\"end\">"
+  for (double y = 0; y <= p.y_max + 1e-12; y += p.step) {  // horizontal grid and y labels
+    svg << "<line x1=\"" << kLeft << "\" x2=\"" << kLeft + p.width << "\" y1=\"" << p.Y(y)
+        << "\" y2=\"" << p.Y(y) << "\" stroke=\"#dddddd\"/>\n"
+        << "<text x=\"" << kLeft - 6 << "\" y=\"" << p.Y(y) + 4 << "\" text-anchor=\"end\">"
         << y << "</text>\n";
   }
-  for (int b = 0; b <= bins; ++b) {
-    const double x = kLeft + (b < bins ? b : bins + kGap) * bar_w;
-    const double error = b < bins ? (b + 0.5) * clip / bins : clip;
-    svg << "<rect x=\"" << x << "\" y=\"" << y_of(counts[b]) << "\" width=\"" << bar_w * 0.92
-        << "\" height=\"" << y_of(0) - y_of(counts[b]) << "\" fill=\""
-        << Hex(ErrorColour(error, clip)) << "\"/>\n";
+  svg << "<line x1=\"" << kLeft << "\" x2=\"" << kLeft + p.width << "\" y1=\"" << p.Y(0)
+      << "\" y2=\"" << p.Y(0) << "\" stroke=\"black\"/>\n"
+      << "<line x1=\"" << kLeft << "\" x2=\"" << kLeft << "\" y1=\"" << kTop << "\" y2=\""
+      << p.Y(0) << "\" stroke=\"black\"/>\n"
+      << "<text x=\"" << kLeft + p.width / 2 << "\" y=\"" << kHeight - 12
+      << "\" text-anchor=\"middle\">distance to the ground truth [m]</text>\n"
+      << "<text transform=\"translate(18," << kTop + p.height / 2
+      << ") rotate(-90)\" text-anchor=\"middle\">samples [%]</text>\n";
+}
+
+void WriteBars(std::ostringstream& svg, const Plot& p, const std::vector<double>& percent) {
+  for (int b = 0; b <= p.bins; ++b) {
+    const double x = kLeft + (b < p.bins ? b : p.bins + kGap) * p.bar;
+    const double error = b < p.bins ? (b + 0.5) * p.clip / p.bins : p.clip;
+    svg << "<rect x=\"" << x << "\" y=\"" << p.Y(percent[b]) << "\" width=\"" << p.bar * 0.92
+        << "\" height=\"" << p.Y(0) - p.Y(percent[b]) << "\" fill=\""
+        << Hex(ErrorColour(error, p.clip)) << "\"/>\n";
   }
   for (int t = 0; t <= 4; ++t) {  // x ticks at the legend's stops
-    const double e = clip * t / 4;
-    svg << "<line x1=\"" << x_of(e) << "\" x2=\"" << x_of(e) << "\" y1=\"" << y_of(0)
-        << "\" y2=\"" << y_of(0) + 5 << "\" stroke=\"black\"/>\n"
-        << "<text x=\"" << x_of(e) << "\" y=\"" << y_of(0) + 19 << "\" text-anchor=\"middle\">"
+    const double e = p.clip * t / 4;
+    svg << "<line x1=\"" << p.X(e) << "\" x2=\"" << p.X(e) << "\" y1=\"" << p.Y(0)
+        << "\" y2=\"" << p.Y(0) + 5 << "\" stroke=\"black\"/>\n"
+        << "<text x=\"" << p.X(e) << "\" y=\"" << p.Y(0) + 19 << "\" text-anchor=\"middle\">"
         << e << "</text>\n";
   }
-  svg << "<text x=\"" << kLeft + (bins + kGap + 0.5) * bar_w << "\" y=\"" << y_of(0) + 19
-      << "\" text-anchor=\"middle\">&#8805;" << clip << "</text>\n"
-      << "<line x1=\"" << kLeft << "\" x2=\"" << kLeft + plot_w << "\" y1=\"" << y_of(0)
-      << "\" y2=\"" << y_of(0) << "\" stroke=\"black\"/>\n"
-      << "<line x1=\"" << kLeft << "\" x2=\"" << kLeft << "\" y1=\"" << kTop << "\" y2=\""
-      << y_of(0) << "\" stroke=\"black\"/>\n"
-      << "<text x=\"" << kLeft + plot_w / 2 << "\" y=\"" << kHeight - 12
-      << "\" text-anchor=\"middle\">distance to the ground truth [m]</text>\n"
-      << "<text transform=\"translate(18," << kTop + plot_h / 2
-      << ") rotate(-90)\" text-anchor=\"middle\">samples [%]</text>\n";
+  svg << "<text x=\"" << kLeft + (p.bins + kGap + 0.5) * p.bar << "\" y=\"" << p.Y(0) + 19
+      << "\" text-anchor=\"middle\">&#8805;" << p.clip << "</text>\n";
+}
+
+void WriteMarks(std::ostringstream& svg, const Plot& p, const std::vector<double>& errors) {
   const ErrorStats stats = Summarise(errors);
   const std::pair<const char*, double> marks[] = {{"mean", stats.mean}, {"median", stats.median}};
   for (int k = 0; k < 2; ++k) {
-    const double x = x_of(std::min(marks[k].second, clip));
-    svg << "<line x1=\"" << x << "\" x2=\"" << x << "\" y1=\"" << kTop << "\" y2=\"" << y_of(0)
+    const double x = p.X(std::min(marks[k].second, p.clip));
+    svg << "<line x1=\"" << x << "\" x2=\"" << x << "\" y1=\"" << kTop << "\" y2=\"" << p.Y(0)
         << "\" stroke=\"black\" stroke-dasharray=\"" << (k ? "2,3" : "6,3") << "\"/>\n"
         << "<text x=\"" << kWidth - kRight - 170 << "\" y=\"" << kTop + 14 + 18 * k << "\">"
         << (k ? "&#183;&#183; " : "-- ") << marks[k].first << " " << Short(marks[k].second)
         << " m</text>\n";
   }
   svg << "<text x=\"" << kWidth - kRight - 170 << "\" y=\"" << kTop + 50 << "\">n = "
-      << errors.size() << "</text>\n</svg>\n";
+      << errors.size() << "</text>\n";
+}
+
+}  // namespace
+
+std::string HistogramSvg(const std::vector<double>& errors, double clip, int bins,
+                         const std::string& title) {
+  std::vector<double> percent(bins + 1, 0);  // the last: at or above clip
+  for (double e : errors) percent[std::min(bins, static_cast<int>(e / clip * bins))] += 1;
+  const double total = std::max<double>(1, static_cast<double>(errors.size()));
+  for (double& c : percent) c = 100 * c / total;
+  Plot plot;
+  plot.clip = clip;
+  plot.bins = bins;
+  const double top = std::max(1e-9, *std::max_element(percent.begin(), percent.end()));
+  plot.step = NiceStep(top, 5);
+  plot.y_max = std::ceil(top / plot.step) * plot.step;
+  plot.bar = plot.width / (bins + kGap + 1);
+  std::ostringstream svg;
+  WriteFrame(svg, plot, title);
+  WriteBars(svg, plot, percent);
+  WriteMarks(svg, plot, errors);
+  svg << "</svg>\n";
   return svg.str();
 }
 
