@@ -192,6 +192,45 @@ TEST_F(EvalCli, TableOfSeveralRuns) {
   EXPECT_FALSE(fs::exists(scratch_ / "u.md"));
 }
 
+TEST_F(EvalCli, TransformFileCropAndPhotometricDistance) {
+  // The ground truth: a 1 m terrain coloured grey. The model: the same surface, its red raised
+  // by 0.2, moved by a known similarity, plus a flap 0.5 m beyond the footprint and 0.3 m up.
+  Model gt = MakeTerrain(40);
+  gt.colours.assign(gt.vertices.size(), Eigen::Vector3f(0.4f, 0.4f, 0.4f));
+  WritePly(scratch_ / "gt.ply", gt);
+  Model model = gt;
+  for (auto& c : model.colours) c.x() = 0.6f;
+  const int base = static_cast<int>(model.vertices.size());
+  for (const Eigen::Vector3d& corner : {Eigen::Vector3d(1.5, 0, 0.3), Eigen::Vector3d(2, 0, 0.3),
+                                        Eigen::Vector3d(2, 1, 0.3), Eigen::Vector3d(1.5, 1, 0.3)}) {
+    model.vertices.push_back(corner);
+    model.colours.emplace_back(0.4f, 0.4f, 0.4f);
+  }
+  model.faces.emplace_back(base, base + 1, base + 2);
+  model.faces.emplace_back(base, base + 2, base + 3);
+  const Sim3d model_from_gt = MakeSim(2.5, {1, 1, 0}, 40, {3, -1, 2});
+  WritePly(scratch_ / "model.ply", Moved(model, model_from_gt));
+  std::ostringstream matrix;
+  matrix.precision(17);
+  matrix << "# gt_from_model\n" << model_from_gt.Inverse().Matrix() << "\n";
+  WriteTextFile(scratch_ / "init.txt", matrix.str());
+  const std::string common = " --model " + Quote(scratch_ / "model.ply") + " --gt " +
+                             Quote(scratch_ / "gt.ply") + " --init " + Quote(scratch_ / "init.txt") +
+                             " --icp=false --samples 20000 --crop ";
+  ASSERT_EQ(RunCommand(Eval(common + "gt-bbox --out " + Quote(scratch_ / "crop"))).exit_code, 0);
+  ASSERT_EQ(RunCommand(Eval(common + "none --out " + Quote(scratch_ / "all"))).exit_code, 0);
+  const json crop = ReadJson(scratch_ / "crop/metrics.json");
+  const json all = ReadJson(scratch_ / "all/metrics.json");
+  EXPECT_LT(crop["model_to_gt"]["max"].get<double>(), 1e-5);  // float32 PLY coordinates
+  EXPECT_GT(crop["crop"]["model_samples_dropped"].get<int>(), 0);
+  EXPECT_GT(all["model_to_gt"]["max"].get<double>(), 0.3);
+  EXPECT_EQ(all["crop"]["model_samples_dropped"], 0);
+  EXPECT_NEAR(crop["alignment"]["gt_from_model"]["scale"].get<double>(), 0.4, 1e-12);
+  // Red 0.6 against 0.4, quantised to 8 bits on both sides: 153 - 102 = 51 levels.
+  EXPECT_NEAR(crop["photometric"]["mean"].get<double>(), 51 / 255.0, 1e-6);
+  EXPECT_NEAR(crop["photometric"]["max"].get<double>(), 51 / 255.0, 1e-6);
+}
+
 TEST_F(EvalCli, BadInputExitsTwoNamingTheFileAndWritesNothing) {
   const Model small = MakeTerrain(20);
   WritePly(scratch_ / "gt.ply", small);
