@@ -42,7 +42,7 @@ GlobalRegistrationResult RegisterGlobally(const std::vector<Eigen::Vector3d>& mo
                                           const std::vector<Eigen::Vector3d>& gt_points,
                                           const GlobalRegistrationOptions& options) {
   GlobalRegistrationResult result;
-  result.voxel = options.voxel > 0 ? options.voxel : DiagonalOf(gt_points) / 40;
+  result.voxel = options.voxel > 0 ? options.voxel : DiagonalOf(gt_points) / 100;
   open3d::utility::random::Seed(static_cast<int>(options.seed % 2147483647));
   std::shared_ptr<reg::Feature> model_features, gt_features;
   const auto model = Prepare(model_points, result.voxel, model_features);

@@ -11,7 +11,7 @@
 namespace benthic {
 
 struct GlobalRegistrationOptions {
-  double voxel = 0;           // metres; 0: 1/40 of the ground truth's bounding-box diagonal
+  double voxel = 0;           // metres; 0: 1/100 of the ground truth's bounding-box diagonal
   std::uint64_t seed = 1;     // RANSAC's random seed
   int max_iterations = 200000;
 };
