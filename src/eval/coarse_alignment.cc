@@ -67,7 +67,7 @@ Eigen::Matrix3d RotationFromOrientations(const std::vector<PosePair>& pairs) {
 Sim3d FitCameraCentres(const std::vector<PosePair>& pairs, bool free_scale) {
   if (pairs.size() < 2) {
     throw BadInput("--init poses: only " + std::to_string(pairs.size()) +
-                   " model images match a ground-truth frame; at least 2 are needed (left images "
+                   " model image(s) match a ground-truth frame; at least 2 are needed (left images "
                    "named by their frame number, e.g. left/0007.png)");
   }
   Eigen::Matrix3Xd model(3, pairs.size()), gt(3, pairs.size());

@@ -36,6 +36,7 @@ class Stopwatch {
 struct Inputs {
   Model model, gt;
   std::vector<PosePair> poses;  // matched cameras; empty when either side has none
+  std::string model_poses, gt_poses;  // where they came from ("" when absent)
 };
 
 // `given`, or the file `name` beside `neighbour` when it exists, or "".
@@ -60,6 +61,8 @@ Inputs ReadInputs(const EvalOptions& o) {
                    std::string(model_poses.empty() ? "--model-poses" : "--gt-poses") +
                    " is not given and not found beside the file");
   }
+  in.model_poses = model_poses;
+  in.gt_poses = gt_poses;
   if (!model_poses.empty() && !gt_poses.empty()) {
     std::optional<Rigid3d> right_from_left;
     if (!gt_rig.empty()) right_from_left = ReadStereoCalibration({gt_rig}, "m").right_from_left;
@@ -72,7 +75,13 @@ Inputs ReadInputs(const EvalOptions& o) {
 Sim3d CoarseAlign(const EvalOptions& o, const Inputs& in, const SurfaceSamples& model_samples,
                   EvalResult& result) {
   if (o.init == "identity") return Sim3d();
-  if (o.init == "poses") return FitCameraCentres(in.poses, o.FreeScale());
+  if (o.init == "poses") {
+    try {
+      return FitCameraCentres(in.poses, o.FreeScale());
+    } catch (const BadInput& e) {
+      throw BadInput(in.model_poses + " against " + in.gt_poses + ": " + e.what());
+    }
+  }
   if (o.init == "global") {
     GlobalRegistrationOptions g;
     g.seed = static_cast<std::uint64_t>(o.seed);

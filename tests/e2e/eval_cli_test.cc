@@ -248,6 +248,9 @@ TEST_F(EvalCli, BadInputExitsTwoNamingTheFileAndWritesNothing) {
   WriteTextFile(scratch_ / "notes.txt", "not a mesh\n");
   WriteTestImage(scratch_ / "photo.png", 8, 8);  // an image named .ply
   fs::copy_file(scratch_ / "photo.png", scratch_ / "image.ply");
+  fs::create_directories(scratch_ / "p");  // not beside gt.ply, where they would be defaults
+  WriteTextFile(scratch_ / "p/poses.txt", "# benthic-synth poses 1\n0 1 0 0 0 0 0 1\n");
+  WriteTextFile(scratch_ / "p/images.txt", "1 1 0 0 0 0 0 1 1 left/0000.png\n\n");
   const std::string gt = Quote(scratch_ / "gt.ply");
   const std::vector<std::tuple<std::string, std::string, std::string>> cases = {
       {"--model " + gt + " --gt " + Quote(scratch_ / "empty.ply"), "empty.ply", "empty"},
@@ -262,6 +265,8 @@ TEST_F(EvalCli, BadInputExitsTwoNamingTheFileAndWritesNothing) {
        "not a number"},
       {"--model " + gt + " --gt " + gt + " --init poses", "--model-poses", "--init poses needs"},
       {"--model " + gt + " --gt " + gt + " --thresholds 5,x", "--thresholds", "not a number"},
+      {"--model " + gt + " --gt " + gt + " --init poses --model-poses " + Quote(scratch_ / "p/images.txt") +
+           " --gt-poses " + Quote(scratch_ / "p/poses.txt"), "images.txt against", "at least 2"},
   };
   for (const auto& [args, file, needle] : cases) {
     const CommandResult r = RunCommand(Eval(args + " --out " + Quote(scratch_ / "out")));
