@@ -8,3 +8,7 @@ add_executable(bench_stereo matching/bench_stereo.cc)
 target_link_libraries(bench_stereo PRIVATE benthic::matching benthic::image benthic::camera
                       opencv_core opencv_calib3d)
 benthic_warnings(bench_stereo)
+
+add_executable(bench_eval eval/bench_eval.cc)
+target_link_libraries(bench_eval PRIVATE benthic::eval TBB::tbb)
+benthic_warnings(bench_eval)
