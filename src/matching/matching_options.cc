@@ -22,6 +22,8 @@ void MatchOptions::Register(OptionRegistry& r) {
         "stereo: shift the band by the calibration's row error that the first pass measures");
   r.Add("stereo-ratio", &band.ratio, "stereo: ratio test among the candidates in the band");
   r.Add("stereo-mutual", &band.mutual, "stereo: keep only mutual best candidates");
+  r.Add("stereo-max-distance", &band.max_distance,
+        "stereo: descriptor distance limit, as a distance of unit descriptors (0 to 2)");
   r.Add("max-scale-ratio", &band.max_scale_ratio,
         "stereo: largest ratio of the SIFT scales of a left and a right candidate");
   r.Add("max-scale", &band.max_scale_px,
@@ -83,6 +85,7 @@ void MatchOptions::Check() const {
   in_range("stereo-ratio", band.ratio, 0.0, 1.0);
   in_range("ratio", descriptors.ratio, 0.0, 1.0);
   in_range("max-distance", descriptors.max_distance, 0.0, 2.0);
+  in_range("stereo-max-distance", band.max_distance, 0.0, 2.0);
   if (!std::isfinite(min_depth) || !std::isfinite(max_depth) || min_depth < 0 || max_depth < 0) {
     bad("--min-depth and --max-depth must be finite and >= 0");
   }
