@@ -6,7 +6,8 @@
 # with exact ground truth, benthic-init makes a project of it, benthic-colour corrects its
 # colours, benthic-features and benthic-match find and match features, and the real colmap
 # mapper reconstructs a sparse model from benthic's matches (showing that COLMAP reads our
-# format). benthic-sfm and benthic-eval join this script as they land.
+# format), which benthic-eval measures against the ground-truth mesh. benthic-sfm replaces
+# colmap's mapper here when it lands.
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 "$root/tools/setup.sh"
@@ -49,6 +50,15 @@ if command -v colmap >/dev/null; then
     --Mapper.num_threads "$(nproc)" --Mapper.multiple_models 0 > "$out/colmap.log" 2>&1 \
     || { echo "colmap failed; its log: $out/colmap.log" >&2; exit 1; }
   colmap model_analyzer --path "$sparse/0" 2>&1 | grep -E "Registered images|Points|Mean reprojection" || true
+  colmap model_converter --input_path "$sparse/0" --output_path "$sparse/0" --output_type TXT \
+    >> "$out/colmap.log" 2>&1
+
+  echo
+  echo "== benthic-eval: colmap's sparse points against the ground-truth mesh (camera poses, then ICP"
+  echo "   with a free scale: COLMAP's model has no metric scale)"
+  "$bin/benthic-eval" --model "$sparse/0/points3D.txt" --gt "$survey/gt/mesh.ply" \
+    --out "$out/eval-colmap" --init poses --scale free --label "colmap mapper on benthic matches (mono)"
+  cat "$out/eval-colmap/table.md"
 fi
 
 echo
@@ -73,6 +83,7 @@ Results:
   project           $project
   colour-corrected  $project/images/colour/
   database          $db  (COLMAP 3.8 schema + benthic's rig, frames, stage_runs)
-  colmap model      $sparse/0  (cameras.bin, images.bin, points3D.bin; log $out/colmap.log)
+  colmap model      $sparse/0  (COLMAP's binary and text model; log $out/colmap.log)
+  evaluation        $out/eval-colmap  (metrics.json, table.md, errors.ply, histogram.svg, heatmap.png)
 Look inside:        sqlite3 $db '.tables'
 TXT
