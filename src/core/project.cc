@@ -37,6 +37,14 @@ std::string Project::ImageRoot() const {
 
 std::string Project::Mode() const { return db_.Meta("mode").value_or("mono"); }
 
+std::map<ImageId, std::string> Project::VariantPaths(const std::string& variant) const {
+  std::map<ImageId, std::string> paths;
+  for (const auto& v : db_.ReadImageVariants(variant)) {
+    paths[v.image_id] = (fs::path(dir_) / v.path).string();
+  }
+  return paths;
+}
+
 std::string Project::ImagePath(const ImageRow& image) const {
   return (fs::path(ImageRoot()) / image.name).string();
 }

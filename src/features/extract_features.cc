@@ -24,11 +24,7 @@ std::map<ImageId, std::string> SourcePaths(const Project& project,
                                            const std::vector<ImageRow>& images,
                                            const std::string& which) {
   std::map<ImageId, std::string> colour;
-  if (which != "original") {
-    for (const auto& v : project.Db().ReadImageVariants("colour")) {
-      colour[v.image_id] = (fs::path(project.Dir()) / v.path).string();
-    }
-  }
+  if (which != "original") colour = project.VariantPaths("colour");
   std::map<ImageId, std::string> paths;
   for (const auto& image : images) {
     const auto it = colour.find(image.image_id);

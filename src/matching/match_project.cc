@@ -69,11 +69,16 @@ MatchSummary MatchProject(const MatchOptions& o, const ToolContext& tool) {
     throw BadInput(tool.common.project + ": the project has no images (was benthic-init run?)");
   }
   CheckFeatures(project, images);
-  MatchContext context{db, o, tool.common.force, tool.progress, {}, {}};
+  MatchContext context{db, o, tool.common.force, tool.progress, {}, {}, {}};
   for (const auto& row : db.ReadCameras()) {
     context.cameras.emplace(row.camera_id, FromCameraRow(row, db.Path()));
   }
-  for (const auto& image : images) context.camera_of[image.image_id] = image.camera_id;
+  const std::map<ImageId, std::string> colour = project.VariantPaths("colour");
+  for (const auto& image : images) {
+    context.camera_of[image.image_id] = image.camera_id;
+    const auto copy = colour.find(image.image_id);
+    context.image_paths[image.image_id] = copy != colour.end() ? copy->second : project.ImagePath(image);
+  }
   StageRunRecord record(db, tool.run, InputsDigest(db, images));
   try {
     if (stereo) {

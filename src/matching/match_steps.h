@@ -19,6 +19,7 @@ struct MatchContext {
   ProgressSink& progress;
   std::map<CameraId, Camera> cameras;
   std::map<ImageId, CameraId> camera_of;
+  std::map<ImageId, std::string> image_paths;  // what the photometric check reads
 };
 
 struct StereoStepResult {

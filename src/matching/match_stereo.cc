@@ -44,9 +44,16 @@ FrameFeatures ReadFrameFeatures(const Database& db, const FrameRow& f) {
   return out;
 }
 
-FeatureMatches MatchFrame(const FrameFeatures& f, const StereoGeometry& g, const StereoBand& band) {
-  return MatchStereo(g.RectifyLeft(f.left_keypoints), f.left_descriptors,
-                     g.RectifyRight(f.right_keypoints), f.right_descriptors, band);
+FeatureMatches MatchFrame(const MatchContext& c, const FrameRow& frame, const FrameFeatures& f,
+                          const StereoGeometry& g, const StereoBand& band) {
+  const auto left = g.RectifyLeft(f.left_keypoints);
+  const auto right = g.RectifyRight(f.right_keypoints);
+  const FeatureMatches matches = MatchStereo(left, f.left_descriptors, right, f.right_descriptors, band);
+  const PhotometricCheck& check = c.options.photometric;
+  if (!check.enabled || matches.empty()) return matches;
+  return CheckPhotometric(g, ReadGrey8(c.image_paths.at(frame.left_image_id)),
+                          ReadGrey8(c.image_paths.at(frame.right_image_id)), left, right,
+                          band.offset, matches, check);
 }
 
 // The band of a rig for a depth range (metres).
@@ -142,8 +149,8 @@ StereoStepResult MatchStereoFrames(MatchContext& c, const std::vector<FrameRow>&
     std::vector<FeatureMatches> matches(end - begin);
     tbb::parallel_for(begin, end, [&](std::size_t i) {
       const StereoGeometry& g = rigs.at(todo[i].rig_id);
-      matches[i - begin] =
-          MatchFrame(features[i - begin], g, BandFor(g, band, result.min_depth, result.max_depth));
+      matches[i - begin] = MatchFrame(c, todo[i], features[i - begin], g,
+                                      BandFor(g, band, result.min_depth, result.max_depth));
       progress.Advance();
     });
     Database::Transaction transaction(c.db);

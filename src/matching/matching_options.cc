@@ -38,6 +38,14 @@ void MatchOptions::Register(OptionRegistry& r) {
         "stereo: neighbourhood of the disparity-gradient check, in pixels");
   r.Add("gradient-limit", &band.gradient.limit,
         "stereo: largest disparity change per pixel between neighbouring matches");
+  r.Add("photometric-check", &photometric.enabled,
+        "stereo: keep a match only when the images' patches correlate best at its disparity "
+        "(reads the images)");
+  r.Add("photometric-min-ncc", &photometric.min_ncc,
+        "stereo: the least normalised cross correlation of the patches at their best disparity");
+  r.Add("photometric-max-offset", &photometric.max_offset_px,
+        "stereo: pixels between the patches' best disparity and the keypoints'");
+  r.Add("photometric-radius", &photometric.radius_px, "stereo: patch half-size in pixels");
   r.AddChoice("pairs", &pairs, {"exhaustive", "sequential", "retrieval"},
               "which frames are matched across the survey: all pairs, each with the next "
               "--overlap frames, or each with its --retrieval-k most similar (visual words)");
@@ -77,6 +85,11 @@ void MatchOptions::Check() const {
   positive("search-band", search_band_px);
   positive("gradient-radius", band.gradient.radius_px);
   positive("gradient-limit", band.gradient.limit);
+  in_range("photometric-min-ncc", photometric.min_ncc, -1.0, 1.0);
+  positive("photometric-max-offset", photometric.max_offset_px);
+  if (photometric.radius_px < 1 || photometric.radius_px > 32) {
+    bad("--photometric-radius is " + std::to_string(photometric.radius_px) + "; it must be 1 to 32");
+  }
   if (!std::isfinite(band.max_scale_ratio) || band.max_scale_ratio < 1) {
     bad("--max-scale-ratio is " + std::to_string(band.max_scale_ratio) + "; it must be >= 1");
   }

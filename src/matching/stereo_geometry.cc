@@ -73,6 +73,23 @@ RectifiedPoint StereoGeometry::Rectify(const Camera& camera, const Eigen::Matrix
   return p;
 }
 
+Eigen::Vector2d StereoGeometry::Unrectify(const Camera& camera,
+                                          const Eigen::Matrix3d& rect_from_camera, double row,
+                                          double column) const {
+  const double along = disparity_sign_ * column;
+  const double u = vertical_ ? row : along, v = vertical_ ? along : row;
+  const Eigen::Vector3d ray((u - cx_) / focal_px_, (v - cy_) / focal_px_, 1.0);
+  return ImageFromCamera(camera, rect_from_camera.transpose() * ray);
+}
+
+Eigen::Vector2d StereoGeometry::LeftPixel(double row, double column) const {
+  return Unrectify(rig_.left, left_rect_from_camera_, row, column);
+}
+
+Eigen::Vector2d StereoGeometry::RightPixel(double row, double column) const {
+  return Unrectify(rig_.right, right_rect_from_camera_, row, column);
+}
+
 RectifiedPoint StereoGeometry::RectifyLeft(const Eigen::Vector2d& pixel) const {
   return Rectify(rig_.left, left_rect_from_camera_, pixel);
 }

@@ -9,6 +9,7 @@
 // image root stored in benthic_meta (key image_root, an absolute path), so that
 //   colmap <command> --database_path <project>/database.db --image_path <image root>
 // finds the same files.
+#include <map>
 #include <string>
 
 #include "benthic/core/database.h"
@@ -35,6 +36,9 @@ class Project {
   std::string Mode() const;  // "stereo" or "mono"
   // Absolute path of an image of this project.
   std::string ImagePath(const ImageRow& image) const;
+  // Absolute path of each image's `variant` copy (image_variants, e.g. "colour") where the
+  // project has one; images without one are left out.
+  std::map<ImageId, std::string> VariantPaths(const std::string& variant) const;
 
  private:
   Project(std::string dir, Database db) : dir_(std::move(dir)), db_(std::move(db)) {}

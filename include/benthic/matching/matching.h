@@ -8,7 +8,9 @@
 //      band around the epipolar line and the disparity range of the depth range
 //      (matching/stereo_matcher.h); a first pass over a sample of frames with a wide band
 //      measures the calibration's row error and, unless --min-depth/--max-depth give it, the
-//      depth range (matching/band_estimate.h); stored with the rig's calibrated geometry
+//      depth range (matching/band_estimate.h); the matches' patches must then correlate at
+//      their disparity in the images (the colour-corrected copies where they exist;
+//      matching/photometric_check.h); stored with the rig's calibrated geometry
 //      (matching/stereo_geometry.h)
 //   3. frame pairs across the survey: exhaustive, sequential or by retrieval
 //      (matching/pair_selection.h, matching/vocabulary.h); left images only in stereo mode,
@@ -24,6 +26,7 @@
 #include "benthic/core/options.h"
 #include "benthic/core/tool.h"
 #include "benthic/matching/descriptor_matcher.h"
+#include "benthic/matching/photometric_check.h"
 #include "benthic/matching/stereo_matcher.h"
 #include "benthic/matching/two_view.h"
 #include "benthic/matching/vocabulary.h"
@@ -34,6 +37,7 @@ struct MatchOptions {
   bool stereo = false;         // ask for stereo matching (the default in stereo projects)
   bool mono = false;           // ignore the rig: every image an independent camera
   StereoBand band;             // stereo: band, ratio, distance limit, mutual check
+  PhotometricCheck photometric;  // stereo: the images must agree at the match's disparity
   double min_depth = 0;        // stereo: nearest depth (m); 0 with max_depth 0: estimated
   double max_depth = 0;        // stereo: farthest depth (m)
   double search_band_px = 8;   // stereo: half-width of the first pass's band (calibration error)

@@ -42,6 +42,10 @@ class StereoGeometry {
   std::vector<RectifiedPoint> RectifyLeft(const Keypoints& keypoints) const;
   std::vector<RectifiedPoint> RectifyRight(const Keypoints& keypoints) const;
 
+  // The pixel (COLMAP convention) of the left or right image at a rectified position.
+  Eigen::Vector2d LeftPixel(double row, double column) const;
+  Eigen::Vector2d RightPixel(double row, double column) const;
+
   // The point (left camera coordinates, metres) nearest to both rays of a left and a right
   // pixel (COLMAP convention): the midpoint of their closest approach.
   Eigen::Vector3d Triangulate(const Eigen::Vector2d& left_pixel,
@@ -58,6 +62,8 @@ class StereoGeometry {
  private:
   RectifiedPoint Rectify(const Camera& camera, const Eigen::Matrix3d& rectify_from_camera,
                          const Eigen::Vector2d& pixel) const;
+  Eigen::Vector2d Unrectify(const Camera& camera, const Eigen::Matrix3d& rectify_from_camera,
+                            double row, double column) const;
 
   StereoRig rig_;
   Eigen::Matrix3d left_rect_from_camera_;
