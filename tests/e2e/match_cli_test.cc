@@ -116,8 +116,8 @@ TEST_F(MatchCli, StereoMatchesLieOnTheGroundTruthSurface) {
     total.no_ground_truth += c.no_ground_truth;
   }
   EXPECT_GT(total.matches, 12 * 100);
-  // 99.3 % on the full-size survey (benchmarks/matching); these 340 x 256 images lose a little.
-  EXPECT_GE(total.Fraction(), 0.98) << total.within << " of " << total.matches;
+  // 99.9 % on the full-size survey and on these 340 x 256 images (benchmarks/matching).
+  EXPECT_GE(total.Fraction(), 0.99) << total.within << " of " << total.matches;
   // Across frames: consecutive left images overlap, so their pairs verify.
   const auto frames = db.ReadFrames();
   const auto next = db.ReadTwoViewGeometry(frames[0].left_image_id, frames[1].left_image_id);
@@ -230,6 +230,14 @@ TEST_F(MatchCli, BadInput) {
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("depth range"), std::string::npos) << r.err;
   EXPECT_EQ(Database::Open(DatabasePathOf(p)).CountRows("matches"), 0);
+  // An image the photometric check must read has gone: exit 2 naming it, nothing stored.
+  const std::string gone = p + "/images/colour/left/0003.png";
+  fs::rename(gone, gone + ".away");
+  r = RunCommand(Stage("benthic-match", p));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("left/0003.png: no such image file"), std::string::npos) << r.err;
+  EXPECT_EQ(Database::Open(DatabasePathOf(p)).CountRows("two_view_geometries"), 0);
+  fs::rename(gone + ".away", gone);
   // Stereo asked for in a mono project.
   const std::string mono = scratch_ / "mono";
   ASSERT_EQ(RunCommand(Quote(Tool("benthic-init")) + " --progress none --project " + Quote(mono) +
