@@ -1,21 +1,14 @@
 // benthic-init killed with SIGKILL at many points: the project folder must always hold either
 // no database or a complete, valid one, and a rerun must finish the job.
 #include <gtest/gtest.h>
-#include <fcntl.h>
-#include <signal.h>
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <chrono>
 #include <filesystem>
-#include <thread>
 
 #include "benthic/core/database.h"
 #include "benthic/core/project.h"
 #include "survey.h"
 
-extern char** environ;
 namespace fs = std::filesystem;
 
 namespace benthic {
@@ -24,25 +17,6 @@ namespace {
 using namespace benthic::testing;
 
 constexpr int kFrames = 150;
-
-// Starts benthic-init with `args`, kills it after `delay`; returns true when it was still
-// running (false: it had already finished).
-bool RunAndKill(const std::vector<std::string>& args, std::chrono::microseconds delay) {
-  std::vector<char*> argv;
-  for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-  argv.push_back(nullptr);
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, 2, "/dev/null", O_WRONLY, 0);
-  pid_t pid = 0;
-  EXPECT_EQ(posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ), 0);
-  posix_spawn_file_actions_destroy(&actions);
-  std::this_thread::sleep_for(delay);
-  const bool running = kill(pid, SIGKILL) == 0;
-  int status = 0;
-  waitpid(pid, &status, 0);
-  return running && WIFSIGNALED(status);
-}
 
 // The project is either absent or complete with `frames` frames.
 void ExpectAbsentOrComplete(const std::string& project, std::size_t frames) {

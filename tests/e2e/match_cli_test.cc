@@ -2,6 +2,7 @@
 // real colmap reading what they store.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <filesystem>
 #include <map>
 
@@ -215,6 +216,54 @@ TEST_F(MatchCli, ImageWithoutTextureHasNoFeaturesAndAWarning) {
   const CommandResult m = RunCommand(Stage("benthic-match", p, "--min-depth 0.5 --max-depth 3"));
   EXPECT_EQ(m.exit_code, 0) << m.err;
   EXPECT_NE(m.err.find("no stereo matches"), std::string::npos) << m.err;
+}
+
+// Killed with SIGKILL part-way, each stage leaves a sound database whose finished images and
+// pairs are complete, and a rerun finishes the job.
+TEST_F(MatchCli, KilledRunsResume) {
+  const std::string clean = FreshProject("clean");
+  ASSERT_EQ(RunCommand(Stage("benthic-features", clean, "--threads 1")).exit_code, 0);
+  std::map<ImageId, int> expected;
+  {
+    Database db = Database::Open(DatabasePathOf(clean));
+    for (const auto& image : db.ReadImages()) expected[image.image_id] = db.ReadKeypoints(image.image_id)->rows;
+  }
+  const auto timed = [](const std::string& command) {
+    const auto start = std::chrono::steady_clock::now();
+    EXPECT_EQ(RunCommand(command).exit_code, 0) << command;
+    return std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::steady_clock::now() - start);
+  };
+  const auto match_time = timed(Stage("benthic-match", clean, "--threads 1"));
+  const std::int64_t pairs = Database::Open(DatabasePathOf(clean)).CountRows("two_view_geometries");
+  int killed = 0;  // runs that were still going when killed
+  for (const double at : {0.3, 0.7}) {
+    // Features: kill, check, resume.
+    const std::string q = FreshProject("features-" + std::to_string(at));
+    const std::vector<std::string> features = {Tool("benthic-features"), "--project", q,
+                                               "--progress", "none", "--threads", "1"};
+    const auto full = timed(Stage("benthic-features", FreshProject("timing-" + std::to_string(at)), "--threads 1"));
+    killed += RunAndKill(features, std::chrono::microseconds(static_cast<long>(at * full.count())));
+    {
+      Database db = Database::Open(DatabasePathOf(q));
+      EXPECT_EQ(db.IntegrityCheck(), "ok");
+      for (ImageId id : db.ReadKeypointImageIds()) {
+        EXPECT_EQ(db.ReadKeypoints(id)->rows, expected.at(id));
+        EXPECT_EQ(db.ReadDescriptors(id)->rows, expected.at(id));
+      }
+    }
+    ASSERT_EQ(RunCommand(Stage("benthic-features", q)).exit_code, 0);
+    EXPECT_EQ(Database::Open(DatabasePathOf(q)).ReadKeypointImageIds().size(), expected.size());
+    // Match: kill, check, resume.
+    const std::vector<std::string> match = {Tool("benthic-match"), "--project", q,
+                                            "--progress", "none", "--threads", "1"};
+    killed += RunAndKill(match, std::chrono::microseconds(static_cast<long>(at * match_time.count())));
+    EXPECT_EQ(Database::Open(DatabasePathOf(q)).IntegrityCheck(), "ok");
+    ASSERT_EQ(RunCommand(Stage("benthic-match", q)).exit_code, 0);
+    Database db = Database::Open(DatabasePathOf(q));
+    EXPECT_EQ(db.CountRows("two_view_geometries"), pairs);
+    EXPECT_EQ(db.CountRows("matches"), pairs);
+  }
+  EXPECT_GE(killed, 2) << "the kills came too late to test anything";
 }
 
 TEST_F(MatchCli, BadInput) {

@@ -1,5 +1,8 @@
 #include "testing/testing.h"
 
+#include <fcntl.h>
+#include <signal.h>
+#include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -8,10 +11,13 @@
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <sstream>
+#include <thread>
 
 #include "benthic/core/error.h"
 
 namespace fs = std::filesystem;
+
+extern char** environ;
 
 namespace benthic::testing {
 
@@ -79,6 +85,23 @@ std::set<std::string> FileNames(const std::string& dir) {
     names.insert(fs::relative(entry.path(), dir).string());
   }
   return names;
+}
+
+bool RunAndKill(const std::vector<std::string>& args, std::chrono::microseconds delay) {
+  std::vector<char*> argv;
+  for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 2, "/dev/null", O_WRONLY, 0);
+  pid_t pid = 0;
+  EXPECT_EQ(posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ), 0);
+  posix_spawn_file_actions_destroy(&actions);
+  std::this_thread::sleep_for(delay);
+  const bool running = kill(pid, SIGKILL) == 0;
+  int status = 0;
+  waitpid(pid, &status, 0);
+  return running && WIFSIGNALED(status);
 }
 
 std::string Tool(const std::string& name) { return std::string(BENTHIC_TOOLS_DIR) + "/" + name; }

@@ -3,6 +3,7 @@
 // small images, and running the executables.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <functional>
 #include <set>
 #include <string>
@@ -42,6 +43,10 @@ struct CommandResult {
 };
 // Runs `command` through /bin/sh, capturing stdout and stderr.
 CommandResult RunCommand(const std::string& command);
+// Starts `args` (the executable's path first; stderr to /dev/null), kills it with SIGKILL after
+// `delay`; true when it was still running then (false: it had already finished).
+bool RunAndKill(const std::vector<std::string>& args, std::chrono::microseconds delay);
+
 // The path of a built benthic executable, e.g. Tool("benthic-init").
 std::string Tool(const std::string& name);
 // The real colmap program, or "" when it is not installed.
