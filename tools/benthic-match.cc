@@ -17,8 +17,10 @@ int main(int argc, char** argv) {
   return benthic::RunTool(argc, argv, info, options, [&](benthic::ToolContext& context) {
     const benthic::MatchSummary s = benthic::MatchProject(options, context);
     if (s.mode == "stereo") {
-      spdlog::info("match: {} stereo frames, {} matches (depths {:.3f} to {:.3f} m)",
-                   s.stereo_frames, s.stereo_matches, s.min_depth, s.max_depth);
+      spdlog::info("match: {} stereo frames, {} matches (depths {:.3f} to {:.3f} m; the "
+                   "calibration's row error {:+.2f} px at the centre, spread {:.2f} px)",
+                   s.stereo_frames, s.stereo_matches, s.min_depth, s.max_depth, s.row_error_px,
+                   s.row_spread_px);
     }
     spdlog::info("match ({}): {} of {} pairs across frames verified, {} inlier matches; {} pairs "
                  "already done",

@@ -47,17 +47,24 @@ if command -v colmap >/dev/null; then
   echo "== colmap mapper on benthic's matches (COLMAP reads our projects)"
   rm -rf "$sparse" && mkdir -p "$sparse"
   colmap mapper --database_path "$db" --image_path "$survey" --output_path "$sparse" \
-    --Mapper.num_threads "$(nproc)" --Mapper.multiple_models 0 > "$out/colmap.log" 2>&1 \
+    --Mapper.num_threads "$(nproc)" > "$out/colmap.log" 2>&1 \
     || { echo "colmap failed; its log: $out/colmap.log" >&2; exit 1; }
-  colmap model_analyzer --path "$sparse/0" 2>&1 | grep -E "Registered images|Points|Mean reprojection" || true
-  colmap model_converter --input_path "$sparse/0" --output_path "$sparse/0" --output_type TXT \
+  # The largest model, when colmap made several.
+  model="" best=0
+  for m in "$sparse"/*/; do
+    n=$(colmap model_analyzer --path "$m" 2>&1 | sed -n 's/.*Registered images: //p')
+    if [[ -n "$n" && "$n" -gt "$best" ]]; then best=$n; model=${m%/}; fi
+  done
+  [[ -n "$model" ]] || { echo "colmap made no model; its log: $out/colmap.log" >&2; exit 1; }
+  colmap model_analyzer --path "$model" 2>&1 | grep -E "Registered images|Points|Mean reprojection" || true
+  colmap model_converter --input_path "$model" --output_path "$model" --output_type TXT \
     >> "$out/colmap.log" 2>&1
 
   echo
   echo "== benthic-eval: colmap's sparse points against the ground-truth mesh (camera poses, then ICP"
   echo "   with a free scale: COLMAP's model has no metric scale)"
-  "$bin/benthic-eval" --model "$sparse/0/points3D.txt" --gt "$survey/gt/mesh.ply" \
-    --out "$out/eval-colmap" --init poses --scale free --label "colmap mapper on benthic matches (mono)"
+  "$bin/benthic-eval" --model "$model/points3D.txt" --gt "$survey/gt/mesh.ply" \
+    --out "$out/eval-colmap" --force --init poses --scale free --label "colmap mapper on benthic matches (mono)"
   cat "$out/eval-colmap/table.md"
 fi
 
@@ -83,7 +90,7 @@ Results:
   project           $project
   colour-corrected  $project/images/colour/
   database          $db  (COLMAP 3.8 schema + benthic's rig, frames, stage_runs)
-  colmap model      $sparse/0  (COLMAP's binary and text model; log $out/colmap.log)
+  colmap model      $sparse/  (COLMAP's binary and text model; log $out/colmap.log)
   evaluation        $out/eval-colmap  (metrics.json, table.md, errors.ply, histogram.svg, heatmap.png)
 Look inside:        sqlite3 $db '.tables'
 TXT

@@ -187,6 +187,13 @@ std::vector<ImageId> Database::ReadKeypointImageIds() const {
   return out;
 }
 
+std::vector<std::pair<ImageId, int>> Database::ReadKeypointCounts() const {
+  Statement s(handle_, "SELECT image_id, rows FROM keypoints ORDER BY image_id", path_);
+  std::vector<std::pair<ImageId, int>> out;
+  while (s.Step()) out.emplace_back(ImageId(s.Int(0)), static_cast<int>(s.Int(1)));
+  return out;
+}
+
 std::vector<std::int64_t> Database::ReadTwoViewGeometryPairIds() const {
   Statement s(handle_, "SELECT pair_id FROM two_view_geometries ORDER BY pair_id", path_);
   std::vector<std::int64_t> out;

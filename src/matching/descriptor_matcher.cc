@@ -10,7 +10,8 @@
 namespace benthic {
 namespace {
 
-// FLANN draws its random trees from rand(): one index is built at a time, from its own seed.
+// FLANN draws its random split dimensions from rand(): one index is built at a time, from its
+// own seed, so that those at least do not depend on the thread interleaving.
 std::mutex& FlannBuildMutex() {
   static std::mutex mutex;
   return mutex;

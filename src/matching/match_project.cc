@@ -1,4 +1,3 @@
-#include <algorithm>
 #include <set>
 
 #include "benthic/camera/rig.h"
@@ -40,12 +39,12 @@ std::vector<std::vector<ImageId>> Units(const std::vector<FrameRow>& frames, boo
   return units;
 }
 
-std::string InputsDigest(const Database& db, const std::vector<ImageRow>& images) {
+// The images' features, by their number (a rerun of benthic-features --force changes them).
+std::string InputsDigest(const Database& db) {
   Digest digest;
-  for (const auto& image : images) {
-    digest.Update(image.image_id.value);
-    const auto k = db.ReadKeypoints(image.image_id);
-    digest.Update(k ? std::int64_t{k->rows} : std::int64_t{-1});
+  for (const auto& [id, rows] : db.ReadKeypointCounts()) {
+    digest.Update(id.value);
+    digest.Update(std::int64_t{rows});
   }
   return digest.Hex();
 }
@@ -79,7 +78,7 @@ MatchSummary MatchProject(const MatchOptions& o, const ToolContext& tool) {
     const auto copy = colour.find(image.image_id);
     context.image_paths[image.image_id] = copy != colour.end() ? copy->second : project.ImagePath(image);
   }
-  StageRunRecord record(db, tool.run, InputsDigest(db, images));
+  StageRunRecord record(db, tool.run, InputsDigest(db));
   try {
     if (stereo) {
       std::map<RigId, StereoGeometry> rigs;
@@ -90,7 +89,7 @@ MatchSummary MatchProject(const MatchOptions& o, const ToolContext& tool) {
       summary.skipped += s.skipped;
       summary.min_depth = s.min_depth;
       summary.max_depth = s.max_depth;
-      summary.row_offset = s.offset;
+      summary.row_error_px = s.row_error_px;
       summary.row_spread_px = s.row_spread_px;
     }
     if (frames.size() >= 2 || !stereo) {

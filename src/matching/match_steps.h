@@ -27,7 +27,7 @@ struct StereoStepResult {
   long long matches = 0;
   int skipped = 0;
   double min_depth = 0, max_depth = 0;
-  RowOffset offset;          // the calibration's row error that was removed
+  double row_error_px = 0;   // the calibration's row error at the image centre (first pass)
   double row_spread_px = 0;  // the first pass's row residual spread
 };
 

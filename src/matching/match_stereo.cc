@@ -2,8 +2,6 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
-#include <cmath>
-#include <mutex>
 #include <set>
 
 #include "benthic/core/error.h"
@@ -50,7 +48,7 @@ FeatureMatches MatchFrame(const MatchContext& c, const FrameRow& frame, const Fr
   const auto right = g.RectifyRight(f.right_keypoints);
   const FeatureMatches matches = MatchStereo(left, f.left_descriptors, right, f.right_descriptors, band);
   const PhotometricCheck& check = c.options.photometric;
-  if (!check.enabled || matches.empty()) return matches;
+  if (!check.enabled || matches.empty()) return matches;  // reads no image
   return CheckPhotometric(g, ReadGrey8(c.image_paths.at(frame.left_image_id)),
                           ReadGrey8(c.image_paths.at(frame.right_image_id)), left, right,
                           band.offset, matches, check);
@@ -69,7 +67,7 @@ StereoBand BandFor(const StereoGeometry& g, const StereoBand& base, double min_d
 // stricter ratio, measuring the calibration's row error and the depth range.
 BandEstimate FirstPass(const Database& db, const std::vector<FrameRow>& frames,
                        const std::map<RigId, StereoGeometry>& rigs, const MatchOptions& o) {
-  const std::size_t step = std::max<std::size_t>(1, frames.size() / kDepthSample);
+  const std::size_t step = (frames.size() + kDepthSample - 1) / kDepthSample;
   std::vector<std::size_t> sample;
   for (std::size_t i = 0; i < frames.size(); i += step) sample.push_back(i);
   std::vector<FrameFeatures> features;
@@ -122,18 +120,21 @@ StereoStepResult MatchStereoFrames(MatchContext& c, const std::vector<FrameRow>&
   if (o.min_depth == 0 || o.row_correction) {
     BandEstimate e;
     try {
-      e = FirstPass(c.db, todo, rigs, o);
+      e = FirstPass(c.db, frames, rigs, o);  // all frames: a resumed run measures the same band
     } catch (const BadInput& error) {
       if (o.min_depth == 0) throw;  // the depth range cannot be estimated either
       spdlog::warn("match: {}; the band stays where the calibration puts it", error.what());
       e.offset = RowOffset{};
     }
     if (o.row_correction) band.offset = e.offset;
-    result.offset = band.offset;
     result.row_spread_px = e.row_spread_px;
+    const StereoGeometry& g = rigs.begin()->second;
+    const RectifiedPoint centre = g.RectifyLeft(
+        Eigen::Vector2d(0.5 * g.Rig().left.width, 0.5 * g.Rig().left.height));
+    result.row_error_px = e.offset.At(centre);
     spdlog::info("match: the calibration's epipolar rows are off by {:+.2f} px at the image centre "
                  "(slopes {:+.5f}, {:+.5f} px/px; spread {:.2f} px), from {} first-pass matches",
-                 e.offset.a, e.offset.b, e.offset.c, e.row_spread_px, e.inliers);
+                 e.offset.At(centre), e.offset.b, e.offset.c, e.row_spread_px, e.inliers);
     if (o.min_depth == 0) {
       result.min_depth = e.min_depth;
       result.max_depth = e.max_depth;

@@ -56,7 +56,7 @@ void MatchOptions::Register(OptionRegistry& r) {
         "stereo: match both images of each frame across frames (default: left images only)");
   r.Add("ratio", &descriptors.ratio, "across frames: Lowe's ratio test");
   r.Add("max-distance", &descriptors.max_distance,
-        "descriptor distance limit, as a distance of unit descriptors (0 to 2)");
+        "across frames: descriptor distance limit, as a distance of unit descriptors (0 to 2)");
   r.Add("cross-check", &descriptors.cross_check, "across frames: keep only mutual nearest matches");
   r.Add("checks", &descriptors.checks, "across frames: FLANN leaves visited per query");
   r.Add("trees", &trees, "across frames: FLANN kd-trees per image");
@@ -87,6 +87,10 @@ void MatchOptions::Check() const {
   positive("gradient-limit", band.gradient.limit);
   in_range("photometric-min-ncc", photometric.min_ncc, -1.0, 1.0);
   positive("photometric-max-offset", photometric.max_offset_px);
+  if (photometric.max_offset_px >= photometric.search_px) {
+    bad("--photometric-max-offset is " + std::to_string(photometric.max_offset_px) +
+        "; it must be below the search range, " + std::to_string(photometric.search_px) + " px");
+  }
   if (photometric.radius_px < 1 || photometric.radius_px > 32) {
     bad("--photometric-radius is " + std::to_string(photometric.radius_px) + "; it must be 1 to 32");
   }

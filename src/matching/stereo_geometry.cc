@@ -51,8 +51,9 @@ StereoGeometry::StereoGeometry(const StereoRig& rig) : rig_(rig) {
   cv::cv2eigen(R1, left_rect_from_camera_);
   cv::cv2eigen(R2, right_rect_from_camera_);
   focal_px_ = 0.25 * (rig.left.Fx() + rig.left.Fy() + rig.right.Fx() + rig.right.Fy());
-  cx_ = rig.left.Cx() - 0.5;
-  cy_ = rig.left.Cy() - 0.5;
+  const Eigen::Vector2d principal = OpenCvFromColmapPixel({rig.left.Cx(), rig.left.Cy()});
+  cx_ = principal.x();
+  cy_ = principal.y();
   // Both rectified frames are parallel (R2 R = R1), so a point X of the left camera is at
   // R1 X in the left's and R1 X + R2 t in the right's: the offset R2 t lies along one axis.
   const Eigen::Vector3d offset = right_rect_from_camera_ * t;

@@ -50,12 +50,15 @@ TwoViewGeometryRow VerifyCalibrated(const Camera& camera_a, const std::vector<Ei
     pb.emplace_back(f * rays_b[j].x() + cx, f * rays_b[j].y() + cy);
   }
   const cv::Matx33d K(f, 0, cx, 0, f, cy, 0, 0, 1);
-  cv::Mat mask;
-  const cv::Mat E = cv::findEssentialMat(pa, pb, K, cv::USAC_ACCURATE, o.confidence,
-                                         o.max_error_px, o.max_iterations, mask);
-  if (E.rows != 3 || E.cols != 3 || cv::countNonZero(mask) < o.min_inliers) return g;
-  cv::Mat R, t;
-  cv::recoverPose(E, pa, pb, K, R, t, mask);
+  cv::Mat mask, E, R, t;
+  try {
+    E = cv::findEssentialMat(pa, pb, K, cv::USAC_ACCURATE, o.confidence, o.max_error_px,
+                             o.max_iterations, mask);
+    if (E.rows != 3 || E.cols != 3 || cv::countNonZero(mask) < o.min_inliers) return g;
+    cv::recoverPose(E, pa, pb, K, R, t, mask);
+  } catch (const cv::Exception&) {
+    return g;  // a configuration OpenCV cannot solve (e.g. every point on a line): unverified
+  }
   FeatureMatches inliers;
   for (std::size_t k = 0; k < matches.size(); ++k) {
     if (mask.at<unsigned char>(static_cast<int>(k)) != 0) inliers.push_back(matches[k]);

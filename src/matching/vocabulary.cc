@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
-#include <numeric>
 
 #include "benthic/core/error.h"
 #include "benthic/matching/descriptor_distance.h"

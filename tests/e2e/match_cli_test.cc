@@ -177,16 +177,22 @@ TEST_F(MatchCli, ColmapMatchesOurFeaturesAndMapsOurMatches) {
   const CommandResult map = RunCommand(
       Quote(Colmap()) + " mapper --database_path " + Quote(DatabasePathOf(p)) + " --image_path " +
       Quote(root) + " --output_path " + Quote(scratch_ / "sparse") +
-      " --Mapper.num_threads 2 --Mapper.multiple_models 0 --Mapper.extract_colors 0 "
+      " --Mapper.num_threads 2 --Mapper.extract_colors 0 "
       "--Mapper.ba_global_max_num_iterations 10 --Mapper.ba_local_max_num_iterations 10");
   ASSERT_EQ(map.exit_code, 0) << map.err;
-  const CommandResult analysed = RunCommand(Quote(Colmap()) + " model_analyzer --path " +
-                                            Quote(scratch_ / "sparse/0"));
-  ASSERT_EQ(analysed.exit_code, 0) << analysed.err;
-  const std::string text = analysed.out + analysed.err;
-  const auto at = text.find("Registered images: ");
-  ASSERT_NE(at, std::string::npos) << text;
-  EXPECT_GE(std::stoi(text.substr(at + 19)), 12) << text;  // of 24 (all, in the runs here)
+  // colmap's start can be poor (once, in CI, a first model of 2 images); it then starts
+  // another model from the images left, so the largest model is what tells.
+  int largest = 0;
+  for (const auto& model : fs::directory_iterator(scratch_ / "sparse")) {
+    const CommandResult analysed =
+        RunCommand(Quote(Colmap()) + " model_analyzer --path " + Quote(model.path().string()));
+    ASSERT_EQ(analysed.exit_code, 0) << analysed.err;
+    const std::string text = analysed.out + analysed.err;
+    const auto at = text.find("Registered images: ");
+    ASSERT_NE(at, std::string::npos) << text;
+    largest = std::max(largest, std::stoi(text.substr(at + 19)));
+  }
+  EXPECT_GE(largest, 12);  // of 24 (all 24 in the runs here)
 }
 
 TEST_F(MatchCli, ImageWithoutTextureHasNoFeaturesAndAWarning) {

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -87,10 +88,24 @@ TEST(Sift, BlankImageHasNoFeatures) {
 }
 
 TEST(Sift, MaxFeaturesKeepsTheStrongest) {
+  const GreyImage8 image = Textured(320, 240, 3);
+  SiftOptions all;
+  all.max_features = 0;
+  const FeatureSet every = ExtractSift(image, all);
+  ASSERT_GT(every.keypoints.rows, 100);
   SiftOptions o;
   o.max_features = 50;
-  const FeatureSet f = ExtractSift(Textured(320, 240, 3), o);
-  EXPECT_EQ(f.keypoints.rows, 50);
+  const FeatureSet f = ExtractSift(image, o);
+  ASSERT_EQ(f.keypoints.rows, 50);
+  // The 50 strongest are the first 50 of all (stored strongest first; orientations of one
+  // location tie in strength, so their order may differ).
+  const auto rows = [](const std::vector<float>& data, int n) {
+    std::vector<std::vector<float>> out;
+    for (int i = 0; i < n; ++i) out.emplace_back(data.begin() + 6 * i, data.begin() + 6 * i + 6);
+    std::sort(out.begin(), out.end());
+    return out;
+  };
+  EXPECT_EQ(rows(f.keypoints.data, 50), rows(every.keypoints.data, 50));
 }
 
 TEST(Sift, UprightFeaturesHaveNoRotation) {

@@ -19,7 +19,8 @@ TEST(BandEstimate, RecoversTheRowErrorAndDepthRangeDespiteOutliers) {
     p.column = static_cast<float>(col(rng));
     p.row = static_cast<float>(row(rng));
     const bool outlier = i % 10 == 0;
-    samples.push_back({p, outlier ? off(rng) : truth.At(p), depth(rng)});
+    // Outliers lie anywhere in depth too: they must not widen the range.
+    samples.push_back({p, outlier ? off(rng) : truth.At(p), outlier ? 20 * depth(rng) : depth(rng)});
   }
   const BandEstimate e = EstimateBand(samples);
   EXPECT_NEAR(e.offset.a, truth.a, 1e-4);  // float positions

@@ -40,6 +40,14 @@ TEST(DescriptorMatcher, RatioTestRejectsTwins) {
   for (const auto& [i, j] : MatchDescriptors(ia, ib, DescriptorMatchOptions{})) {
     EXPECT_NE(i, 0u);
   }
+  // The control: with one of the two copies gone, a[0] matches it.
+  Descriptors single;
+  single.cols = 128;
+  single.rows = b.rows - 1;
+  single.data.assign(b.data.begin() + 128, b.data.end());
+  const DescriptorIndex is(single, 4, 3);
+  const FeatureMatches control = MatchDescriptors(ia, is, DescriptorMatchOptions{});
+  EXPECT_NE(std::find(control.begin(), control.end(), std::make_pair(0u, 0u)), control.end());
 }
 
 TEST(DescriptorMatcher, TooFewDescriptorsMatchNothing) {

@@ -38,7 +38,7 @@ TEST(StereoGeometry, DepthIsExactForAParallelRig) {
   for (const auto& p : PointsInView(rig, 50, 0.5, 3.0, 2)) {
     const RectifiedPoint a = g.RectifyLeft(ImageFromCamera(rig.left, p));
     const RectifiedPoint b = g.RectifyRight(ImageFromCamera(rig.right, rig.right_from_left * p));
-    EXPECT_NEAR(g.DepthFromDisparity(a.column - b.column), p.z(), 2e-5 * p.z() * p.z() * 100);
+    EXPECT_NEAR(g.DepthFromDisparity(a.column - b.column), p.z(), 1e-4 * p.z());
   }
 }
 

@@ -217,6 +217,8 @@ class Database {
   std::optional<TwoViewGeometryRow> ReadTwoViewGeometry(ImageId a, ImageId b) const;
   // The images that have a keypoints row, and the pairs that have a two_view_geometries row.
   std::vector<ImageId> ReadKeypointImageIds() const;
+  // Each keypoints row's image and number of keypoints, without reading the blobs.
+  std::vector<std::pair<ImageId, int>> ReadKeypointCounts() const;
   std::vector<std::int64_t> ReadTwoViewGeometryPairIds() const;
 
   void SetImageVariant(const ImageVariantRow& row);

@@ -18,7 +18,9 @@ struct DescriptorMatchOptions {
 
 class DescriptorIndex {
  public:
-  // `trees` randomised kd-trees; `seed` makes the trees (and so the matches) reproducible.
+  // `trees` randomised kd-trees; `seed` seeds FLANN's own random choices, but FLANN 1.9 also
+  // shuffles each tree from std::random_device, so the trees (and the approximate matches)
+  // can differ between runs.
   DescriptorIndex(Descriptors descriptors, int trees, unsigned seed);
   ~DescriptorIndex();
   DescriptorIndex(const DescriptorIndex&) = delete;

@@ -61,8 +61,8 @@ struct MatchSummary {
   int stereo_frames = 0;       // frames matched left-right by this run
   long long stereo_matches = 0;
   double min_depth = 0, max_depth = 0;  // the depth range used (stereo)
-  RowOffset row_offset;        // the calibration's epipolar row error removed (stereo)
-  double row_spread_px = 0;    // spread of the rows about that model
+  double row_error_px = 0;     // the calibration's epipolar row error at the image centre (stereo)
+  double row_spread_px = 0;    // spread of the first pass's rows about the fitted error
   int pairs_matched = 0;       // image pairs across frames matched by this run
   int pairs_verified = 0;      // of those, with a verified geometry
   long long verified_matches = 0;
