@@ -7,33 +7,9 @@
 #include <limits>
 
 #include "benthic/core/error.h"
+#include "benthic/matching/two_view.h"
 
 namespace benthic {
-namespace {
-
-Eigen::Matrix3d Skew(const Eigen::Vector3d& t) {
-  Eigen::Matrix3d m;
-  m << 0, -t.z(), t.y(), t.z(), 0, -t.x(), -t.y(), t.x(), 0;
-  return m;
-}
-
-// The pinhole part of a camera in COLMAP's pixel convention.
-Eigen::Matrix3d PinholeMatrix(const Camera& c) {
-  Eigen::Matrix3d K;
-  K << c.Fx(), 0, c.Cx(), 0, c.Fy(), c.Cy(), 0, 0, 1;
-  return K;
-}
-
-template <typename Row>
-std::array<double, 9> RowMajor(const Row& m) {
-  std::array<double, 9> out{};
-  for (int r = 0; r < 3; ++r) {
-    for (int c = 0; c < 3; ++c) out[3 * r + c] = m(r, c);
-  }
-  return out;
-}
-
-}  // namespace
 
 StereoGeometry::StereoGeometry(const StereoRig& rig) : rig_(rig) {
   Ensure(rig.BaselineM() > 0, "StereoGeometry: the rig has no baseline");
@@ -151,20 +127,8 @@ Eigen::Vector3d StereoGeometry::Triangulate(const Eigen::Vector2d& left_pixel,
 }
 
 TwoViewGeometryRow StereoGeometry::PairGeometry(const FeatureMatches& inliers) const {
-  const Eigen::Matrix3d R = rig_.right_from_left.rotation.toRotationMatrix();
-  const Eigen::Vector3d& t = rig_.right_from_left.translation;
-  const Eigen::Matrix3d E = Skew(t) * R;
-  const Eigen::Matrix3d F =
-      PinholeMatrix(rig_.right).inverse().transpose() * E * PinholeMatrix(rig_.left).inverse();
-  TwoViewGeometryRow g;
-  g.config = TwoViewConfig::kCalibrated;
-  g.inliers = inliers;
-  g.E = RowMajor(E);
-  g.F = RowMajor(F / F.norm());
-  const Eigen::Quaterniond& q = rig_.right_from_left.rotation;
-  g.qvec = {q.w(), q.x(), q.y(), q.z()};
-  g.tvec = {t.x(), t.y(), t.z()};
-  return g;
+  return CalibratedGeometry(rig_.left, rig_.right, rig_.right_from_left.rotation.toRotationMatrix(),
+                            rig_.right_from_left.translation, inliers);
 }
 
 }  // namespace benthic

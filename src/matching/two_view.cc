@@ -8,8 +8,20 @@
 namespace benthic {
 namespace {
 
-template <typename M>
-std::array<double, 9> RowMajor(const M& m) {
+Eigen::Matrix3d Skew(const Eigen::Vector3d& t) {
+  Eigen::Matrix3d m;
+  m << 0, -t.z(), t.y(), t.z(), 0, -t.x(), -t.y(), t.x(), 0;
+  return m;
+}
+
+// The pinhole part of a camera in COLMAP's pixel convention.
+Eigen::Matrix3d PinholeMatrix(const Camera& c) {
+  Eigen::Matrix3d K;
+  K << c.Fx(), 0, c.Cx(), 0, c.Fy(), c.Cy(), 0, 0, 1;
+  return K;
+}
+
+std::array<double, 9> RowMajor(const Eigen::Matrix3d& m) {
   std::array<double, 9> out{};
   for (int r = 0; r < 3; ++r) {
     for (int c = 0; c < 3; ++c) out[3 * r + c] = m(r, c);
@@ -17,13 +29,24 @@ std::array<double, 9> RowMajor(const M& m) {
   return out;
 }
 
-Eigen::Matrix3d PinholeMatrix(const Camera& c) {
-  Eigen::Matrix3d K;
-  K << c.Fx(), 0, c.Cx(), 0, c.Fy(), c.Cy(), 0, 0, 1;
-  return K;
-}
-
 }  // namespace
+
+TwoViewGeometryRow CalibratedGeometry(const Camera& camera_a, const Camera& camera_b,
+                                      const Eigen::Matrix3d& R, const Eigen::Vector3d& t,
+                                      FeatureMatches inliers) {
+  const Eigen::Matrix3d E = Skew(t) * R;
+  const Eigen::Matrix3d F =
+      PinholeMatrix(camera_b).inverse().transpose() * E * PinholeMatrix(camera_a).inverse();
+  TwoViewGeometryRow g;
+  g.config = TwoViewConfig::kCalibrated;
+  g.inliers = std::move(inliers);
+  g.E = RowMajor(E);
+  g.F = RowMajor(F / F.norm());
+  const Eigen::Quaterniond q(R);
+  g.qvec = {q.w(), q.x(), q.y(), q.z()};
+  g.tvec = {t.x(), t.y(), t.z()};
+  return g;
+}
 
 std::vector<Eigen::Vector2d> KeypointRays(const Camera& camera, const Keypoints& k) {
   std::vector<Eigen::Vector2d> rays(k.rows);
@@ -64,22 +87,12 @@ TwoViewGeometryRow VerifyCalibrated(const Camera& camera_a, const std::vector<Ei
     if (mask.at<unsigned char>(static_cast<int>(k)) != 0) inliers.push_back(matches[k]);
   }
   if (static_cast<int>(inliers.size()) < o.min_inliers) return g;
-  Eigen::Matrix3d e, r;
+  // recoverPose's R, t with |t| = 1 give USAC's E again (up to scale): [t]x R.
+  Eigen::Matrix3d r;
   Eigen::Vector3d tv;
-  cv::cv2eigen(E, e);
   cv::cv2eigen(R, r);
   cv::cv2eigen(t, tv);
-  const Eigen::Matrix3d F =
-      PinholeMatrix(camera_b).inverse().transpose() * e * PinholeMatrix(camera_a).inverse();
-  g.config = TwoViewConfig::kCalibrated;
-  g.inliers = std::move(inliers);
-  g.E = RowMajor(e);
-  g.F = RowMajor(F / F.norm());
-  const Eigen::Quaterniond q(r);
-  g.qvec = {q.w(), q.x(), q.y(), q.z()};
-  tv.normalize();
-  g.tvec = {tv.x(), tv.y(), tv.z()};
-  return g;
+  return CalibratedGeometry(camera_a, camera_b, r, tv.normalized(), std::move(inliers));
 }
 
 }  // namespace benthic

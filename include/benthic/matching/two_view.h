@@ -21,6 +21,12 @@ struct VerifyOptions {
   int min_inliers = 15;       // fewer inliers: the pair is not verified
 };
 
+// A calibrated two_view_geometries row of cameras a and b whose relative pose b_from_a is
+// (R, t): E = [t]x R, F = K_b^-T E K_a^-1 with each camera's pinhole matrix (COLMAP pixels).
+TwoViewGeometryRow CalibratedGeometry(const Camera& camera_a, const Camera& camera_b,
+                                      const Eigen::Matrix3d& R, const Eigen::Vector3d& t,
+                                      FeatureMatches inliers);
+
 // The undistorted rays (x, y of z = 1) of a keypoint table (rows x >= 2, COLMAP pixels).
 std::vector<Eigen::Vector2d> KeypointRays(const Camera& camera, const Keypoints& keypoints);
 
