@@ -12,3 +12,7 @@ benthic_warnings(bench_stereo)
 add_executable(bench_eval eval/bench_eval.cc)
 target_link_libraries(bench_eval PRIVATE benthic::eval TBB::tbb)
 benthic_warnings(bench_eval)
+
+add_executable(bench_sfm sfm/bench_sfm.cc)
+target_link_libraries(bench_sfm PRIVATE benthic::eval benthic::camera)
+benthic_warnings(bench_sfm)

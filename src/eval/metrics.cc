@@ -93,6 +93,7 @@ std::string MetricsJson(const EvalResult& r) {
     j["poses"] = {{"cameras", r.poses->cameras},
                   {"position_m", {{"mean", r.poses->position_mean},
                                   {"median", r.poses->position_median},
+                                  {"rmse", r.poses->position_rmse},
                                   {"max", r.poses->position_max}}},
                   {"rotation_deg", {{"mean", r.poses->rotation_mean},
                                     {"median", r.poses->rotation_median},

@@ -80,6 +80,7 @@ PoseErrors ComparePoses(const std::vector<PosePair>& pairs, const Sim3d& gt_from
   errors.position_mean = position.mean;
   errors.position_median = position.median;
   errors.position_max = position.max;
+  errors.position_rmse = position.rms;
   errors.rotation_mean = rotation.mean;
   errors.rotation_median = rotation.median;
   errors.rotation_max = rotation.max;

@@ -87,6 +87,7 @@ TEST(CameraFit, UmeyamaOnALawnmowerAndOrientationsOnATransect) {
   const auto off = Cameras(lawnmower, truth);
   const PoseErrors e = ComparePoses(off, MakeSim(0.7, {1, -1, 2}, 50, {3.1, -2, 1}));
   EXPECT_NEAR(e.position_mean, 0.1, 1e-9);
+  EXPECT_NEAR(e.position_rmse, 0.1, 1e-9);
   EXPECT_NE(BadInputMessage([&] { FitCameraCentres({off[0]}, true); }).find("at least 2"),
             std::string::npos);
 }

@@ -39,6 +39,7 @@ Eigen::Vector3d CameraCentre(const Rigid3d& cam_from_world);
 struct PoseErrors {
   std::size_t cameras = 0;
   double position_mean = 0, position_median = 0, position_max = 0;  // metres
+  double position_rmse = 0;                                          // metres
   double rotation_mean = 0, rotation_median = 0, rotation_max = 0;  // degrees
 };
 // Errors of the model's cameras after mapping them into the ground truth's frame with

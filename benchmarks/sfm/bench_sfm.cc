@@ -1,0 +1,42 @@
+// The accuracy of a sparse model's cameras against benthic-synth's ground truth, as one row of
+// benchmarks/sfm/RESULTS.md:
+//
+//   bench_sfm SPARSE_DIR SURVEY_DIR
+//
+// prints "registered | trajectory m | rigid RMSE mm | % of trajectory | similarity RMSE mm |
+// similarity scale": the cameras (left and right images) matched to gt/poses.txt by name, the
+// camera-centre RMSE after a rigid fit (scale 1) and after a similarity fit, and the length of
+// the true left-camera path.
+#include <cstdio>
+#include <exception>
+
+#include "benthic/camera/calibration.h"
+#include "benthic/eval/coarse_alignment.h"
+#include "benthic/eval/poses.h"
+
+int main(int argc, char** argv) {
+  if (argc != 3) {
+    std::fprintf(stderr, "usage: bench_sfm SPARSE_DIR SURVEY_DIR\n");
+    return 2;
+  }
+  try {
+    const std::string sparse = argv[1], survey = argv[2];
+    const auto truth = benthic::ReadGroundTruthPoses(survey + "/gt/poses.txt");
+    const auto rig = benthic::ReadStereoCalibration({survey + "/gt/true_calibration.yaml"}, "m");
+    const auto pairs = benthic::MatchPoses(benthic::ReadColmapImages(sparse + "/images.txt"),
+                                           truth, rig.right_from_left);
+    double length = 0;
+    for (auto it = truth.begin(); std::next(it) != truth.end(); ++it) {
+      length += (benthic::CameraCentre(std::next(it)->second) - benthic::CameraCentre(it->second)).norm();
+    }
+    const double rigid = benthic::ComparePoses(pairs, benthic::FitCameraCentres(pairs, false)).position_rmse;
+    const benthic::Sim3d sim = benthic::FitCameraCentres(pairs, true);
+    const double similar = benthic::ComparePoses(pairs, sim).position_rmse;
+    std::printf("%zu | %.3f | %.2f | %.3f %% | %.2f | %.5f\n", pairs.size(), length, 1000 * rigid,
+                100 * rigid / length, 1000 * similar, sim.scale);
+    return 0;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "bench_sfm: %s\n", e.what());
+    return 2;
+  }
+}

@@ -1,0 +1,35 @@
+#pragma once
+// Bundle adjustment with Ceres: the rig poses of the frames (one per frame; a stereo frame's
+// right camera is right_from_left * rig_from_world) and the 3D points, minimising a robust
+// (Cauchy) reprojection error. Intrinsics and right_from_left are held as calibrated unless
+// asked for, and then a Gaussian prior keeps them near the calibration. The Schur complement
+// solver eliminates the points: sparse Schur, or iterative Schur with a Schur-Jacobi
+// preconditioner for large problems.
+namespace benthic {
+
+struct BundleOptions {
+  double loss_px = 1.0;            // scale of the Cauchy loss, pixels
+  int max_iterations = 50;         // Levenberg-Marquardt iterations
+  double function_tolerance = 1e-6;  // relative cost change that ends the iterations
+  bool refine_intrinsics = false;  // adjust focal lengths and distortion (with a prior)
+  double focal_prior = 0.005;      // prior sigma of a focal length, as a fraction of it
+  double distortion_prior = 0.01;  // prior sigma of a distortion coefficient
+  bool refine_rig = false;         // adjust right_from_left (with a prior)
+  double rig_prior_m = 0.001;      // prior sigma of the baseline's components, metres
+  double rig_prior_deg = 0.05;     // prior sigma of the rig's rotation, degrees
+  int iterative_above = 500;       // frames above which the iterative Schur solver is used
+  int threads = 1;                 // Ceres threads (1: runs repeat exactly)
+
+  void Check() const;
+};
+
+struct BundleReport {
+  int frames = 0;     // frames adjusted
+  int points = 0;     // points adjusted
+  int residuals = 0;  // observations
+  double initial_rms_px = 0, final_rms_px = 0;
+  int iterations = 0;
+  bool converged = false;
+};
+
+}  // namespace benthic

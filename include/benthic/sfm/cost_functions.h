@@ -1,0 +1,133 @@
+#pragma once
+// The residuals of bundle adjustment, as Ceres auto-differentiated functors.
+//
+// A camera's intrinsics are one block of kIntrinsicsSize numbers in FULL_OPENCV's order
+// (fx fy cx cy k1 k2 p1 p2 k3 k4 k5 k6, COLMAP's pixel convention); PINHOLE and OPENCV cameras
+// have the coefficients they lack at zero, which gives exactly their projection. Rotations are
+// Eigen quaternions (x y z w in memory, ceres::EigenQuaternionManifold).
+//
+//   RigReprojection: a 2D point of a rig's sensor; the camera is
+//     cam_from_world = sensor_from_rig * rig_from_world
+//   Reprojection: the same with sensor_from_rig the identity (the left camera, or mono)
+// Both return (projected - observed) in pixels.
+#include <array>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "benthic/camera/camera.h"
+
+namespace benthic {
+
+inline constexpr int kIntrinsicsSize = 12;
+
+// A camera's parameters padded to the FULL_OPENCV block, and back.
+std::array<double, kIntrinsicsSize> IntrinsicsBlock(const Camera& camera);
+void SetFromIntrinsicsBlock(const std::array<double, kIntrinsicsSize>& block, Camera& camera);
+
+// OpenCV's rational distortion model, as camera.h's ImageFromCamera, for any scalar type.
+// The intrinsics may be a constant (double) block while the point is differentiated.
+template <typename T, typename K>
+Eigen::Matrix<T, 2, 1> ProjectWithIntrinsics(const K* k, const Eigen::Matrix<T, 3, 1>& p) {
+  const T x = p.x() / p.z(), y = p.y() / p.z();
+  const T r2 = x * x + y * y, r4 = r2 * r2, r6 = r4 * r2;
+  const T radial = (T(1) + k[4] * r2 + k[5] * r4 + k[8] * r6) /
+                   (T(1) + k[9] * r2 + k[10] * r4 + k[11] * r6);
+  const T xd = x * radial + T(2) * k[6] * x * y + k[7] * (r2 + T(2) * x * x);
+  const T yd = y * radial + k[6] * (r2 + T(2) * y * y) + T(2) * k[7] * x * y;
+  return {k[0] * xd + k[2], k[1] * yd + k[3]};
+}
+
+// Rotates v by the unit quaternion q stored as Eigen stores it (x y z w): one formula for every
+// scalar type, so that automatic and numeric derivatives see the same function. q may be a
+// constant (double) quaternion rotating a differentiated vector.
+template <typename T, typename Q>
+Eigen::Matrix<T, 3, 1> RotateByQuaternion(const Q* q, const Eigen::Matrix<T, 3, 1>& v) {
+  const Eigen::Matrix<T, 3, 1> u = Eigen::Matrix<T, 3, 1>(T(q[0]), T(q[1]), T(q[2]));
+  const Eigen::Matrix<T, 3, 1> t = T(2) * u.cross(v);
+  return v + T(q[3]) * t + u.cross(t);
+}
+
+struct Reprojection {
+  explicit Reprojection(const Eigen::Vector2d& observed) : observed(observed) {}
+
+  template <typename T>
+  bool operator()(const T* intrinsics, const T* rig_q, const T* rig_t, const T* point,
+                  T* residual) const {
+    const Eigen::Map<const Eigen::Matrix<T, 3, 1>> t(rig_t), x(point);
+    const Eigen::Matrix<T, 3, 1> in_camera = RotateByQuaternion(rig_q, Eigen::Matrix<T, 3, 1>(x)) + t;
+    const Eigen::Matrix<T, 2, 1> uv = ProjectWithIntrinsics(intrinsics, in_camera);
+    residual[0] = uv.x() - T(observed.x());
+    residual[1] = uv.y() - T(observed.y());
+    return true;
+  }
+
+  Eigen::Vector2d observed;
+};
+
+struct RigReprojection {
+  explicit RigReprojection(const Eigen::Vector2d& observed) : observed(observed) {}
+
+  template <typename T>
+  bool operator()(const T* intrinsics, const T* sensor_q, const T* sensor_t, const T* rig_q,
+                  const T* rig_t, const T* point, T* residual) const {
+    const Eigen::Map<const Eigen::Matrix<T, 3, 1>> ts(sensor_t), tr(rig_t), x(point);
+    const Eigen::Matrix<T, 3, 1> in_rig = RotateByQuaternion(rig_q, Eigen::Matrix<T, 3, 1>(x)) + tr;
+    const Eigen::Matrix<T, 3, 1> in_camera = RotateByQuaternion(sensor_q, in_rig) + ts;
+    const Eigen::Matrix<T, 2, 1> uv = ProjectWithIntrinsics(intrinsics, in_camera);
+    residual[0] = uv.x() - T(observed.x());
+    residual[1] = uv.y() - T(observed.y());
+    return true;
+  }
+
+  Eigen::Vector2d observed;
+};
+
+// RigReprojection with the intrinsics and sensor_from_rig as constants of the residual: what
+// bundle adjustment uses while they are held (the default), since automatic differentiation
+// would otherwise carry 29 derivatives where 10 (rig pose and point) vary.
+struct FixedCameraReprojection {
+  FixedCameraReprojection(const std::array<double, kIntrinsicsSize>& intrinsics,
+                          const Eigen::Quaterniond& sensor_q, const Eigen::Vector3d& sensor_t,
+                          const Eigen::Vector2d& observed)
+      : intrinsics(intrinsics), sensor_q(sensor_q.coeffs()), sensor_t(sensor_t),
+        observed(observed) {}
+
+  template <typename T>
+  bool operator()(const T* rig_q, const T* rig_t, const T* point, T* residual) const {
+    const Eigen::Map<const Eigen::Matrix<T, 3, 1>> tr(rig_t), x(point);
+    const Eigen::Matrix<T, 3, 1> in_rig = RotateByQuaternion(rig_q, Eigen::Matrix<T, 3, 1>(x)) + tr;
+    const Eigen::Matrix<T, 3, 1> in_camera =
+        RotateByQuaternion(sensor_q.data(), in_rig) + sensor_t.cast<T>();
+    const Eigen::Matrix<T, 2, 1> uv = ProjectWithIntrinsics(intrinsics.data(), in_camera);
+    residual[0] = uv.x() - T(observed.x());
+    residual[1] = uv.y() - T(observed.y());
+    return true;
+  }
+
+  std::array<double, kIntrinsicsSize> intrinsics;
+  Eigen::Vector4d sensor_q;  // x y z w
+  Eigen::Vector3d sensor_t;
+  Eigen::Vector2d observed;
+};
+
+// A Gaussian prior on some parameters of a block: (value - prior) / sigma for each index.
+struct ParameterPrior {
+  ParameterPrior(std::vector<double> prior, std::vector<int> indices, std::vector<double> sigmas)
+      : prior(std::move(prior)), indices(std::move(indices)), sigmas(std::move(sigmas)) {}
+
+  template <typename T>
+  bool operator()(const T* block, T* residual) const {
+    for (std::size_t i = 0; i < indices.size(); ++i) {
+      residual[i] = (block[indices[i]] - T(prior[i])) / T(sigmas[i]);
+    }
+    return true;
+  }
+
+  std::vector<double> prior;
+  std::vector<int> indices;
+  std::vector<double> sigmas;
+};
+
+}  // namespace benthic

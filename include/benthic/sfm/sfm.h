@@ -1,0 +1,53 @@
+#pragma once
+// benthic-sfm: a sparse model (camera poses and 3D points) from a project's verified matches.
+//
+// The steps, in order:
+//   1. the mode: stereo in a stereo project (one rig pose per frame, the right camera held at
+//      the calibrated right_from_left: the model is metric), mono otherwise or with --mode mono
+//      (every image its own camera, arbitrary scale)
+//   2. the input: cameras, keypoints and the verified matches of two_view_geometries
+//      (sfm/correspondences.h); tracks by union-find over every pair's matches (sfm/tracks.h)
+//   3. incremental mapping (sfm/incremental_mapper.h): a start, then frame after frame by PnP,
+//      triangulation (sfm/triangulation.h) and bundle adjustment with Ceres
+//      (sfm/bundle_adjustment.h, sfm/cost_functions.h)
+//   4. the largest model goes to <project>/sparse/ in COLMAP's text format with benthic's rig
+//      file (sfm/colmap_model.h, sfm/rig_file.h), with its figures in sparse/statistics.json
+//      (sfm/model_statistics.h); with --all-models the others go to sparse/models/<n>/
+// Or, with --import-colmap DIR: a COLMAP sparse model mapped onto the project's images
+// (sfm/import_model.h) is written to sparse/ the same way.
+// An existing sparse/ is replaced only with --force; the new one is written beside it and put
+// in place by renames, so a killed run leaves the old model or the new one.
+#include <string>
+#include <vector>
+
+#include "benthic/core/options.h"
+#include "benthic/core/tool.h"
+#include "benthic/sfm/correspondences.h"
+#include "benthic/sfm/incremental_mapper.h"
+#include "benthic/sfm/model_statistics.h"
+
+namespace benthic {
+
+struct SfmOptions {
+  std::string mode = "auto";    // stereo, mono, or auto: the project's mode
+  std::string import_colmap;    // a COLMAP sparse model folder to import instead of mapping
+  bool all_models = false;      // also write the models other than the largest
+  CorrespondenceOptions correspondences;
+  MapperOptions mapper;
+
+  void Register(OptionRegistry& registry);
+  void Check() const;
+};
+
+struct SfmSummary {
+  std::string mode;      // stereo, mono or imported
+  std::string sparse_dir;
+  ModelStatistics statistics;  // of the largest model
+  int input_frames = 0;
+  int models = 0;
+  std::vector<std::string> unregistered;  // the left (or only) image of each frame left out
+};
+
+SfmSummary RunSfm(const SfmOptions& options, const ToolContext& context);
+
+}  // namespace benthic

@@ -1,0 +1,197 @@
+#include <ceres/ceres.h>
+
+#include <cmath>
+
+#include "benthic/core/error.h"
+#include "map_steps.h"
+
+namespace benthic {
+
+void BundleOptions::Check() const {
+  if (!(loss_px > 0)) throw BadInput("--ba-loss must be positive (pixels)");
+  if (max_iterations < 1) throw BadInput("--ba-iterations must be at least 1");
+  if (threads < 1) throw BadInput("--ba-threads must be at least 1");
+  if (!(focal_prior > 0) || !(distortion_prior > 0)) {
+    throw BadInput("--focal-prior and --distortion-prior must be positive");
+  }
+  if (!(rig_prior_m > 0) || !(rig_prior_deg > 0)) {
+    throw BadInput("--rig-prior-m and --rig-prior-deg must be positive");
+  }
+}
+
+namespace {
+
+class Problem {
+ public:
+  Problem(MapState& state, const BundleOptions& options) : state_(state), options_(options) {
+    ceres::Problem::Options problem_options;
+    problem_options.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
+    problem_ = std::make_unique<ceres::Problem>(problem_options);
+    loss_ = std::make_unique<ceres::CauchyLoss>(options.loss_px);
+  }
+
+  void AddObservation(const TrackElement& e, MapPoint& point) {
+    const ImageId image = e.image_id;
+    const ImageSlot& slot = state_.Slot(image);
+    Rigid3d& rig = state_.rig_from_world.at(slot.frame_id);
+    double* k = state_.intrinsics.at(state_.Input().images.at(image).camera_id).data();
+    const Eigen::Vector2d& observed = state_.Keypoint(e);
+    if (!options_.refine_intrinsics && !options_.refine_rig) {
+      const Rigid3d sensor = state_.SensorFromRig(image);
+      problem_->AddResidualBlock(
+          new ceres::AutoDiffCostFunction<FixedCameraReprojection, 2, 4, 3, 3>(
+              new FixedCameraReprojection(
+                  state_.intrinsics.at(state_.Input().images.at(image).camera_id),
+                  sensor.rotation, sensor.translation, observed)),
+          loss_.get(), rig.rotation.coeffs().data(), rig.translation.data(), point.xyz.data());
+    } else if (slot.sensor == 0) {
+      problem_->AddResidualBlock(
+          new ceres::AutoDiffCostFunction<Reprojection, 2, kIntrinsicsSize, 4, 3, 3>(
+              new Reprojection(observed)),
+          loss_.get(), k, rig.rotation.coeffs().data(), rig.translation.data(), point.xyz.data());
+      cameras_.insert(state_.Input().images.at(image).camera_id);
+    } else {
+      Rigid3d& sensor = state_.right_from_left.at(state_.Input().frames.at(slot.frame_id).rig_id);
+      problem_->AddResidualBlock(
+          new ceres::AutoDiffCostFunction<RigReprojection, 2, kIntrinsicsSize, 4, 3, 4, 3, 3>(
+              new RigReprojection(observed)),
+          loss_.get(), k, sensor.rotation.coeffs().data(), sensor.translation.data(),
+          rig.rotation.coeffs().data(), rig.translation.data(), point.xyz.data());
+      cameras_.insert(state_.Input().images.at(image).camera_id);
+      rigs_.insert(&sensor);
+    }
+    frames_.insert(slot.frame_id);
+    ++residuals_;
+  }
+
+  // Which blocks move: the variable frames' poses (not the gauge), and the calibration when asked.
+  void SetVariables(const std::set<FrameId>& variable) {
+    for (const FrameId f : frames_) {
+      Rigid3d& rig = state_.rig_from_world.at(f);
+      problem_->SetManifold(rig.rotation.coeffs().data(), new ceres::EigenQuaternionManifold);
+      if (!variable.count(f) || f == state_.gauge_frame) {
+        problem_->SetParameterBlockConstant(rig.rotation.coeffs().data());
+        problem_->SetParameterBlockConstant(rig.translation.data());
+      } else if (f == state_.scale_frame) {
+        problem_->SetManifold(rig.translation.data(),
+                              new ceres::SubsetManifold(3, {state_.scale_axis}));
+      }
+    }
+    for (const CameraId c : cameras_) SetIntrinsics(c);
+    for (Rigid3d* sensor : rigs_) SetRig(*sensor);
+  }
+
+  BundleReport Solve(int variable_frames) {
+    ceres::Solver::Options o;
+    o.max_num_iterations = options_.max_iterations;
+    o.function_tolerance = options_.function_tolerance;
+    o.num_threads = std::max(1, options_.threads);
+    o.logging_type = ceres::SILENT;
+    if (variable_frames > options_.iterative_above) {
+      o.linear_solver_type = ceres::ITERATIVE_SCHUR;
+      o.preconditioner_type = ceres::SCHUR_JACOBI;
+    } else {
+      o.linear_solver_type = ceres::SPARSE_SCHUR;
+    }
+    ceres::Solver::Summary summary;
+    ceres::Solve(o, problem_.get(), &summary);
+    BundleReport report;
+    report.frames = variable_frames;
+    report.residuals = residuals_;
+    report.initial_rms_px = std::sqrt(2 * summary.initial_cost / std::max(1, 2 * residuals_));
+    report.final_rms_px = std::sqrt(2 * summary.final_cost / std::max(1, 2 * residuals_));
+    report.iterations = static_cast<int>(summary.iterations.size());
+    report.converged = summary.termination_type == ceres::CONVERGENCE;
+    return report;
+  }
+
+ private:
+  void SetIntrinsics(CameraId c) {
+    auto& k = state_.intrinsics.at(c);
+    if (!options_.refine_intrinsics) {
+      problem_->SetParameterBlockConstant(k.data());
+      return;
+    }
+    // Focal lengths and the coefficients the camera's model has move; the principal point and
+    // the padding stay. A prior at the calibrated values keeps them near it.
+    const Camera& camera = state_.Input().cameras.at(c);
+    std::vector<int> fixed{2, 3};
+    for (int i = static_cast<int>(camera.params.size()); i < kIntrinsicsSize; ++i) fixed.push_back(i);
+    problem_->SetManifold(k.data(), new ceres::SubsetManifold(kIntrinsicsSize, fixed));
+    std::vector<int> indices;
+    std::vector<double> prior, sigmas;
+    for (int i = 0; i < static_cast<int>(camera.params.size()); ++i) {
+      if (i == 2 || i == 3) continue;
+      indices.push_back(i);
+      prior.push_back(camera.params[i]);
+      sigmas.push_back(i < 2 ? options_.focal_prior * camera.params[i] : options_.distortion_prior);
+    }
+    auto* cost = new ceres::AutoDiffCostFunction<ParameterPrior, ceres::DYNAMIC, kIntrinsicsSize>(
+        new ParameterPrior(prior, indices, sigmas), static_cast<int>(indices.size()));
+    problem_->AddResidualBlock(cost, nullptr, k.data());
+  }
+
+  void SetRig(Rigid3d& sensor) {
+    problem_->SetManifold(sensor.rotation.coeffs().data(), new ceres::EigenQuaternionManifold);
+    if (!options_.refine_rig) {
+      problem_->SetParameterBlockConstant(sensor.rotation.coeffs().data());
+      problem_->SetParameterBlockConstant(sensor.translation.data());
+      return;
+    }
+    const Rigid3d calibrated = Calibrated(sensor);
+    const double sigma_q = std::sin(options_.rig_prior_deg * M_PI / 180 / 2);
+    const Eigen::Vector4d q = calibrated.rotation.coeffs();
+    problem_->AddResidualBlock(
+        new ceres::AutoDiffCostFunction<ParameterPrior, 4, 4>(new ParameterPrior(
+            {q[0], q[1], q[2], q[3]}, {0, 1, 2, 3}, {sigma_q, sigma_q, sigma_q, sigma_q})),
+        nullptr, sensor.rotation.coeffs().data());
+    const Eigen::Vector3d& t = calibrated.translation;
+    const double s = options_.rig_prior_m;
+    problem_->AddResidualBlock(new ceres::AutoDiffCostFunction<ParameterPrior, 3, 3>(
+                                   new ParameterPrior({t[0], t[1], t[2]}, {0, 1, 2}, {s, s, s})),
+                               nullptr, sensor.translation.data());
+  }
+
+  // The calibrated value of a rig block of the state.
+  Rigid3d Calibrated(const Rigid3d& sensor) const {
+    for (auto& [id, value] : state_.right_from_left) {
+      if (&value == &sensor) return state_.Input().right_from_left.at(id);
+    }
+    throw InternalError("bundle adjustment: a rig block that is not in the model");
+  }
+
+  MapState& state_;
+  const BundleOptions& options_;
+  std::unique_ptr<ceres::Problem> problem_;
+  std::unique_ptr<ceres::LossFunction> loss_;
+  std::set<FrameId> frames_;
+  std::set<CameraId> cameras_;
+  std::set<Rigid3d*> rigs_;
+  int residuals_ = 0;
+};
+
+}  // namespace
+
+BundleReport BundleAdjust(MapState& state, const std::set<FrameId>& variable,
+                          const BundleOptions& options) {
+  Problem problem(state, options);
+  int points = 0;
+  std::set<int> tracks;
+  for (const FrameId f : variable) {
+    for (const int t : state.TracksOfFrame(f)) {
+      if (state.PointOf(t)) tracks.insert(t);
+    }
+  }
+  for (const int t : tracks) {
+    MapPoint& point = state.MutablePoint(t);
+    for (const TrackElement& e : point.observations) problem.AddObservation(e, point);
+    ++points;
+  }
+  if (points == 0) return {};
+  problem.SetVariables(variable);
+  BundleReport report = problem.Solve(static_cast<int>(variable.size()));
+  report.points = points;
+  return report;
+}
+
+}  // namespace benthic

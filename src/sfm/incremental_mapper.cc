@@ -1,0 +1,287 @@
+#include "benthic/sfm/incremental_mapper.h"
+
+#include <opencv2/core.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+#include "benthic/core/error.h"
+#include "benthic/core/logging.h"
+#include "map_steps.h"
+
+namespace benthic {
+
+void MapperOptions::Check() const {
+  if (registration.min_inliers < 4) throw BadInput("--min-inliers must be at least 4");
+  if (!(registration.max_error_px > 0) || !(triangulation.max_error_px > 0)) {
+    throw BadInput("--max-error must be positive (pixels)");
+  }
+  if (!(triangulation.min_angle_deg >= 0)) throw BadInput("--min-angle must not be negative");
+  if (init_min_points < 5) throw BadInput("--init-min-points must be at least 5");
+  if (!(init_min_angle_deg > 0)) throw BadInput("--init-min-angle must be positive");
+  if (local_frames < 0) throw BadInput("--local-frames must not be negative");
+  if (!(global_growth > 1)) throw BadInput("--global-growth must be above 1");
+  if (max_attempts < 1 || max_models < 1 || min_model_frames < 1) {
+    throw BadInput("--max-attempts, --max-models and --min-model-frames must be at least 1");
+  }
+  bundle.Check();
+}
+
+namespace {
+
+// Frames that share a track with `frame`, with the number of shared tracks.
+std::map<FrameId, int> Neighbours(const MapState& state, FrameId frame) {
+  std::map<FrameId, int> shared;
+  for (const int t : state.TracksOfFrame(frame)) {
+    std::set<FrameId> frames;
+    for (const TrackElement& e : state.TrackSet().elements[t]) frames.insert(state.Slot(e.image_id).frame_id);
+    for (const FrameId f : frames) {
+      if (f != frame) ++shared[f];
+    }
+  }
+  return shared;
+}
+
+// Stereo: the free frame with the most tracks shared with other frames, with its stereo points.
+bool StartStereo(MapState& state, const std::set<FrameId>& free, const MapperOptions& o) {
+  std::vector<std::pair<int, FrameId>> ranked;
+  for (const FrameId f : free) {
+    int connected = 0;
+    for (const auto& [other, n] : Neighbours(state, f)) {
+      if (free.count(other)) connected += n;
+    }
+    ranked.emplace_back(-connected, f);
+  }
+  std::sort(ranked.begin(), ranked.end());
+  for (const auto& [score, f] : ranked) {
+    if (score == 0) break;
+    state.rig_from_world[f] = Rigid3d();
+    TriangulationOptions t = o.triangulation;
+    TriangulateFrame(state, f, t);
+    if (state.NumPoints() >= o.init_min_points) {
+      state.gauge_frame = f;
+      spdlog::info("sfm: start from frame {} with {} stereo points", f.value, state.NumPoints());
+      return true;
+    }
+    for (const int track : state.TracksOfFrame(f)) state.RemovePoint(track);
+    state.rig_from_world.erase(f);
+  }
+  return false;
+}
+
+// Mono: a verified pair of free frames with enough parallax, posed by its relative pose.
+bool StartMono(MapState& state, const std::set<FrameId>& free, const MapperOptions& o,
+               double* best_angle_deg) {
+  std::vector<const SfmPair*> pairs;
+  for (const SfmPair& p : state.Input().pairs) {
+    if (p.b_from_a && free.count(state.Slot(p.a).frame_id) && free.count(state.Slot(p.b).frame_id)) {
+      pairs.push_back(&p);
+    }
+  }
+  std::stable_sort(pairs.begin(), pairs.end(), [](const SfmPair* x, const SfmPair* y) {
+    return x->matches.size() > y->matches.size();
+  });
+  TriangulationOptions t = o.triangulation;
+  t.min_angle_deg = 0;  // the start's median angle is checked instead
+  for (std::size_t i = 0; i < pairs.size() && i < 200; ++i) {
+    const FrameId fa = state.Slot(pairs[i]->a).frame_id, fb = state.Slot(pairs[i]->b).frame_id;
+    Rigid3d b_from_a = *pairs[i]->b_from_a;
+    b_from_a.translation.normalize();
+    state.rig_from_world[fa] = Rigid3d();
+    state.rig_from_world[fb] = b_from_a;
+    TriangulateFrame(state, fb, t);
+    std::vector<double> angles;
+    for (const int track : state.TracksOfFrame(fb)) {
+      if (state.PointOf(track)) {
+        angles.push_back(TriangulationAngle(Eigen::Vector3d::Zero(), CentreOf(b_from_a),
+                                            state.PointOf(track)->xyz) * 180 / M_PI);
+      }
+    }
+    double median = 0;
+    if (!angles.empty()) {
+      std::nth_element(angles.begin(), angles.begin() + angles.size() / 2, angles.end());
+      median = angles[angles.size() / 2];
+    }
+    *best_angle_deg = std::max(*best_angle_deg, median);
+    if (static_cast<int>(angles.size()) >= o.init_min_points && median >= o.init_min_angle_deg) {
+      state.gauge_frame = fa;
+      state.scale_frame = fb;
+      const Eigen::Vector3d centre = CentreOf(b_from_a);
+      centre.cwiseAbs().maxCoeff(&state.scale_axis);
+      spdlog::info("sfm: start from images {} and {} ({} points, median angle {:.1f} deg)",
+                   pairs[i]->a.value, pairs[i]->b.value, angles.size(), median);
+      return true;
+    }
+    for (const int track : state.TracksOfFrame(fb)) state.RemovePoint(track);
+    state.rig_from_world.clear();
+  }
+  return false;
+}
+
+// The model as a Reconstruction (point ids 1, 2, ... in track order).
+Reconstruction ToReconstruction(const MapState& state) {
+  const SfmInput& input = state.Input();
+  Reconstruction model;
+  for (const auto& [frame, pose] : state.rig_from_world) {
+    const SfmFrame& f = input.frames.at(frame);
+    for (const SfmSensor& sensor : f.sensors) {
+      const SfmImage& image = input.images.at(sensor.image_id);
+      ModelImage m{image.image_id, image.camera_id, image.name, state.CamFromWorld(image.image_id),
+                   image.keypoints, std::vector<Point3DId>(image.keypoints.size())};
+      model.images.emplace(image.image_id, std::move(m));
+      model.cameras.emplace(image.camera_id, state.CameraOf(image.image_id));
+    }
+    if (input.stereo) {
+      model.frames[frame] = ModelFrame{frame, f.rig_id, f.sensors[0].image_id,
+                                       f.sensors[1].image_id, pose};
+      const Camera& left = input.cameras.at(input.images.at(f.sensors[0].image_id).camera_id);
+      const Camera& right = input.cameras.at(input.images.at(f.sensors[1].image_id).camera_id);
+      model.rigs[f.rig_id] = ModelRig{f.rig_id, left.camera_id, right.camera_id,
+                                      state.right_from_left.at(f.rig_id)};
+    }
+  }
+  std::int64_t next_id = 1;
+  for (int t = 0; t < static_cast<int>(state.TrackSet().elements.size()); ++t) {
+    if (!state.PointOf(t)) continue;
+    const MapPoint& p = *state.PointOf(t);
+    const Point3DId id(next_id++);
+    Point3D point;
+    point.xyz = p.xyz;
+    point.track = p.observations;
+    double error = 0;
+    for (const TrackElement& e : p.observations) {
+      model.images.at(e.image_id).point3d_ids[e.point2d_idx] = id;
+      error += state.ReprojectionError(e, p.xyz);
+    }
+    point.error = error / p.observations.size();
+    model.points.emplace(id, std::move(point));
+  }
+  return model;
+}
+
+class Mapper {
+ public:
+  Mapper(const SfmInput& input, const Tracks& tracks, const MapperOptions& o, ProgressSink& sink)
+      : input_(input), tracks_(tracks), o_(o), sink_(sink) {}
+
+  // One model grown from the free frames; nullopt when no start is possible.
+  std::optional<Reconstruction> Grow(std::set<FrameId>& free, double* best_angle_deg) {
+    MapState state(input_, tracks_);
+    const bool started = input_.stereo ? StartStereo(state, free, o_)
+                                       : StartMono(state, free, o_, best_angle_deg);
+    if (!started) return std::nullopt;
+    if (!input_.stereo) GlobalAdjust(state);  // the two-view start
+    Progress progress(sink_, "sfm", "register frames", free.size());
+    progress.Advance(state.rig_from_world.size());
+    std::map<FrameId, int> attempts;
+    std::size_t last_global = state.rig_from_world.size();
+    while (true) {
+      const std::optional<FrameId> next = RegisterNext(state, free, attempts);
+      if (!next) break;
+      progress.Advance();
+      TriangulateFrame(state, *next, o_.triangulation);
+      LocalAdjust(state, *next);
+      if (state.rig_from_world.size() >= o_.global_growth * last_global) {
+        GlobalAdjust(state);
+        last_global = state.rig_from_world.size();
+      }
+    }
+    GlobalAdjust(state);
+    GlobalAdjust(state);  // once more with the points the first one let re-triangulate
+    progress.Finish();
+    for (const auto& [f, pose] : state.rig_from_world) free.erase(f);
+    return ToReconstruction(state);
+  }
+
+ private:
+  // Tries the free frames that see the most points, best first.
+  std::optional<FrameId> RegisterNext(MapState& state, const std::set<FrameId>& free,
+                                      std::map<FrameId, int>& attempts) {
+    std::vector<std::pair<int, FrameId>> ranked;
+    for (const FrameId f : free) {
+      if (state.IsRegistered(f) || attempts[f] >= o_.max_attempts) continue;
+      const int visible = state.VisiblePoints(f);
+      if (visible >= o_.registration.min_inliers) ranked.emplace_back(-visible, f);
+    }
+    std::sort(ranked.begin(), ranked.end());
+    for (const auto& [score, f] : ranked) {
+      if (RegisterFrame(state, f, o_.registration)) return f;
+      ++attempts[f];
+    }
+    return std::nullopt;
+  }
+
+  void LocalAdjust(MapState& state, FrameId frame) {
+    std::vector<std::pair<int, FrameId>> ranked;
+    for (const auto& [f, n] : Neighbours(state, frame)) {
+      if (state.IsRegistered(f)) ranked.emplace_back(-n, f);
+    }
+    std::sort(ranked.begin(), ranked.end());
+    std::set<FrameId> variable{frame};
+    for (std::size_t i = 0; i < ranked.size() && static_cast<int>(i) < o_.local_frames; ++i) {
+      variable.insert(ranked[i].second);
+    }
+    BundleAdjust(state, variable, o_.bundle);
+    FilterPoints(state, o_.triangulation, variable);
+  }
+
+  void GlobalAdjust(MapState& state) {
+    std::set<FrameId> all;
+    for (const auto& [f, pose] : state.rig_from_world) all.insert(f);
+    const BundleReport r = BundleAdjust(state, all, o_.bundle);
+    const int removed = FilterPoints(state, o_.triangulation);
+    const int added = RetriangulateAll(state, o_.triangulation);
+    spdlog::debug("sfm: global adjustment of {} frames, {} points: rms {:.3f} -> {:.3f} px; {} "
+                  "observations filtered, {} points re-triangulated",
+                  r.frames, r.points, r.initial_rms_px, r.final_rms_px, removed, added);
+  }
+
+  const SfmInput& input_;
+  const Tracks& tracks_;
+  const MapperOptions& o_;
+  ProgressSink& sink_;
+};
+
+}  // namespace
+
+std::vector<MapperModel> RunMapper(const SfmInput& input, const Tracks& tracks,
+                                   const MapperOptions& options, ProgressSink& progress) {
+  cv::setRNGSeed(options.seed);
+  std::set<FrameId> free;
+  for (const auto& [id, frame] : input.frames) free.insert(id);
+  Mapper mapper(input, tracks, options, progress);
+  std::vector<Reconstruction> models;
+  double best_angle_deg = 0;
+  for (int m = 0; m < options.max_models && free.size() >= 1; ++m) {
+    std::optional<Reconstruction> model = mapper.Grow(free, &best_angle_deg);
+    if (!model) break;
+    const std::size_t frames = input.stereo ? model->frames.size() : model->images.size();
+    if (static_cast<int>(frames) >= options.min_model_frames) models.push_back(std::move(*model));
+  }
+  if (models.empty()) {
+    if (!input.stereo && best_angle_deg < options.init_min_angle_deg) {
+      throw BadInput("sfm: no image pair has enough parallax for a two-view start (best median "
+                     "triangulation angle " + std::to_string(best_angle_deg) + " deg, at least " +
+                     std::to_string(options.init_min_angle_deg) + " needed): the camera may only "
+                     "have rotated, or the images overlap too little; lower --init-min-angle to "
+                     "accept a weaker start");
+    }
+    throw BadInput("sfm: no model could be started: no frame has " +
+                   std::to_string(options.init_min_points) + " triangulated points with "
+                   "matches to another frame (see benthic-match's counts)");
+  }
+  std::stable_sort(models.begin(), models.end(), [](const auto& a, const auto& b) {
+    return a.images.size() > b.images.size();
+  });
+  std::vector<MapperModel> result;
+  for (Reconstruction& model : models) {
+    MapperModel m{std::move(model), {}};
+    for (const auto& [id, frame] : input.frames) {
+      if (!m.model.images.count(frame.sensors[0].image_id)) m.unregistered.push_back(id);
+    }
+    result.push_back(std::move(m));
+  }
+  return result;
+}
+
+}  // namespace benthic

@@ -1,0 +1,59 @@
+#include "benthic/sfm/model_statistics.h"
+
+#include <nlohmann/json.hpp>
+
+namespace benthic {
+namespace {
+
+Eigen::Vector3d Centre(const Rigid3d& cam_from_world) {
+  return -(cam_from_world.rotation.conjugate() * cam_from_world.translation);
+}
+
+}  // namespace
+
+ModelStatistics ComputeStatistics(const Reconstruction& model) {
+  ModelStatistics s;
+  s.images = static_cast<int>(model.images.size());
+  s.frames = static_cast<int>(model.frames.size());
+  s.points = static_cast<long long>(model.points.size());
+  double error = 0;
+  for (const auto& [id, point] : model.points) {
+    for (const TrackElement& e : point.track) {
+      const ModelImage& image = model.images.at(e.image_id);
+      const Eigen::Vector3d in_camera = image.cam_from_world * point.xyz;
+      const Eigen::Vector2d uv = ImageFromCamera(model.cameras.at(image.camera_id), in_camera);
+      error += (uv - image.points2d.at(e.point2d_idx)).norm();
+      ++s.observations;
+    }
+  }
+  if (s.points > 0) s.mean_track_length = static_cast<double>(s.observations) / s.points;
+  if (s.observations > 0) s.mean_reprojection_px = error / s.observations;
+  double baseline = 0, calibrated = 0;
+  for (const auto& [id, frame] : model.frames) {
+    baseline += (Centre(model.images.at(frame.left_image_id).cam_from_world) -
+                 Centre(model.images.at(frame.right_image_id).cam_from_world)).norm();
+    calibrated += model.rigs.at(frame.rig_id).right_from_left.translation.norm();
+  }
+  if (s.frames > 0) {
+    s.mean_baseline_m = baseline / s.frames;
+    s.calibrated_baseline_m = calibrated / s.frames;
+  }
+  return s;
+}
+
+std::string StatisticsJson(const ModelStatistics& s) {
+  nlohmann::json j;
+  j["images"] = s.images;
+  j["frames"] = s.frames;
+  j["points"] = s.points;
+  j["observations"] = s.observations;
+  j["mean_track_length"] = s.mean_track_length;
+  j["mean_reprojection_px"] = s.mean_reprojection_px;
+  if (s.frames > 0) {
+    j["mean_baseline_m"] = s.mean_baseline_m;
+    j["calibrated_baseline_m"] = s.calibrated_baseline_m;
+  }
+  return j.dump(2);
+}
+
+}  // namespace benthic

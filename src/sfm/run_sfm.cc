@@ -1,0 +1,155 @@
+#include <unistd.h>
+
+#include <filesystem>
+
+#include "benthic/core/atomic_file.h"
+#include "benthic/core/digest.h"
+#include "benthic/core/error.h"
+#include "benthic/core/logging.h"
+#include "benthic/core/project.h"
+#include "benthic/sfm/colmap_model.h"
+#include "benthic/sfm/import_model.h"
+#include "benthic/sfm/sfm.h"
+
+namespace fs = std::filesystem;
+
+namespace benthic {
+namespace {
+
+std::string ModeOf(const SfmOptions& o, const Project& project) {
+  const std::string project_mode = project.Mode();
+  if (o.mode == "stereo" && project_mode != "stereo") {
+    throw BadInput(project.Dir() + ": --mode stereo needs a stereo project; this one is " +
+                   project_mode + " (it has no calibrated rig): use --mode mono");
+  }
+  return o.mode == "auto" ? project_mode : o.mode;
+}
+
+// The verified matches and keypoint counts that the model is made from.
+std::string InputsDigest(const Database& db) {
+  Digest digest;
+  for (const auto& [id, rows] : db.ReadKeypointCounts()) {
+    digest.Update(id.value);
+    digest.Update(std::int64_t{rows});
+  }
+  for (const std::int64_t pair : db.ReadTwoViewGeometryPairIds()) digest.Update(pair);
+  return digest.Hex();
+}
+
+void CheckInput(const SfmInput& input, const std::string& db_path) {
+  if (input.frames.size() < 2) {
+    throw BadInput(db_path + ": structure from motion needs at least two " +
+                   std::string(input.stereo ? "frames" : "images") + " with features; this "
+                   "project has " + std::to_string(input.frames.size()));
+  }
+  if (input.pairs.empty()) {
+    throw BadInput(db_path + ": no verified matches (two_view_geometries is empty or below "
+                   "--min-pair-inliers): run benthic-match first");
+  }
+  bool across = false;
+  for (const SfmPair& pair : input.pairs) {
+    const ImageId a = pair.a, b = pair.b;
+    across = across || input.images.at(a).frame_id != input.images.at(b).frame_id;
+  }
+  if (!across) {
+    throw BadInput(db_path + ": only stereo matches, none across frames: run benthic-match with "
+                   "--pairs exhaustive, sequential or retrieval");
+  }
+}
+
+// Writes the models into a new folder beside sparse/, then puts it in place.
+void WriteModels(const std::string& project_dir, const std::vector<Reconstruction>& models,
+                 const ModelStatistics& statistics) {
+  const fs::path sparse = fs::path(project_dir) / "sparse";
+  const fs::path pending = fs::path(project_dir) / (".sparse.tmp-" + std::to_string(getpid()));
+  fs::remove_all(pending);
+  WriteColmapTextModel(pending.string(), models.front());
+  WriteFileAtomic((pending / "statistics.json").string(), StatisticsJson(statistics) + "\n");
+  for (std::size_t m = 1; m < models.size(); ++m) {
+    WriteColmapTextModel((pending / "models" / std::to_string(m)).string(), models[m]);
+  }
+  const fs::path old = fs::path(project_dir) / (".sparse.old-" + std::to_string(getpid()));
+  if (fs::exists(sparse)) fs::rename(sparse, old);
+  fs::rename(pending, sparse);
+  fs::remove_all(old);
+}
+
+// An imported COLMAP model: in a stereo project, scaled to metres by the calibrated baseline.
+// COLMAP posed every image on its own, so its right cameras are not right_from_left times the
+// left ones: the model keeps COLMAP's poses (scaled) and is written without frames or rig.
+Reconstruction Import(const Database& db, const std::string& dir) {
+  ImportSummary summary;
+  Reconstruction model = ImportColmapModel(db, dir, &summary);
+  if (summary.num_frames > 0 && summary.mean_frame_baseline > 0) {
+    const double scale = summary.mean_calibrated_baseline_m / summary.mean_frame_baseline;
+    for (auto& [id, image] : model.images) image.cam_from_world.translation *= scale;
+    for (auto& [id, point] : model.points) point.xyz *= scale;
+    spdlog::info("sfm: imported model scaled by {:.6f} to metres (the mean left-right distance of "
+                 "its {} stereo frames against the calibrated baseline {:.4f} m)", scale,
+                 summary.num_frames, summary.mean_calibrated_baseline_m);
+  } else if (db.Meta("mode").value_or("mono") == "stereo") {
+    spdlog::warn("sfm: no stereo frame has both images in the imported model: its scale is "
+                 "COLMAP's, not metres");
+  }
+  model.frames.clear();
+  model.rigs.clear();
+  spdlog::info("sfm: imported {} images and {} points from {}", model.images.size(),
+               model.points.size(), dir);
+  return model;
+}
+
+std::vector<std::string> UnregisteredNames(const SfmInput& input, const MapperModel& model) {
+  std::vector<std::string> names;
+  for (const FrameId f : model.unregistered) {
+    names.push_back(input.images.at(input.frames.at(f).sensors[0].image_id).name);
+  }
+  return names;
+}
+
+}  // namespace
+
+SfmSummary RunSfm(const SfmOptions& o, const ToolContext& tool) {
+  Project project = Project::Open(tool.common.project);
+  Database& db = project.Db();
+  const std::string sparse = (fs::path(project.Dir()) / "sparse").string();
+  if (fs::exists(fs::path(sparse) / "images.txt") && !tool.common.force) {
+    throw BadInput(sparse + " already holds a model: use --force to replace it");
+  }
+  CheckDirectoryCanBeWritten(sparse);
+  StageRunRecord record(db, tool.run, InputsDigest(db));
+  SfmSummary summary;
+  summary.sparse_dir = sparse;
+  std::vector<Reconstruction> models;
+  if (!o.import_colmap.empty()) {
+    summary.mode = "imported";
+    models.push_back(Import(db, o.import_colmap));
+    summary.models = 1;
+  } else {
+    summary.mode = ModeOf(o, project);
+    const SfmInput input = ReadSfmInput(db, summary.mode == "stereo", o.correspondences);
+    CheckInput(input, db.Path());
+    summary.input_frames = static_cast<int>(input.frames.size());
+    const Tracks tracks = BuildTracks(input);
+    spdlog::info("sfm ({}): {} frames, {} images, {} verified pairs, {} tracks", summary.mode,
+                 input.frames.size(), input.images.size(), input.pairs.size(),
+                 tracks.elements.size());
+    std::vector<MapperModel> found = RunMapper(input, tracks, o.mapper, tool.progress);
+    summary.models = static_cast<int>(found.size());
+    summary.unregistered = UnregisteredNames(input, found.front());
+    if (found.size() > 1) {
+      spdlog::warn("sfm: the matches fall into {} separate models; sparse/ holds the largest "
+                   "({} images){}", found.size(), found.front().model.images.size(),
+                   o.all_models ? ", sparse/models/<n>/ the others" : " (--all-models writes all)");
+    }
+    for (std::size_t m = 0; m < found.size() && (m == 0 || o.all_models); ++m) {
+      models.push_back(std::move(found[m].model));
+    }
+  }
+  summary.statistics = ComputeStatistics(models.front());
+  WriteModels(project.Dir(), models, summary.statistics);
+  record.Finish("success", std::to_string(summary.statistics.images) + " images, " +
+                               std::to_string(summary.statistics.points) + " points");
+  return summary;
+}
+
+}  // namespace benthic

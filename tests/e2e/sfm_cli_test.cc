@@ -1,0 +1,220 @@
+// benthic-sfm on a small synthetic survey, as a user runs it: stereo and mono models against the
+// ground-truth poses, the real colmap reading the model, import of colmap's own model, bad input.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "benthic/camera/calibration.h"
+#include "benthic/core/database.h"
+#include "benthic/core/project.h"
+#include "benthic/eval/coarse_alignment.h"
+#include "benthic/eval/poses.h"
+#include "benthic/sfm/colmap_model.h"
+#include "testing/testing.h"
+
+namespace fs = std::filesystem;
+
+namespace benthic {
+namespace {
+
+using namespace benthic::testing;
+
+std::string Stage(const std::string& tool, const std::string& project, const std::string& extra = "") {
+  return Quote(Tool(tool)) + " --progress none --project " + Quote(project) + " " + extra;
+}
+
+void RunOk(const std::string& command) {
+  const CommandResult r = RunCommand(command);
+  ASSERT_EQ(r.exit_code, 0) << command << "\n" << r.err;
+}
+
+struct Accuracy {
+  std::size_t cameras = 0;
+  double rigid_rmse = 0;  // camera centres after a rigid fit, metres
+  double sim_rmse = 0;    // after a similarity fit (model units mapped to metres)
+  double sim_scale = 0;
+};
+
+// The model's cameras against benthic-synth's ground truth.
+Accuracy Compare(const std::string& sparse, const std::string& survey) {
+  const auto truth = ReadGroundTruthPoses(survey + "/gt/poses.txt");
+  const StereoRig rig = ReadStereoCalibration({survey + "/gt/true_calibration.yaml"}, "m");
+  const auto pairs = MatchPoses(ReadColmapImages(sparse + "/images.txt"), truth, rig.right_from_left);
+  Accuracy a;
+  a.cameras = pairs.size();
+  a.rigid_rmse = ComparePoses(pairs, FitCameraCentres(pairs, false)).position_rmse;
+  const Sim3d sim = FitCameraCentres(pairs, true);
+  a.sim_rmse = ComparePoses(pairs, sim).position_rmse;
+  a.sim_scale = sim.scale;
+  return a;
+}
+
+// One survey for the suite: 12 frames of the tank at 340 x 256, matched in both modes.
+class SfmCli : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = new ScratchDir;
+    survey_ = *dir_ / "survey";
+    stereo_ = *dir_ / "stereo";
+    mono_ = *dir_ / "mono";
+    RunOk(Quote(Tool("benthic-synth")) + " --progress none --scene tank --rig highend --scale 0.25 "
+        "--frames 12 --out " + Quote(survey_));
+    RunOk(Quote(Tool("benthic-init")) + " --progress none --project " + Quote(stereo_) + " --left " +
+        Quote(survey_ + "/left") + " --right " + Quote(survey_ + "/right") + " --calibration " +
+        Quote(survey_ + "/calibration.yaml"));
+    RunOk(Stage("benthic-colour", stereo_));
+    RunOk(Stage("benthic-features", stereo_));
+    fs::copy(stereo_, mono_, fs::copy_options::recursive);
+    RunOk(Stage("benthic-match", stereo_, "--pairs sequential --overlap 5"));
+    RunOk(Stage("benthic-match", mono_, "--mono --pairs sequential --overlap 5"));
+  }
+  static void TearDownTestSuite() { delete dir_; }
+
+  std::string Copy(const std::string& from, const std::string& name) {
+    const std::string p = scratch_ / name;
+    fs::copy(from, p, fs::copy_options::recursive);
+    return p;
+  }
+
+  static ScratchDir* dir_;
+  static std::string survey_, stereo_, mono_;
+  ScratchDir scratch_;
+};
+ScratchDir* SfmCli::dir_ = nullptr;
+std::string SfmCli::survey_, SfmCli::stereo_, SfmCli::mono_;
+
+TEST_F(SfmCli, StereoModelIsMetricAndNearTheTruth) {
+  const std::string p = Copy(stereo_, "p");
+  const CommandResult r = RunCommand(Stage("benthic-sfm", p));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("24 images (12 frames of 12) registered"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("scale check"), std::string::npos) << r.err;
+  for (const std::string f : {"cameras.txt", "images.txt", "points3D.txt", "rig.txt",
+                              "statistics.json"}) {
+    EXPECT_TRUE(fs::exists(p + "/sparse/" + f)) << f;
+  }
+  const Accuracy a = Compare(p + "/sparse", survey_);
+  EXPECT_EQ(a.cameras, 24u);
+  // 12 frames over 2.7 m, 340 x 256 images (f = 350 px: 4.6 mm per pixel at 1.6 m). Measured:
+  // 6.1 mm after a rigid fit, scale 1.0039 (the end frames are the least constrained); the
+  // full-size figures are in benchmarks/sfm/RESULTS.md.
+  EXPECT_LT(a.rigid_rmse, 0.012) << a.rigid_rmse;
+  EXPECT_NEAR(a.sim_scale, 1.0, 0.01);
+  const Reconstruction model = ReadColmapModel(p + "/sparse");
+  EXPECT_EQ(model.frames.size(), 12u);
+  EXPECT_GT(model.points.size(), 500u);
+  Database db = Database::Open(DatabasePathOf(p));
+  EXPECT_EQ(db.ReadStageRuns().back().stage, "sfm");
+  EXPECT_EQ(db.ReadStageRuns().back().outcome, "success");
+}
+
+TEST_F(SfmCli, ColmapReadsTheModel) {
+  if (Colmap().empty()) GTEST_SKIP() << "colmap is not installed: skipping";
+  const std::string p = Copy(stereo_, "p");
+  ASSERT_EQ(RunCommand(Stage("benthic-sfm", p)).exit_code, 0);
+  const CommandResult analysed = RunCommand(Quote(Colmap()) + " model_analyzer --path " + Quote(p + "/sparse"));
+  ASSERT_EQ(analysed.exit_code, 0) << analysed.err;
+  EXPECT_NE((analysed.out + analysed.err).find("Registered images: 24"), std::string::npos)
+      << analysed.out << analysed.err;
+}
+
+TEST_F(SfmCli, MonoModelHasItsOwnScale) {
+  const std::string s = Copy(stereo_, "s");
+  const std::string m = Copy(mono_, "m");
+  ASSERT_EQ(RunCommand(Stage("benthic-sfm", s)).exit_code, 0);
+  const CommandResult r = RunCommand(Stage("benthic-sfm", m, "--mode mono"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_FALSE(fs::exists(m + "/sparse/rig.txt"));
+  const Accuracy stereo = Compare(s + "/sparse", survey_);
+  const Accuracy mono = Compare(m + "/sparse", survey_);
+  EXPECT_GE(mono.cameras, 22u);
+  // Measured 2.6 mm (stereo: 5.1 mm; on these small images, with left images only across
+  // frames, the stereo constraint adds less than mono's four times as many cross-frame pairs;
+  // the full-size comparison is in benchmarks/sfm/RESULTS.md).
+  EXPECT_LT(mono.sim_rmse, 0.01) << mono.sim_rmse;
+  EXPECT_LT(stereo.sim_rmse, 0.01) << stereo.sim_rmse;
+  // Mono's scale is its own: the start pair's baseline is one unit.
+  EXPECT_GT(std::abs(mono.sim_scale - 1), 0.1) << mono.sim_scale;
+}
+
+TEST_F(SfmCli, ExistingModelIsKeptUnlessForcedAndRunsRepeat) {
+  const std::string p = Copy(stereo_, "p");
+  ASSERT_EQ(RunCommand(Stage("benthic-sfm", p)).exit_code, 0);
+  const std::string first = ReadTextFile(p + "/sparse/images.txt");
+  const CommandResult again = RunCommand(Stage("benthic-sfm", p));
+  EXPECT_EQ(again.exit_code, 2);
+  EXPECT_NE(again.err.find("already holds a model"), std::string::npos) << again.err;
+  EXPECT_EQ(ReadTextFile(p + "/sparse/images.txt"), first);
+  ASSERT_EQ(RunCommand(Stage("benthic-sfm", p, "--force")).exit_code, 0);
+  EXPECT_EQ(ReadTextFile(p + "/sparse/images.txt"), first);  // deterministic
+  EXPECT_EQ(FileNames(p).count(".sparse.tmp"), 0u);
+}
+
+TEST_F(SfmCli, ColmapModelIsImported) {
+  if (Colmap().empty()) GTEST_SKIP() << "colmap is not installed: skipping";
+  const std::string p = Copy(stereo_, "p");
+  const std::string out = scratch_ / "colmap";
+  fs::create_directories(out);
+  const std::string root = *Database::Open(DatabasePathOf(p)).Meta("image_root");
+  RunOk(Quote(Colmap()) + " mapper --database_path " + Quote(DatabasePathOf(p)) + " --image_path " +
+      Quote(root) + " --output_path " + Quote(out) + " --Mapper.num_threads 2 "
+      "--Mapper.extract_colors 0");
+  // colmap writes binary models: benthic reads those as they are.
+  const CommandResult r = RunCommand(Stage("benthic-sfm", p, "--import-colmap " + Quote(out + "/0")));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("scaled by"), std::string::npos) << r.err;
+  const Reconstruction model = ReadColmapModel(p + "/sparse");
+  EXPECT_GE(model.images.size(), 12u);
+  EXPECT_TRUE(model.frames.empty());  // colmap posed the right images on their own
+  // colmap's own poses (measured: 20 images, 7.1 mm after a similarity fit), in metres through
+  // the calibrated baseline (measured scale 1.013).
+  const Accuracy a = Compare(p + "/sparse", survey_);
+  EXPECT_EQ(a.cameras, model.images.size());
+  EXPECT_LT(a.sim_rmse, 0.03);
+  EXPECT_NEAR(a.sim_scale, 1, 0.05);
+}
+
+TEST_F(SfmCli, BadInputIsRefusedAndNothingWritten) {
+  // No matches: features only.
+  const std::string none = scratch_ / "none";
+  fs::copy(stereo_, none, fs::copy_options::recursive);
+  Database::Open(DatabasePathOf(none)).Execute("DELETE FROM two_view_geometries; DELETE FROM matches;");
+  CommandResult r = RunCommand(Stage("benthic-sfm", none));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("no verified matches"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("database.db"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(none + "/sparse"));
+  // A single frame.
+  const std::string one = scratch_ / "one";
+  for (const std::string side : {"left", "right"}) {
+    fs::create_directories(scratch_ / ("single/" + side));
+    fs::copy_file(survey_ + "/" + side + "/0003.png", scratch_ / ("single/" + side + "/0003.png"));
+  }
+  RunOk(Quote(Tool("benthic-init")) + " --progress none --project " + Quote(one) + " --left " +
+      Quote(scratch_ / "single/left") + " --right " + Quote(scratch_ / "single/right") +
+      " --calibration " + Quote(survey_ + "/calibration.yaml"));
+  RunOk(Stage("benthic-features", one));
+  RunOk(Stage("benthic-match", one));
+  r = RunCommand(Stage("benthic-sfm", one));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("at least two frames"), std::string::npos) << r.err;
+  // A mono project asked for stereo.
+  const std::string mono = scratch_ / "mono-project";
+  RunOk(Quote(Tool("benthic-init")) + " --progress none --project " + Quote(mono) + " --images " +
+      Quote(survey_ + "/left"));
+  r = RunCommand(Stage("benthic-sfm", mono, "--mode stereo"));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("needs a stereo project"), std::string::npos) << r.err;
+  // A bad option value.
+  r = RunCommand(Stage("benthic-sfm", none, "--global-growth 0.5"));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--global-growth"), std::string::npos) << r.err;
+  // A missing COLMAP model.
+  r = RunCommand(Stage("benthic-sfm", none, "--import-colmap " + Quote(scratch_ / "nowhere")));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("nowhere"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(none + "/sparse"));
+}
+
+}  // namespace
+}  // namespace benthic

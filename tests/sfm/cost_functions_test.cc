@@ -1,0 +1,140 @@
+// The bundle adjustment residuals: the projection equals camera.h's, and Ceres' automatic
+// derivatives agree with finite differences.
+#include <ceres/ceres.h>
+#include <gtest/gtest.h>
+
+#include "benthic/sfm/cost_functions.h"
+
+namespace benthic {
+namespace {
+
+Camera FullCamera() {
+  Camera c;
+  c.camera_id = CameraId(1);
+  c.model = CameraModel::kFullOpenCv;
+  c.width = 1360;
+  c.height = 1024;
+  c.params = {1400, 1398, 680.5, 512.5, -0.12, 0.05, 0.001, -0.0007, 0.01, 0.002, -0.001, 0.0005};
+  return c;
+}
+
+TEST(CostFunctions, ProjectionIsCameraHs) {
+  for (const Camera& camera : {FullCamera(), [] {
+         Camera c = FullCamera();
+         c.model = CameraModel::kOpenCv;
+         c.params.resize(8);
+         return c;
+       }()}) {
+    const auto k = IntrinsicsBlock(camera);
+    for (const Eigen::Vector3d& p : {Eigen::Vector3d(0.1, -0.2, 1.5), Eigen::Vector3d(-0.4, 0.3, 1.1)}) {
+      const Eigen::Vector2d expected = ImageFromCamera(camera, p);
+      EXPECT_LT((ProjectWithIntrinsics(k.data(), Eigen::Vector3d(p)) - expected).norm(), 1e-9);
+    }
+  }
+}
+
+TEST(CostFunctions, RigResidualDerivativesMatchFiniteDifferences) {
+  const Camera camera = FullCamera();
+  auto k = IntrinsicsBlock(camera);
+  Eigen::Quaterniond sensor_q(Eigen::AngleAxisd(0.02, Eigen::Vector3d(0.1, 1, 0.2).normalized()));
+  Eigen::Vector3d sensor_t(-0.25, 0.003, 0.002);
+  Eigen::Quaterniond rig_q(Eigen::AngleAxisd(2.9, Eigen::Vector3d(1, 0.1, 0.05).normalized()));
+  Eigen::Vector3d rig_t(0.4, -0.2, 1.6);
+  Eigen::Vector3d point(0.3, 0.1, 0.05);
+  // The residual at the true projection is zero; the check is on its derivatives.
+  const Eigen::Vector3d in_camera = sensor_q * (rig_q * point + rig_t) + sensor_t;
+  const Eigen::Vector2d observed = ImageFromCamera(camera, in_camera) + Eigen::Vector2d(0.3, -0.2);
+  ceres::AutoDiffCostFunction<RigReprojection, 2, kIntrinsicsSize, 4, 3, 4, 3, 3> cost(
+      new RigReprojection(observed));
+  std::vector<double*> blocks{k.data(), sensor_q.coeffs().data(), sensor_t.data(),
+                              rig_q.coeffs().data(), rig_t.data(), point.data()};
+  const std::vector<int> sizes{kIntrinsicsSize, 4, 3, 4, 3, 3};
+  std::vector<std::vector<double>> jacobians(6);
+  std::vector<double*> jacobian_ptrs;
+  for (int b = 0; b < 6; ++b) {
+    jacobians[b].resize(2 * sizes[b]);
+    jacobian_ptrs.push_back(jacobians[b].data());
+  }
+  double residual[2];
+  ASSERT_TRUE(cost.Evaluate(blocks.data(), residual, jacobian_ptrs.data()));
+  EXPECT_NEAR(residual[0], -0.3, 1e-9);  // projected - observed
+  EXPECT_NEAR(residual[1], 0.2, 1e-9);
+  // Central differences of the functor, block by block, in the blocks' own coordinates (the
+  // quaternions' four numbers: what Ceres's quaternion manifold then maps to its tangent).
+  const RigReprojection functor(observed);
+  const auto evaluate = [&](double* r) {
+    functor(blocks[0], blocks[1], blocks[2], blocks[3], blocks[4], blocks[5], r);
+  };
+  for (int b = 0; b < 6; ++b) {
+    for (int i = 0; i < sizes[b]; ++i) {
+      double& x = blocks[b][i];
+      const double original = x, h = 1e-6 * std::max(1.0, std::abs(x));
+      double plus[2], minus[2];
+      x = original + h;
+      evaluate(plus);
+      x = original - h;
+      evaluate(minus);
+      x = original;
+      for (int r = 0; r < 2; ++r) {
+        const double numeric = (plus[r] - minus[r]) / (2 * h);
+        const double automatic = jacobians[b][r * sizes[b] + i];
+        EXPECT_NEAR(automatic, numeric, 1e-6 * std::max(1.0, std::abs(numeric)))
+            << "block " << b << " parameter " << i << " residual " << r;
+      }
+    }
+  }
+}
+
+TEST(CostFunctions, LeftResidualIsTheRigResidualWithIdentitySensor) {
+  const Camera camera = FullCamera();
+  auto k = IntrinsicsBlock(camera);
+  Eigen::Quaterniond identity = Eigen::Quaterniond::Identity();
+  Eigen::Vector3d zero = Eigen::Vector3d::Zero();
+  Eigen::Quaterniond rig_q(Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitX()));
+  Eigen::Vector3d rig_t(0.1, 0.2, 1.5), point(0.05, -0.1, 0.2);
+  const Eigen::Vector2d observed(700, 500);
+  double a[2], b[2];
+  Reprojection{observed}(k.data(), rig_q.coeffs().data(), rig_t.data(), point.data(), a);
+  RigReprojection{observed}(k.data(), identity.coeffs().data(), zero.data(), rig_q.coeffs().data(),
+                            rig_t.data(), point.data(), b);
+  EXPECT_DOUBLE_EQ(a[0], b[0]);
+  EXPECT_DOUBLE_EQ(a[1], b[1]);
+}
+
+TEST(CostFunctions, FixedCameraResidualIsTheRigResidualWithConstants) {
+  const Camera camera = FullCamera();
+  auto k = IntrinsicsBlock(camera);
+  Eigen::Quaterniond sensor_q(Eigen::AngleAxisd(0.02, Eigen::Vector3d(0.1, 1, 0.2).normalized()));
+  Eigen::Vector3d sensor_t(-0.25, 0.003, 0.002);
+  Eigen::Quaterniond rig_q(Eigen::AngleAxisd(2.9, Eigen::Vector3d(1, 0.1, 0.05).normalized()));
+  Eigen::Vector3d rig_t(0.4, -0.2, 1.6), point(0.3, 0.1, 0.05);
+  const Eigen::Vector2d observed(650, 480);
+  ceres::AutoDiffCostFunction<RigReprojection, 2, kIntrinsicsSize, 4, 3, 4, 3, 3> full(
+      new RigReprojection(observed));
+  ceres::AutoDiffCostFunction<FixedCameraReprojection, 2, 4, 3, 3> fixed(
+      new FixedCameraReprojection(k, sensor_q, sensor_t, observed));
+  std::vector<double*> full_blocks{k.data(), sensor_q.coeffs().data(), sensor_t.data(),
+                                   rig_q.coeffs().data(), rig_t.data(), point.data()};
+  std::vector<double*> fixed_blocks{rig_q.coeffs().data(), rig_t.data(), point.data()};
+  std::vector<std::vector<double>> jf{std::vector<double>(2 * kIntrinsicsSize), std::vector<double>(8),
+                                      std::vector<double>(6), std::vector<double>(8),
+                                      std::vector<double>(6), std::vector<double>(6)};
+  std::vector<std::vector<double>> jx{std::vector<double>(8), std::vector<double>(6),
+                                      std::vector<double>(6)};
+  std::vector<double*> pf, px;
+  for (auto& j : jf) pf.push_back(j.data());
+  for (auto& j : jx) px.push_back(j.data());
+  double rf[2], rx[2];
+  ASSERT_TRUE(full.Evaluate(full_blocks.data(), rf, pf.data()));
+  ASSERT_TRUE(fixed.Evaluate(fixed_blocks.data(), rx, px.data()));
+  EXPECT_NEAR(rf[0], rx[0], 1e-9);
+  EXPECT_NEAR(rf[1], rx[1], 1e-9);
+  for (int b = 0; b < 3; ++b) {
+    for (std::size_t i = 0; i < jx[b].size(); ++i) {
+      EXPECT_NEAR(jx[b][i], jf[b + 3][i], 1e-9 * std::max(1.0, std::abs(jf[b + 3][i])));
+    }
+  }
+}
+
+}  // namespace
+}  // namespace benthic

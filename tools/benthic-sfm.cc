@@ -1,0 +1,36 @@
+// benthic-sfm: camera poses and sparse 3D points from a project's verified matches.
+#include "benthic/core/logging.h"
+#include "benthic/core/tool.h"
+#include "benthic/sfm/sfm.h"
+
+int main(int argc, char** argv) {
+  benthic::SfmOptions options;
+  const benthic::ToolInfo info{
+      "benthic-sfm", "sfm",
+      "Incremental structure from motion on a project's verified matches. Stereo mode solves "
+      "one rig pose per frame with the calibrated baseline held fixed, so the model is metric; "
+      "mono mode treats every image as its own camera (arbitrary scale). The largest model is "
+      "written to <project>/sparse/ in COLMAP's text format with benthic's rig file and "
+      "statistics.json. --import-colmap DIR brings a COLMAP sparse model into sparse/ instead.\n"
+      "  benthic-sfm --project P [--mode stereo|mono] [--all-models] [--import-colmap DIR]"};
+  return benthic::RunTool(argc, argv, info, options, [&](benthic::ToolContext& context) {
+    const benthic::SfmSummary s = benthic::RunSfm(options, context);
+    const benthic::ModelStatistics& m = s.statistics;
+    spdlog::info("sfm ({}): {} images{} registered, {} points, mean track length {:.2f}, mean "
+                 "reprojection error {:.3f} px", s.mode, m.images,
+                 m.frames > 0 ? fmt::format(" ({} frames of {})", m.frames, s.input_frames) : "",
+                 m.points, m.mean_track_length, m.mean_reprojection_px);
+    if (m.frames > 0) {
+      spdlog::info("sfm: scale check: the mean distance between left and right centres is "
+                   "{:.6f} m; the calibrated baseline is {:.6f} m", m.mean_baseline_m,
+                   m.calibrated_baseline_m);
+    }
+    if (!s.unregistered.empty()) {
+      std::string names;
+      for (std::size_t i = 0; i < s.unregistered.size() && i < 10; ++i) names += " " + s.unregistered[i];
+      spdlog::warn("sfm: {} frame(s) not registered:{}{}", s.unregistered.size(), names,
+                   s.unregistered.size() > 10 ? " ..." : "");
+    }
+    spdlog::info("sfm: model written to {}", s.sparse_dir);
+  });
+}
