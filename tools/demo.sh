@@ -4,10 +4,10 @@
 #
 # Today's main job is what exists of the pipeline: benthic-synth renders a small tank survey
 # with exact ground truth, benthic-init makes a project of it, benthic-colour corrects its
-# colours, benthic-features and benthic-match find and match features, and the real colmap
-# mapper reconstructs a sparse model from benthic's matches (showing that COLMAP reads our
-# format), which benthic-eval measures against the ground-truth mesh. benthic-sfm replaces
-# colmap's mapper here when it lands.
+# colours, benthic-features and benthic-match find and match features, benthic-sfm builds a
+# metric sparse model with the stereo rig, and benthic-eval measures its points against the
+# ground-truth mesh with the scale held (the model is metric). The real colmap program then reads
+# benthic's model (model_analyzer), showing that COLMAP reads our format.
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 "$root/tools/setup.sh"
@@ -41,31 +41,22 @@ echo "== benthic-match: stereo frames along the calibrated epipolar lines, left 
 "$bin/benthic-match" --project "$project" --pairs sequential --overlap 5
 
 db="$project/database.db"
-sparse="$out/colmap-sparse"
+sparse="$project/sparse"
+echo
+echo "== benthic-sfm: incremental structure from motion, one rig pose per frame (metric)"
+"$bin/benthic-sfm" --project "$project" --force
+
+echo
+echo "== benthic-eval: benthic's sparse points against the ground-truth mesh (camera poses, then"
+echo "   ICP with the scale held: the stereo model is metric)"
+"$bin/benthic-eval" --model "$sparse/points3D.txt" --gt "$survey/gt/mesh.ply" \
+  --out "$out/eval-sfm" --force --init poses --label "benthic-sfm stereo"
+cat "$out/eval-sfm/table.md"
+
 if command -v colmap >/dev/null; then
   echo
-  echo "== colmap mapper on benthic's matches (COLMAP reads our projects)"
-  rm -rf "$sparse" && mkdir -p "$sparse"
-  colmap mapper --database_path "$db" --image_path "$survey" --output_path "$sparse" \
-    --Mapper.num_threads "$(nproc)" > "$out/colmap.log" 2>&1 \
-    || { echo "colmap failed; its log: $out/colmap.log" >&2; exit 1; }
-  # The largest model, when colmap made several.
-  model="" best=0
-  for m in "$sparse"/*/; do
-    n=$(colmap model_analyzer --path "$m" 2>&1 | sed -n 's/.*Registered images: //p')
-    if [[ -n "$n" && "$n" -gt "$best" ]]; then best=$n; model=${m%/}; fi
-  done
-  [[ -n "$model" ]] || { echo "colmap made no model; its log: $out/colmap.log" >&2; exit 1; }
-  colmap model_analyzer --path "$model" 2>&1 | grep -E "Registered images|Points|Mean reprojection" || true
-  colmap model_converter --input_path "$model" --output_path "$model" --output_type TXT \
-    >> "$out/colmap.log" 2>&1
-
-  echo
-  echo "== benthic-eval: colmap's sparse points against the ground-truth mesh (camera poses, then ICP"
-  echo "   with a free scale: COLMAP's model has no metric scale)"
-  "$bin/benthic-eval" --model "$model/points3D.txt" --gt "$survey/gt/mesh.ply" \
-    --out "$out/eval-colmap" --force --init poses --scale free --label "colmap mapper on benthic matches (mono)"
-  cat "$out/eval-colmap/table.md"
+  echo "== colmap model_analyzer on benthic's model (COLMAP reads our format)"
+  colmap model_analyzer --path "$sparse" 2>&1 | grep -E "Registered images|Points|Mean reprojection" || true
 fi
 
 echo
@@ -90,7 +81,7 @@ Results:
   project           $project
   colour-corrected  $project/images/colour/
   database          $db  (COLMAP 3.8 schema + benthic's rig, frames, stage_runs)
-  colmap model      $sparse/  (COLMAP's binary and text model; log $out/colmap.log)
-  evaluation        $out/eval-colmap  (metrics.json, table.md, errors.ply, histogram.svg, heatmap.png)
+  sparse model      $sparse/  (COLMAP text model + rig.txt + statistics.json: docs/sfm.md)
+  evaluation        $out/eval-sfm  (metrics.json, table.md, errors.ply, histogram.svg, heatmap.png)
 Look inside:        sqlite3 $db '.tables'
 TXT

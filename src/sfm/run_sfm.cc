@@ -9,6 +9,7 @@
 #include "benthic/core/project.h"
 #include "benthic/sfm/colmap_model.h"
 #include "benthic/sfm/import_model.h"
+#include "benthic/sfm/point_colours.h"
 #include "benthic/sfm/sfm.h"
 
 namespace fs = std::filesystem;
@@ -144,6 +145,11 @@ SfmSummary RunSfm(const SfmOptions& o, const ToolContext& tool) {
     for (std::size_t m = 0; m < found.size() && (m == 0 || o.all_models); ++m) {
       models.push_back(std::move(found[m].model));
     }
+  }
+  if (o.colours) {
+    std::map<ImageId, std::string> paths = project.VariantPaths("colour");
+    for (const ImageRow& image : db.ReadImages()) paths.emplace(image.image_id, project.ImagePath(image));
+    for (Reconstruction& model : models) ColourPoints(model, paths, tool.progress);
   }
   summary.statistics = ComputeStatistics(models.front());
   WriteModels(project.Dir(), models, summary.statistics);

@@ -11,6 +11,8 @@ void SfmOptions::Register(OptionRegistry& r) {
         "import this COLMAP sparse model folder (text or binary) into sparse/ instead of mapping");
   r.Add("all-models", &all_models,
         "also write the models other than the largest to sparse/models/<n>/");
+  r.Add("colours", &colours,
+        "colour the points from the images (the colour-corrected copies where they exist)");
   r.Add("min-pair-inliers", &correspondences.min_inliers,
         "image pairs with fewer verified matches are not used");
   r.Add("min-inliers", &mapper.registration.min_inliers,

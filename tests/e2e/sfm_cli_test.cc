@@ -9,6 +9,7 @@
 #include "benthic/core/project.h"
 #include "benthic/eval/coarse_alignment.h"
 #include "benthic/eval/poses.h"
+#include "benthic/image/image.h"
 #include "benthic/sfm/colmap_model.h"
 #include "testing/testing.h"
 
@@ -103,6 +104,33 @@ TEST_F(SfmCli, StereoModelIsMetricAndNearTheTruth) {
   const Reconstruction model = ReadColmapModel(p + "/sparse");
   EXPECT_EQ(model.frames.size(), 12u);
   EXPECT_GT(model.points.size(), 500u);
+  // Each point's colour is the mean of the colour-corrected images at its observations,
+  // sampled bilinearly at the 2D points.
+  const Project project = Project::Open(p);
+  const auto colour = project.VariantPaths("colour");
+  std::map<ImageId, Image> images;
+  for (const auto& [id, image] : model.images) images.emplace(id, ReadImage(colour.at(id)));
+  const auto bilinear = [](const Image& image, const Eigen::Vector2d& xy, int k) {
+    const double x = xy.x() - 0.5, y = xy.y() - 0.5;
+    const int x0 = static_cast<int>(x), y0 = static_cast<int>(y);
+    const double fx = x - x0, fy = y - y0;
+    const auto at = [&](int u, int v) {
+      return image.Pixels()[(std::size_t(v) * image.Width() + u) * image.Channels() + k];
+    };
+    return (1 - fy) * ((1 - fx) * at(x0, y0) + fx * at(x0 + 1, y0)) +
+           fy * ((1 - fx) * at(x0, y0 + 1) + fx * at(x0 + 1, y0 + 1));
+  };
+  double difference = 0;
+  for (const auto& [id, point] : model.points) {
+    for (int k = 0; k < 3; ++k) {
+      double mean = 0;
+      for (const TrackElement& e : point.track) {
+        mean += bilinear(images.at(e.image_id), model.images.at(e.image_id).points2d[e.point2d_idx], k);
+      }
+      difference += std::abs(point.rgb[k] / 255.0 - mean / point.track.size());
+    }
+  }
+  EXPECT_LT(difference / (3 * model.points.size()), 0.003);  // 8-bit rounding: 0.001 on average
   Database db = Database::Open(DatabasePathOf(p));
   EXPECT_EQ(db.ReadStageRuns().back().stage, "sfm");
   EXPECT_EQ(db.ReadStageRuns().back().outcome, "success");
@@ -148,6 +176,23 @@ TEST_F(SfmCli, ExistingModelIsKeptUnlessForcedAndRunsRepeat) {
   ASSERT_EQ(RunCommand(Stage("benthic-sfm", p, "--force")).exit_code, 0);
   EXPECT_EQ(ReadTextFile(p + "/sparse/images.txt"), first);  // deterministic
   EXPECT_EQ(FileNames(p).count(".sparse.tmp"), 0u);
+}
+
+TEST_F(SfmCli, SeparateSurveyPartsGiveTheLargestModelOrAll) {
+  // Cut every match between frames 0-6 (images 1-14) and frames 7-11 (images 15-24).
+  const std::string p = Copy(stereo_, "p");
+  Database::Open(DatabasePathOf(p)).Execute(
+      "DELETE FROM two_view_geometries WHERE pair_id / 2147483647 <= 14 AND pair_id % 2147483647 > 14;");
+  CommandResult r = RunCommand(Stage("benthic-sfm", p));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("fall into 2 separate models"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("5 frame(s) not registered"), std::string::npos) << r.err;
+  EXPECT_EQ(ReadColmapModel(p + "/sparse").frames.size(), 7u);
+  EXPECT_FALSE(fs::exists(p + "/sparse/models"));
+  r = RunCommand(Stage("benthic-sfm", p, "--force --all-models"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(ReadColmapModel(p + "/sparse").frames.size(), 7u);
+  EXPECT_EQ(ReadColmapModel(p + "/sparse/models/1").frames.size(), 5u);
 }
 
 TEST_F(SfmCli, ColmapModelIsImported) {

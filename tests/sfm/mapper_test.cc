@@ -114,6 +114,39 @@ TEST(Mapper, MonoPureRotationIsReportedAsNoParallax) {
   EXPECT_NE(message.find("rotated"), std::string::npos) << message;
 }
 
+TEST(Mapper, RefiningTheRigMovesItTowardsTheTruth) {
+  auto scene = MakeScene({});
+  const Rigid3d truth = scene.input.right_from_left.at(RigId(1));
+  // 1.8 mm off across the baseline (its direction; its length is indistinguishable from the
+  // scale of the scene, so the prior holds that).
+  Rigid3d given = truth;
+  given.translation += Eigen::Vector3d(0, -0.0015, 0.001);
+  scene.input.right_from_left[RigId(1)] = given;
+  MapperOptions o;
+  o.bundle.refine_rig = true;
+  const auto models = RunMapper(scene.input, BuildTracks(scene.input), o);
+  const Rigid3d refined = models[0].model.rigs.at(RigId(1)).right_from_left;
+  EXPECT_LT((refined.translation - truth.translation).norm(),
+            0.3 * (given.translation - truth.translation).norm());
+  // Held by default: the given calibration is kept.
+  const auto held = RunMapper(scene.input, BuildTracks(scene.input), MapperOptions{});
+  EXPECT_EQ(held[0].model.rigs.at(RigId(1)).right_from_left.translation, given.translation);
+}
+
+TEST(Mapper, RefiningIntrinsicsMovesTheFocalLengthTowardsTheTruth) {
+  auto scene = MakeScene({});
+  const double truth = scene.input.cameras.at(CameraId(1)).params[0];
+  scene.input.cameras[CameraId(1)].params[0] = truth * 1.003;  // 0.3 % off
+  MapperOptions o;
+  o.bundle.refine_intrinsics = true;
+  const auto models = RunMapper(scene.input, BuildTracks(scene.input), o);
+  const double refined = models[0].model.cameras.at(CameraId(1)).params[0];
+  // A downward camera over a nearly flat floor tells focal length and range apart only weakly.
+  EXPECT_LT(std::abs(refined - truth), 0.5 * 0.003 * truth) << refined << " against " << truth;
+  // The principal point is not refined.
+  EXPECT_EQ(models[0].model.cameras.at(CameraId(1)).params[2], scene.input.cameras.at(CameraId(1)).params[2]);
+}
+
 TEST(Mapper, SameInputSameModel) {
   const auto scene = MakeScene({});
   const Tracks tracks = BuildTracks(scene.input);

@@ -32,6 +32,7 @@ struct SfmOptions {
   std::string mode = "auto";    // stereo, mono, or auto: the project's mode
   std::string import_colmap;    // a COLMAP sparse model folder to import instead of mapping
   bool all_models = false;      // also write the models other than the largest
+  bool colours = true;          // colour the points from the (colour-corrected) images
   CorrespondenceOptions correspondences;
   MapperOptions mapper;
 

@@ -1,0 +1,113 @@
+#!/usr/bin/env bash
+# benthic-sfm: camera accuracy against ground truth, beside colmap mapper, and scaling.
+#
+#   benchmarks/sfm/run.sh            (about an hour on 2 cores, most of it rendering and
+#                                     matching; results in build/benchmarks/sfm/, the summary
+#                                     on stdout)
+#   SFM_ONLY=1 benchmarks/sfm/run.sh  (reuses the matched projects of an earlier run: only the
+#                                     structure-from-motion runs again)
+#
+# For each synthetic survey (benthic-synth, fixed seed): colour correction, features, stereo
+# matching (stereo frames + left images across frames) and, for mono, matching every image as
+# its own camera. Then, on the same stereo database and matches: benthic-sfm (stereo) and colmap
+# mapper (CPU, same thread count); benthic-sfm --mode mono on the mono database. bench_sfm
+# compares each model's camera centres with gt/poses.txt after a rigid fit (scale 1) and after a
+# similarity fit. Scaling: benthic-sfm's wall time per frame on 100 and 500 transect frames.
+set -euo pipefail
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
+"$root/tools/setup.sh" >/dev/null
+"$root/tools/build.sh" benthic-tools bench_sfm >/dev/null
+bin="$root/build/tools"
+bench="$root/build/benchmarks/bench_sfm"
+out="$root/build/benchmarks/sfm"
+threads=2
+quiet=(--progress none --log-level warn)
+mkdir -p "$out"
+echo "benthic sfm benchmark, commit $(git -C "$root" rev-parse --short HEAD), $(nproc) cores, $threads threads"
+
+seconds() { /usr/bin/time -f %e -o "$out/time.txt" "$@" >"$out/last.log" 2>&1; cat "$out/time.txt"; }
+divide() { awk -v a="$1" -v b="$2" -v d="$3" 'BEGIN { printf "%.*f", d, a / b }'; }
+
+# prepare NAME MONO PAIRS-ARGS -- SYNTH-ARGS...: renders once; a stereo project with matches and,
+# when MONO is 1, a mono one.
+prepare() {
+  local name=$1 mono=$2; shift 2
+  local pairs=()
+  while [[ $1 != -- ]]; do pairs+=("$1"); shift; done; shift
+  local p="$out/$name-stereo" m="$out/$name-mono"
+  if [[ ${SFM_ONLY:-0} == 1 && -f "$p/database.db" ]]; then return; fi
+  [[ -d "$out/$name" ]] || "$bin/benthic-synth" "$@" --out "$out/$name" "${quiet[@]}"
+  rm -rf "$p" "$m"
+  "$bin/benthic-init" --project "$p" --left "$out/$name/left" --right "$out/$name/right" \
+    --calibration "$out/$name/calibration.yaml" "${quiet[@]}"
+  "$bin/benthic-colour" --project "$p" --threads $threads "${quiet[@]}"
+  "$bin/benthic-features" --project "$p" --threads $threads "${quiet[@]}"
+  [[ $mono == 1 ]] && cp -r "$p" "$m"
+  "$bin/benthic-match" --project "$p" --threads $threads "${pairs[@]}" "${quiet[@]}"
+  if [[ $mono == 1 ]]; then
+    "$bin/benthic-match" --project "$m" --threads $threads --mono "${pairs[@]}" "${quiet[@]}"
+  fi
+}
+
+# colmap's largest model, as text, in DIR/best; prints its wall time.
+colmap_mapper() {  # PROJECT DIR
+  local db="$1/database.db" dir=$2
+  rm -rf "$dir" && mkdir -p "$dir"
+  local image_root
+  image_root=$(sqlite3 "$db" "SELECT value FROM benthic_meta WHERE key = 'image_root'")
+  local t
+  t=$(seconds colmap mapper --database_path "$db" --image_path "$image_root" --output_path "$dir" \
+      --Mapper.num_threads $threads --Mapper.extract_colors 0)
+  local best="" most=-1
+  for model in "$dir"/*/; do
+    local n
+    n=$(colmap model_analyzer --path "$model" 2>&1 | sed -n 's/.*Registered images: \([0-9]*\).*/\1/p')
+    if (( n > most )); then most=$n; best=$model; fi
+  done
+  colmap model_converter --input_path "$best" --output_path "$best" --output_type TXT >/dev/null 2>&1
+  ln -sfn "$best" "$dir/best"
+  echo "$t"
+}
+
+row() {  # LABEL SPARSE SURVEY SECONDS
+  echo "| $1 | $($bench "$2" "$3") | $4 |"
+}
+
+echo
+echo "## Camera centres against ground truth"
+echo
+echo "| survey, run | cameras | trajectory (m) | rigid RMSE (mm) | rigid / trajectory | similarity RMSE (mm) | similarity scale | wall (s) |"
+echo "|---|---|---|---|---|---|---|---|"
+scene() {  # NAME SYNTH-ARGS... (after the pairs, see prepare)
+  local name=$1 survey="$out/$1"
+  local p="$out/$name-stereo" m="$out/$name-mono"
+  local t_stereo t_mono t_colmap
+  t_stereo=$(seconds "$bin/benthic-sfm" --project "$p" --force "${quiet[@]}")
+  t_mono=$(seconds "$bin/benthic-sfm" --project "$m" --mode mono --force "${quiet[@]}")
+  t_colmap=$(colmap_mapper "$p" "$out/$name-colmap")
+  row "$name, benthic-sfm stereo" "$p/sparse" "$survey" "$t_stereo"
+  row "$name, benthic-sfm mono" "$m/sparse" "$survey" "$t_mono"
+  row "$name, colmap mapper (stereo database)" "$out/$name-colmap/best" "$survey" "$t_colmap"
+  echo "| $name: colmap / benthic stereo wall time | | | | | | | $(divide "$t_colmap" "$t_stereo" 2) |"
+}
+
+prepare tank-highend 1 --pairs sequential --overlap 10 -- --scene tank --rig highend --frames 80
+scene tank-highend
+prepare tank-lowcost 1 --pairs sequential --overlap 10 -- --scene tank --rig lowcost --frames 80
+scene tank-lowcost
+prepare transect-highend 1 --pairs retrieval --retrieval-k 12 -- --scene transect --rig highend \
+  --scale 0.5 --frames 100
+scene transect-highend
+
+echo
+echo "## Scaling: benthic-sfm stereo on transects at 340 x 256 (--scale 0.25), sequential --overlap 10"
+echo
+echo "| frames | registered images | wall (s) | s per frame |"
+echo "|---|---|---|---|"
+for n in 100 500; do
+  prepare "transect-$n" 0 --pairs sequential --overlap 10 -- --scene transect --rig highend \
+    --scale 0.25 --frames $n
+  t=$(seconds "$bin/benthic-sfm" --project "$out/transect-$n-stereo" --force "${quiet[@]}")
+  images=$(sed -n 's/.*"images": \([0-9]*\).*/\1/p' "$out/transect-$n-stereo/sparse/statistics.json")
+  echo "| $n | $images of $((2 * n)) | $t | $(divide "$t" "$n" 4) |"
+done

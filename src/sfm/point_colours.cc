@@ -1,0 +1,76 @@
+#include "benthic/sfm/point_colours.h"
+
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <cmath>
+#include <mutex>
+
+#include "benthic/core/error.h"
+#include "benthic/core/logging.h"
+#include "benthic/image/image.h"
+
+namespace benthic {
+namespace {
+
+// Bilinear RGB at a pixel (COLMAP convention: the top-left pixel's centre is (0.5, 0.5)).
+Eigen::Vector3d Sample(const Image& image, const Eigen::Vector2d& pixel) {
+  const int w = image.Width(), h = image.Height(), c = image.Channels();
+  const double x = std::clamp(pixel.x() - 0.5, 0.0, w - 1.0), y = std::clamp(pixel.y() - 0.5, 0.0, h - 1.0);
+  const int x0 = std::min(static_cast<int>(x), w - 2 < 0 ? 0 : w - 2);
+  const int y0 = std::min(static_cast<int>(y), h - 2 < 0 ? 0 : h - 2);
+  const int x1 = std::min(x0 + 1, w - 1), y1 = std::min(y0 + 1, h - 1);
+  const double fx = x - x0, fy = y - y0;
+  Eigen::Vector3d rgb;
+  for (int k = 0; k < 3; ++k) {
+    const int ch = std::min(k, c - 1);  // grey images: the one channel three times
+    const auto at = [&](int xx, int yy) { return image.Pixels()[(std::size_t(yy) * w + xx) * c + ch]; };
+    rgb[k] = (1 - fy) * ((1 - fx) * at(x0, y0) + fx * at(x1, y0)) +
+             fy * ((1 - fx) * at(x0, y1) + fx * at(x1, y1));
+  }
+  return rgb;
+}
+
+}  // namespace
+
+int ColourPoints(Reconstruction& model, const std::map<ImageId, std::string>& paths,
+                 ProgressSink& sink) {
+  std::vector<const ModelImage*> images;
+  for (const auto& [id, image] : model.images) images.push_back(&image);
+  std::map<Point3DId, std::pair<Eigen::Vector3d, int>> sums;
+  std::mutex mutex;
+  int unreadable = 0;
+  Progress progress(sink, "sfm", "point colours", images.size());
+  tbb::parallel_for(std::size_t{0}, images.size(), [&](std::size_t i) {
+    const ModelImage& m = *images[i];
+    const auto path = paths.find(m.image_id);
+    std::vector<std::pair<Point3DId, Eigen::Vector3d>> samples;
+    try {
+      if (path == paths.end()) throw BadInput(m.name + ": no image file is known");
+      const Image image = ReadImage(path->second);
+      for (std::size_t k = 0; k < m.points2d.size(); ++k) {
+        if (m.point3d_ids[k].Valid()) samples.emplace_back(m.point3d_ids[k], Sample(image, m.points2d[k]));
+      }
+    } catch (const BadInput& e) {
+      spdlog::warn("sfm: point colours: {}", e.what());
+      const std::lock_guard lock(mutex);
+      ++unreadable;
+    }
+    const std::lock_guard lock(mutex);
+    for (const auto& [id, rgb] : samples) {
+      auto entry = sums.try_emplace(id, Eigen::Vector3d::Zero(), 0).first;
+      entry->second.first += rgb;
+      ++entry->second.second;
+    }
+    progress.Advance();
+  });
+  for (const auto& [id, entry] : sums) {
+    const Eigen::Vector3d mean = entry.first / entry.second;
+    for (int k = 0; k < 3; ++k) {
+      model.points.at(id).rgb[k] = static_cast<std::uint8_t>(std::lround(255 * std::clamp(mean[k], 0.0, 1.0)));
+    }
+  }
+  return unreadable;
+}
+
+}  // namespace benthic
