@@ -58,7 +58,7 @@ class Problem {
           loss_.get(), k, sensor.rotation.coeffs().data(), sensor.translation.data(),
           rig.rotation.coeffs().data(), rig.translation.data(), point.xyz.data());
       cameras_.insert(state_.Input().images.at(image).camera_id);
-      rigs_.insert(&sensor);
+      rigs_.insert(state_.Input().frames.at(slot.frame_id).rig_id);
     }
     frames_.insert(slot.frame_id);
     ++residuals_;
@@ -66,10 +66,11 @@ class Problem {
 
   // Which blocks move: the variable frames' poses (not the gauge), and the calibration when asked.
   void SetVariables(const std::set<FrameId>& variable) {
+    const std::set<FrameId> held = HeldFrames(variable);
     for (const FrameId f : frames_) {
       Rigid3d& rig = state_.rig_from_world.at(f);
       problem_->SetManifold(rig.rotation.coeffs().data(), new ceres::EigenQuaternionManifold);
-      if (!variable.count(f) || f == state_.gauge_frame) {
+      if (held.count(f)) {
         problem_->SetParameterBlockConstant(rig.rotation.coeffs().data());
         problem_->SetParameterBlockConstant(rig.translation.data());
       } else if (f == state_.scale_frame) {
@@ -78,7 +79,7 @@ class Problem {
       }
     }
     for (const CameraId c : cameras_) SetIntrinsics(c);
-    for (Rigid3d* sensor : rigs_) SetRig(*sensor);
+    for (const RigId r : rigs_) SetRig(r);
   }
 
   BundleReport Solve(int variable_frames) {
@@ -95,17 +96,37 @@ class Problem {
     }
     ceres::Solver::Summary summary;
     ceres::Solve(o, problem_.get(), &summary);
+    if (!summary.IsSolutionUsable()) {
+      throw InternalError("bundle adjustment failed: " + summary.message);
+    }
     BundleReport report;
     report.frames = variable_frames;
     report.residuals = residuals_;
-    report.initial_rms_px = std::sqrt(2 * summary.initial_cost / std::max(1, 2 * residuals_));
-    report.final_rms_px = std::sqrt(2 * summary.final_cost / std::max(1, 2 * residuals_));
+    report.initial_cost = summary.initial_cost;
+    report.final_cost = summary.final_cost;
     report.iterations = static_cast<int>(summary.iterations.size());
     report.converged = summary.termination_type == ceres::CONVERGENCE;
     return report;
   }
 
  private:
+  // The frames whose poses stay: those outside `variable` that see the points, and the gauge
+  // frame. When too few of them take part to fix the gauge (one frame in stereo; in mono two,
+  // or the start pair with its held scale), the first variable frames are held as well.
+  std::set<FrameId> HeldFrames(const std::set<FrameId>& variable) const {
+    std::set<FrameId> held;
+    for (const FrameId f : frames_) {
+      if (!variable.count(f) || f == state_.gauge_frame) held.insert(f);
+    }
+    const bool scale_held = frames_.count(state_.gauge_frame) && frames_.count(state_.scale_frame);
+    const std::size_t needed = !state_.Input().stereo && !scale_held ? 2 : 1;
+    for (const FrameId f : frames_) {
+      if (held.size() >= needed) break;
+      held.insert(f);
+    }
+    return held;
+  }
+
   void SetIntrinsics(CameraId c) {
     auto& k = state_.intrinsics.at(c);
     if (!options_.refine_intrinsics) {
@@ -131,14 +152,15 @@ class Problem {
     problem_->AddResidualBlock(cost, nullptr, k.data());
   }
 
-  void SetRig(Rigid3d& sensor) {
+  void SetRig(RigId rig_id) {
+    Rigid3d& sensor = state_.right_from_left.at(rig_id);
     problem_->SetManifold(sensor.rotation.coeffs().data(), new ceres::EigenQuaternionManifold);
     if (!options_.refine_rig) {
       problem_->SetParameterBlockConstant(sensor.rotation.coeffs().data());
       problem_->SetParameterBlockConstant(sensor.translation.data());
       return;
     }
-    const Rigid3d calibrated = Calibrated(sensor);
+    const Rigid3d calibrated = state_.Input().right_from_left.at(rig_id);
     const double sigma_q = std::sin(options_.rig_prior_deg * M_PI / 180 / 2);
     const Eigen::Vector4d q = calibrated.rotation.coeffs();
     problem_->AddResidualBlock(
@@ -152,21 +174,13 @@ class Problem {
                                nullptr, sensor.translation.data());
   }
 
-  // The calibrated value of a rig block of the state.
-  Rigid3d Calibrated(const Rigid3d& sensor) const {
-    for (auto& [id, value] : state_.right_from_left) {
-      if (&value == &sensor) return state_.Input().right_from_left.at(id);
-    }
-    throw InternalError("bundle adjustment: a rig block that is not in the model");
-  }
-
   MapState& state_;
   const BundleOptions& options_;
   std::unique_ptr<ceres::Problem> problem_;
   std::unique_ptr<ceres::LossFunction> loss_;
   std::set<FrameId> frames_;
   std::set<CameraId> cameras_;
-  std::set<Rigid3d*> rigs_;
+  std::set<RigId> rigs_;
   int residuals_ = 0;
 };
 

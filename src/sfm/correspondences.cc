@@ -61,10 +61,10 @@ void ReadPairs(const Database& db, const CorrespondenceOptions& options, SfmInpu
       pair.b_from_a = Rigid3d(Eigen::Quaterniond(q[0], q[1], q[2], q[3]).normalized(),
                               Eigen::Vector3d(t[0], t[1], t[2]));
     }
-    const int na = static_cast<int>(input.images.at(a).keypoints.size());
-    const int nb = static_cast<int>(input.images.at(b).keypoints.size());
+    const std::size_t na = input.images.at(a).keypoints.size();
+    const std::size_t nb = input.images.at(b).keypoints.size();
     for (const auto& [i, j] : pair.matches) {
-      if (static_cast<int>(i) >= na || static_cast<int>(j) >= nb) {
+      if (i >= na || j >= nb) {
         throw BadInput(db.Path() + ": the matches of images " + std::to_string(a.value) + " and " +
                        std::to_string(b.value) + " refer to keypoints that do not exist (were "
                        "the features extracted again after matching? rerun benthic-match --force)");

@@ -1,6 +1,7 @@
 #include "benthic/sfm/incremental_mapper.h"
 
-#include <opencv2/core.hpp>
+#include <opencv2/calib3d.hpp>
+#include <opencv2/core/eigen.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -12,18 +13,22 @@
 namespace benthic {
 
 void MapperOptions::Check() const {
-  if (registration.min_inliers < 4) throw BadInput("--min-inliers must be at least 4");
-  if (!(registration.max_error_px > 0) || !(triangulation.max_error_px > 0)) {
-    throw BadInput("--max-error must be positive (pixels)");
-  }
-  if (!(triangulation.min_angle_deg >= 0)) throw BadInput("--min-angle must not be negative");
-  if (init_min_points < 5) throw BadInput("--init-min-points must be at least 5");
-  if (!(init_min_angle_deg > 0)) throw BadInput("--init-min-angle must be positive");
-  if (local_frames < 0) throw BadInput("--local-frames must not be negative");
-  if (!(global_growth > 1)) throw BadInput("--global-growth must be above 1");
-  if (max_attempts < 1 || max_models < 1 || min_model_frames < 1) {
-    throw BadInput("--max-attempts, --max-models and --min-model-frames must be at least 1");
-  }
+  const auto require = [](bool ok, const std::string& option, double value, const std::string& what) {
+    if (!ok) throw BadInput(option + " " + std::to_string(value) + ": must be " + what);
+  };
+  require(registration.min_inliers >= 4, "--min-inliers", registration.min_inliers, "at least 4");
+  require(registration.max_error_px > 0, "--pnp-error", registration.max_error_px, "positive (pixels)");
+  require(registration.ransac_iterations >= 1, "--pnp-iterations", registration.ransac_iterations,
+          "at least 1");
+  require(triangulation.max_error_px > 0, "--max-error", triangulation.max_error_px, "positive (pixels)");
+  require(triangulation.min_angle_deg >= 0, "--min-angle", triangulation.min_angle_deg, "0 or more");
+  require(init_min_points >= 5, "--init-min-points", init_min_points, "at least 5");
+  require(init_min_angle_deg > 0, "--init-min-angle", init_min_angle_deg, "positive (degrees)");
+  require(local_frames >= 0, "--local-frames", local_frames, "0 or more");
+  require(global_growth > 1, "--global-growth", global_growth, "above 1");
+  require(max_attempts >= 1, "--max-attempts", max_attempts, "at least 1");
+  require(max_models >= 1, "--max-models", max_models, "at least 1");
+  require(min_model_frames >= 1, "--min-model-frames", min_model_frames, "at least 1");
   bundle.Check();
 }
 
@@ -69,12 +74,40 @@ bool StartStereo(MapState& state, const std::set<FrameId>& free, const MapperOpt
   return false;
 }
 
-// Mono: a verified pair of free frames with enough parallax, posed by its relative pose.
+// b_from_a of a pair from its inliers' rays: the essential matrix (RANSAC) and recoverPose.
+// For databases whose verified pairs carry no relative pose (colmap's matchers store none).
+std::optional<Rigid3d> EstimateRelativePose(const MapState& state, const SfmPair& pair,
+                                            const MapperOptions& o) {
+  const Camera ca = state.CameraOf(pair.a), cb = state.CameraOf(pair.b);
+  std::vector<cv::Point2d> ra, rb;
+  for (const auto& [i, j] : pair.matches) {
+    const Eigen::Vector3d x = CameraRayFromImage(ca, state.Input().images.at(pair.a).keypoints[i]);
+    const Eigen::Vector3d y = CameraRayFromImage(cb, state.Input().images.at(pair.b).keypoints[j]);
+    ra.emplace_back(x.x(), x.y());
+    rb.emplace_back(y.x(), y.y());
+  }
+  if (ra.size() < 8) return std::nullopt;
+  const double threshold = o.registration.max_error_px / (0.5 * (ca.Fx() + cb.Fx()));
+  cv::Mat mask;
+  const cv::Mat E = cv::findEssentialMat(ra, rb, 1.0, cv::Point2d(0, 0), cv::RANSAC, 0.9999,
+                                         threshold, mask);
+  if (E.rows != 3 || E.cols != 3) return std::nullopt;
+  cv::Mat R, t;
+  if (cv::recoverPose(E, ra, rb, R, t, 1.0, cv::Point2d(0, 0), mask) < 8) return std::nullopt;
+  Eigen::Matrix3d rotation;
+  Eigen::Vector3d translation;
+  cv::cv2eigen(R, rotation);
+  cv::cv2eigen(t, translation);
+  return Rigid3d(Eigen::Quaterniond(rotation), translation);
+}
+
+// Mono: a verified pair of free frames with enough parallax, posed by its relative pose (the
+// one stored with the pair, else estimated from its inliers).
 bool StartMono(MapState& state, const std::set<FrameId>& free, const MapperOptions& o,
                double* best_angle_deg) {
   std::vector<const SfmPair*> pairs;
   for (const SfmPair& p : state.Input().pairs) {
-    if (p.b_from_a && free.count(state.Slot(p.a).frame_id) && free.count(state.Slot(p.b).frame_id)) {
+    if (free.count(state.Slot(p.a).frame_id) && free.count(state.Slot(p.b).frame_id)) {
       pairs.push_back(&p);
     }
   }
@@ -85,7 +118,10 @@ bool StartMono(MapState& state, const std::set<FrameId>& free, const MapperOptio
   t.min_angle_deg = 0;  // the start's median angle is checked instead
   for (std::size_t i = 0; i < pairs.size() && i < 200; ++i) {
     const FrameId fa = state.Slot(pairs[i]->a).frame_id, fb = state.Slot(pairs[i]->b).frame_id;
-    Rigid3d b_from_a = *pairs[i]->b_from_a;
+    std::optional<Rigid3d> pose = pairs[i]->b_from_a;
+    if (!pose || pose->translation.norm() < 1e-12) pose = EstimateRelativePose(state, *pairs[i], o);
+    if (!pose || pose->translation.norm() < 1e-12) continue;
+    Rigid3d b_from_a = *pose;
     b_from_a.translation.normalize();
     state.rig_from_world[fa] = Rigid3d();
     state.rig_from_world[fb] = b_from_a;
@@ -106,8 +142,8 @@ bool StartMono(MapState& state, const std::set<FrameId>& free, const MapperOptio
     if (static_cast<int>(angles.size()) >= o.init_min_points && median >= o.init_min_angle_deg) {
       state.gauge_frame = fa;
       state.scale_frame = fb;
-      const Eigen::Vector3d centre = CentreOf(b_from_a);
-      centre.cwiseAbs().maxCoeff(&state.scale_axis);
+      // The translation's largest component is held: it fixes the scale.
+      b_from_a.translation.cwiseAbs().maxCoeff(&state.scale_axis);
       spdlog::info("sfm: start from images {} and {} ({} points, median angle {:.1f} deg)",
                    pairs[i]->a.value, pairs[i]->b.value, angles.size(), median);
       return true;
@@ -231,9 +267,9 @@ class Mapper {
     const BundleReport r = BundleAdjust(state, all, o_.bundle);
     const int removed = FilterPoints(state, o_.triangulation);
     const int added = RetriangulateAll(state, o_.triangulation);
-    spdlog::debug("sfm: global adjustment of {} frames, {} points: rms {:.3f} -> {:.3f} px; {} "
+    spdlog::debug("sfm: global adjustment of {} frames, {} points: cost {:.6g} -> {:.6g}; {} "
                   "observations filtered, {} points re-triangulated",
-                  r.frames, r.points, r.initial_rms_px, r.final_rms_px, removed, added);
+                  r.frames, r.points, r.initial_cost, r.final_cost, removed, added);
   }
 
   const SfmInput& input_;
@@ -246,17 +282,27 @@ class Mapper {
 
 std::vector<MapperModel> RunMapper(const SfmInput& input, const Tracks& tracks,
                                    const MapperOptions& options, ProgressSink& progress) {
-  cv::setRNGSeed(options.seed);
   std::set<FrameId> free;
   for (const auto& [id, frame] : input.frames) free.insert(id);
   Mapper mapper(input, tracks, options, progress);
   std::vector<Reconstruction> models;
   double best_angle_deg = 0;
+  std::size_t largest_dropped = 0;
   for (int m = 0; m < options.max_models && free.size() >= 1; ++m) {
     std::optional<Reconstruction> model = mapper.Grow(free, &best_angle_deg);
     if (!model) break;
     const std::size_t frames = input.stereo ? model->frames.size() : model->images.size();
-    if (static_cast<int>(frames) >= options.min_model_frames) models.push_back(std::move(*model));
+    if (static_cast<int>(frames) >= options.min_model_frames) {
+      models.push_back(std::move(*model));
+    } else {
+      largest_dropped = std::max(largest_dropped, frames);
+    }
+  }
+  if (models.empty() && largest_dropped > 0) {
+    throw BadInput("sfm: every model found was smaller than --min-model-frames " +
+                   std::to_string(options.min_model_frames) + " (the largest had " +
+                   std::to_string(largest_dropped) + " frames): the frames are too weakly "
+                   "connected by the matches (see benthic-match's counts)");
   }
   if (models.empty()) {
     if (!input.stereo && best_angle_deg < options.init_min_angle_deg) {

@@ -43,6 +43,8 @@ ModelStatistics ComputeStatistics(const Reconstruction& model) {
 
 std::string StatisticsJson(const ModelStatistics& s) {
   nlohmann::json j;
+  j["format"] = "benthic-sfm-statistics";
+  j["version"] = 1;
   j["images"] = s.images;
   j["frames"] = s.frames;
   j["points"] = s.points;

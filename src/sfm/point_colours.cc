@@ -37,14 +37,16 @@ int ColourPoints(Reconstruction& model, const std::map<ImageId, std::string>& pa
                  ProgressSink& sink) {
   std::vector<const ModelImage*> images;
   for (const auto& [id, image] : model.images) images.push_back(&image);
-  std::map<Point3DId, std::pair<Eigen::Vector3d, int>> sums;
+  // Each image's samples, summed afterwards in image order: the same model gives the same
+  // colours whatever order the threads finish in.
+  std::vector<std::vector<std::pair<Point3DId, Eigen::Vector3d>>> samples_of(images.size());
   std::mutex mutex;
   int unreadable = 0;
   Progress progress(sink, "sfm", "point colours", images.size());
   tbb::parallel_for(std::size_t{0}, images.size(), [&](std::size_t i) {
     const ModelImage& m = *images[i];
     const auto path = paths.find(m.image_id);
-    std::vector<std::pair<Point3DId, Eigen::Vector3d>> samples;
+    std::vector<std::pair<Point3DId, Eigen::Vector3d>>& samples = samples_of[i];
     try {
       if (path == paths.end()) throw BadInput(m.name + ": no image file is known");
       const Image image = ReadImage(path->second);
@@ -53,17 +55,20 @@ int ColourPoints(Reconstruction& model, const std::map<ImageId, std::string>& pa
       }
     } catch (const BadInput& e) {
       spdlog::warn("sfm: point colours: {}", e.what());
+      samples.clear();
       const std::lock_guard lock(mutex);
       ++unreadable;
     }
-    const std::lock_guard lock(mutex);
+    progress.Advance();
+  });
+  std::map<Point3DId, std::pair<Eigen::Vector3d, int>> sums;
+  for (const auto& samples : samples_of) {
     for (const auto& [id, rgb] : samples) {
       auto entry = sums.try_emplace(id, Eigen::Vector3d::Zero(), 0).first;
       entry->second.first += rgb;
       ++entry->second.second;
     }
-    progress.Advance();
-  });
+  }
   for (const auto& [id, entry] : sums) {
     const Eigen::Vector3d mean = entry.first / entry.second;
     for (int k = 0; k < 3; ++k) {

@@ -3,6 +3,9 @@
 #include <opencv2/calib3d.hpp>
 #include <opencv2/core/eigen.hpp>
 
+#include <algorithm>
+#include <random>
+
 #include "map_steps.h"
 
 namespace benthic {
@@ -29,9 +32,12 @@ std::vector<std::vector<Correspondence>> Correspondences(const MapState& state, 
 }
 
 // RANSAC PnP on one sensor's correspondences, in normalised coordinates; the sensor's pose.
-std::optional<Rigid3d> RansacPnp(const MapState& state, const std::vector<Correspondence>& c,
-                                 const RegistrationOptions& o) {
-  if (static_cast<int>(c.size()) < std::max(o.min_inliers, 4)) return std::nullopt;
+// OpenCV's RANSAC draws from a generator that always starts from the same state, so the seed
+// acts through the order of the correspondences.
+std::optional<Rigid3d> RansacPnp(const MapState& state, std::vector<Correspondence> c,
+                                 const RegistrationOptions& o, std::uint64_t seed) {
+  if (c.size() < 6) return std::nullopt;
+  std::shuffle(c.begin(), c.end(), std::mt19937_64(seed));
   const Camera camera = state.CameraOf(c.front().element.image_id);
   std::vector<cv::Point3d> world;
   std::vector<cv::Point2d> rays;
@@ -47,7 +53,7 @@ std::optional<Rigid3d> RansacPnp(const MapState& state, const std::vector<Corres
                                      tvec, false, o.ransac_iterations,
                                      static_cast<float>(threshold), o.confidence, inliers,
                                      cv::SOLVEPNP_AP3P);
-  if (!ok || static_cast<int>(inliers.size()) < o.min_inliers) return std::nullopt;
+  if (!ok || inliers.size() < 6) return std::nullopt;
   cv::Mat R;
   cv::Rodrigues(rvec, R);
   Eigen::Matrix3d rotation;
@@ -109,15 +115,28 @@ void RefinePose(MapState& state, FrameId frame, const std::vector<std::vector<Co
 
 bool RegisterFrame(MapState& state, FrameId frame, const RegistrationOptions& o) {
   const std::vector<std::vector<Correspondence>> c = Correspondences(state, frame);
-  // RANSAC on the sensor with the most correspondences.
-  std::size_t best = 0;
-  for (std::size_t s = 1; s < c.size(); ++s) {
-    if (c[s].size() > c[best].size()) best = s;
+  // RANSAC on each sensor; each hypothesis, as a rig pose, is scored by the inliers of every
+  // sensor, so that a frame whose points are split between its cameras still registers.
+  std::optional<Rigid3d> best;
+  int best_inliers = -1;
+  for (std::size_t s = 0; s < c.size(); ++s) {
+    const std::uint64_t seed = (static_cast<std::uint64_t>(o.seed) << 32) ^
+                               static_cast<std::uint64_t>(frame.value * 2 + s);
+    const std::optional<Rigid3d> sensor_from_world = RansacPnp(state, c[s], o, seed);
+    if (!sensor_from_world) continue;
+    const ImageId image = state.Input().frames.at(frame).sensors[s].image_id;
+    state.rig_from_world[frame] = state.SensorFromRig(image).Inverse() * *sensor_from_world;
+    const int inliers = CountInliers(state, c, o.max_error_px);
+    if (inliers > best_inliers) {
+      best = state.rig_from_world[frame];
+      best_inliers = inliers;
+    }
   }
-  const std::optional<Rigid3d> sensor_from_world = RansacPnp(state, c[best], o);
-  if (!sensor_from_world) return false;
-  const ImageId image = state.Input().frames.at(frame).sensors[best].image_id;
-  state.rig_from_world[frame] = state.SensorFromRig(image).Inverse() * *sensor_from_world;
+  if (!best) {
+    state.rig_from_world.erase(frame);
+    return false;
+  }
+  state.rig_from_world[frame] = *best;
   // Refine with both sensors twice: the second pass takes in the inliers the first one found.
   for (int pass = 0; pass < 2; ++pass) RefinePose(state, frame, c, o);
   if (CountInliers(state, c, o.max_error_px) < o.min_inliers) {

@@ -1,6 +1,9 @@
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
+
+#include <nlohmann/json.hpp>
 
 #include "benthic/core/atomic_file.h"
 #include "benthic/core/digest.h"
@@ -26,9 +29,10 @@ std::string ModeOf(const SfmOptions& o, const Project& project) {
   return o.mode == "auto" ? project_mode : o.mode;
 }
 
-// The verified matches and keypoint counts that the model is made from.
-std::string InputsDigest(const Database& db) {
+// The verified matches and keypoint counts that the model is made from, and the mode.
+std::string InputsDigest(const Database& db, const std::string& mode) {
   Digest digest;
+  digest.Update(mode);
   for (const auto& [id, rows] : db.ReadKeypointCounts()) {
     digest.Update(id.value);
     digest.Update(std::int64_t{rows});
@@ -60,12 +64,12 @@ void CheckInput(const SfmInput& input, const std::string& db_path) {
 
 // Writes the models into a new folder beside sparse/, then puts it in place.
 void WriteModels(const std::string& project_dir, const std::vector<Reconstruction>& models,
-                 const ModelStatistics& statistics) {
+                 const std::string& statistics) {
   const fs::path sparse = fs::path(project_dir) / "sparse";
   const fs::path pending = fs::path(project_dir) / (".sparse.tmp-" + std::to_string(getpid()));
   fs::remove_all(pending);
   WriteColmapTextModel(pending.string(), models.front());
-  WriteFileAtomic((pending / "statistics.json").string(), StatisticsJson(statistics) + "\n");
+  WriteFileAtomic((pending / "statistics.json").string(), statistics + "\n");
   for (std::size_t m = 1; m < models.size(); ++m) {
     WriteColmapTextModel((pending / "models" / std::to_string(m)).string(), models[m]);
   }
@@ -88,7 +92,7 @@ Reconstruction Import(const Database& db, const std::string& dir) {
     spdlog::info("sfm: imported model scaled by {:.6f} to metres (the mean left-right distance of "
                  "its {} stereo frames against the calibrated baseline {:.4f} m)", scale,
                  summary.num_frames, summary.mean_calibrated_baseline_m);
-  } else if (db.Meta("mode").value_or("mono") == "stereo") {
+  } else if (db.Meta("mode").value_or("mono") == "stereo") {  // Project::Mode()'s rule
     spdlog::warn("sfm: no stereo frame has both images in the imported model: its scale is "
                  "COLMAP's, not metres");
   }
@@ -113,20 +117,28 @@ SfmSummary RunSfm(const SfmOptions& o, const ToolContext& tool) {
   Project project = Project::Open(tool.common.project);
   Database& db = project.Db();
   const std::string sparse = (fs::path(project.Dir()) / "sparse").string();
-  if (fs::exists(fs::path(sparse) / "images.txt") && !tool.common.force) {
-    throw BadInput(sparse + " already holds a model: use --force to replace it");
+  if (fs::exists(sparse) && !fs::is_empty(sparse) && !tool.common.force) {
+    throw BadInput(sparse + " is not empty (a model is there): use --force to replace it");
+  }
+  if (!o.import_colmap.empty() && fs::exists(o.import_colmap) && fs::exists(sparse)) {
+    const fs::path from = fs::weakly_canonical(o.import_colmap), to = fs::canonical(sparse);
+    if (std::mismatch(to.begin(), to.end(), from.begin(), from.end()).first == to.end()) {
+      throw BadInput(o.import_colmap + " is inside " + sparse + ", which the import replaces: "
+                     "move the COLMAP model out of it first");
+    }
   }
   CheckDirectoryCanBeWritten(sparse);
-  StageRunRecord record(db, tool.run, InputsDigest(db));
+  const std::string mode = o.import_colmap.empty() ? ModeOf(o, project) : "imported";
+  StageRunRecord record(db, tool.run, InputsDigest(db, mode));
   SfmSummary summary;
   summary.sparse_dir = sparse;
   std::vector<Reconstruction> models;
   if (!o.import_colmap.empty()) {
-    summary.mode = "imported";
+    summary.mode = mode;
     models.push_back(Import(db, o.import_colmap));
     summary.models = 1;
   } else {
-    summary.mode = ModeOf(o, project);
+    summary.mode = mode;
     const SfmInput input = ReadSfmInput(db, summary.mode == "stereo", o.correspondences);
     CheckInput(input, db.Path());
     summary.input_frames = static_cast<int>(input.frames.size());
@@ -152,9 +164,17 @@ SfmSummary RunSfm(const SfmOptions& o, const ToolContext& tool) {
     for (Reconstruction& model : models) ColourPoints(model, paths, tool.progress);
   }
   summary.statistics = ComputeStatistics(models.front());
-  WriteModels(project.Dir(), models, summary.statistics);
-  record.Finish("success", std::to_string(summary.statistics.images) + " images, " +
-                               std::to_string(summary.statistics.points) + " points");
+  nlohmann::json statistics = nlohmann::json::parse(StatisticsJson(summary.statistics));
+  statistics["mode"] = summary.mode;
+  statistics["input_frames"] = summary.input_frames;
+  statistics["models"] = summary.models;
+  statistics["unregistered"] = summary.unregistered;
+  WriteModels(project.Dir(), models, statistics.dump(2));
+  const ModelStatistics& s = summary.statistics;
+  record.Finish("success", fmt::format("{} images, {} frames of {}, {} points, mean track length "
+                                       "{:.2f}, mean reprojection error {:.3f} px",
+                                       s.images, s.frames, summary.input_frames, s.points,
+                                       s.mean_track_length, s.mean_reprojection_px));
   return summary;
 }
 

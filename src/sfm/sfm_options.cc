@@ -55,7 +55,8 @@ void SfmOptions::Register(OptionRegistry& r) {
   r.Add("ba-threads", &mapper.bundle.threads,
         "Ceres threads of bundle adjustment; with more than one, runs can differ in the last "
         "digits (Ceres then sums in thread order)");
-  r.Add("seed", &mapper.seed, "seed of the RANSAC random choices");
+  r.Add("seed", &mapper.registration.seed,
+        "seed of the PnP RANSAC's sample order (the same seed gives the same model)");
 }
 
 void SfmOptions::Check() const {

@@ -146,7 +146,7 @@ TEST_F(SfmCli, ColmapReadsTheModel) {
       << analysed.out << analysed.err;
 }
 
-TEST_F(SfmCli, MonoModelHasItsOwnScale) {
+TEST_F(SfmCli, MonoModelIsNearTheTruthAfterASimilarity) {
   const std::string s = Copy(stereo_, "s");
   const std::string m = Copy(mono_, "m");
   ASSERT_EQ(RunCommand(Stage("benthic-sfm", s)).exit_code, 0);
@@ -161,20 +161,23 @@ TEST_F(SfmCli, MonoModelHasItsOwnScale) {
   // the full-size comparison is in benchmarks/sfm/RESULTS.md).
   EXPECT_LT(mono.sim_rmse, 0.01) << mono.sim_rmse;
   EXPECT_LT(stereo.sim_rmse, 0.01) << stereo.sim_rmse;
-  // Mono's scale is its own: the start pair's baseline is one unit.
-  EXPECT_GT(std::abs(mono.sim_scale - 1), 0.1) << mono.sim_scale;
+  const std::string statistics = ReadTextFile(m + "/sparse/statistics.json");
+  EXPECT_NE(statistics.find("\"mode\": \"mono\""), std::string::npos) << statistics;
+  EXPECT_EQ(statistics.find("baseline"), std::string::npos) << statistics;  // no rig in mono
 }
 
 TEST_F(SfmCli, ExistingModelIsKeptUnlessForcedAndRunsRepeat) {
   const std::string p = Copy(stereo_, "p");
   ASSERT_EQ(RunCommand(Stage("benthic-sfm", p)).exit_code, 0);
   const std::string first = ReadTextFile(p + "/sparse/images.txt");
+  const std::string points = ReadTextFile(p + "/sparse/points3D.txt");
   const CommandResult again = RunCommand(Stage("benthic-sfm", p));
   EXPECT_EQ(again.exit_code, 2);
-  EXPECT_NE(again.err.find("already holds a model"), std::string::npos) << again.err;
+  EXPECT_NE(again.err.find("is not empty"), std::string::npos) << again.err;
   EXPECT_EQ(ReadTextFile(p + "/sparse/images.txt"), first);
   ASSERT_EQ(RunCommand(Stage("benthic-sfm", p, "--force")).exit_code, 0);
   EXPECT_EQ(ReadTextFile(p + "/sparse/images.txt"), first);  // deterministic
+  EXPECT_EQ(ReadTextFile(p + "/sparse/points3D.txt"), points);  // colours included
   EXPECT_EQ(FileNames(p).count(".sparse.tmp"), 0u);
 }
 
@@ -205,7 +208,7 @@ TEST_F(SfmCli, ColmapModelIsImported) {
       Quote(root) + " --output_path " + Quote(out) + " --Mapper.num_threads 2 "
       "--Mapper.extract_colors 0");
   // colmap writes binary models: benthic reads those as they are.
-  const CommandResult r = RunCommand(Stage("benthic-sfm", p, "--import-colmap " + Quote(out + "/0")));
+  CommandResult r = RunCommand(Stage("benthic-sfm", p, "--import-colmap " + Quote(out + "/0")));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.err.find("scaled by"), std::string::npos) << r.err;
   const Reconstruction model = ReadColmapModel(p + "/sparse");
@@ -217,6 +220,17 @@ TEST_F(SfmCli, ColmapModelIsImported) {
   EXPECT_EQ(a.cameras, model.images.size());
   EXPECT_LT(a.sim_rmse, 0.03);
   EXPECT_NEAR(a.sim_scale, 1, 0.05);
+  // colmap's own layout, sparse/0/: kept without --force, and never replaced by its own import.
+  const std::string q = Copy(stereo_, "q");
+  fs::create_directories(q + "/sparse");
+  fs::copy(out + "/0", q + "/sparse/0", fs::copy_options::recursive);
+  r = RunCommand(Stage("benthic-sfm", q));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("is not empty"), std::string::npos) << r.err;
+  r = RunCommand(Stage("benthic-sfm", q, "--force --import-colmap " + Quote(q + "/sparse/0")));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("move the COLMAP model out of it"), std::string::npos) << r.err;
+  EXPECT_TRUE(fs::exists(q + "/sparse/0/images.bin"));
 }
 
 TEST_F(SfmCli, BadInputIsRefusedAndNothingWritten) {

@@ -88,6 +88,19 @@ TEST(Mapper, MonoRecoversExactPosesUpToScale) {
   ExpectPosesMatch(models[0].model, scene, 1, 1e-6);
 }
 
+TEST(Mapper, MonoStartsFromTheEssentialMatrixWhenPairsCarryNoPose) {
+  SceneSpec spec;
+  spec.stereo = false;
+  spec.frames = 10;
+  spec.across = 9;
+  spec.relative_poses = false;  // as colmap's matchers store them
+  const auto scene = MakeScene(spec);
+  const auto models = RunMapper(scene.input, BuildTracks(scene.input), MapperOptions{});
+  ASSERT_EQ(models.size(), 1u);
+  EXPECT_EQ(models[0].model.images.size(), 10u);
+  ExpectPosesMatch(models[0].model, scene, 1, 1e-6);
+}
+
 TEST(Mapper, DisconnectedSurveyGivesTheLargestModelFirst) {
   SceneSpec spec;
   spec.frames = 9;
@@ -106,6 +119,7 @@ TEST(Mapper, MonoPureRotationIsReportedAsNoParallax) {
   SceneSpec spec;
   spec.stereo = false;
   spec.pure_rotation = true;
+  spec.relative_poses = false;  // the start is estimated from the matches, as for real data
   spec.across = 7;
   const auto scene = MakeScene(spec);
   const std::string message = testing::BadInputMessage(

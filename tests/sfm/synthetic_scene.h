@@ -24,6 +24,7 @@ struct SceneSpec {
   bool stereo = true;
   bool pure_rotation = false;    // mono: every frame at the same centre, turning
   std::vector<int> gap_after;    // no matches across these frame boundaries (separate models)
+  bool relative_poses = true;    // the pairs carry their true relative pose (else none)
 };
 
 inline Camera TestCamera(CameraId id) {
@@ -108,7 +109,7 @@ inline SyntheticScene MakeScene(const SceneSpec& spec) {
     const Rigid3d b_pose = in.stereo ? scene.rig_from_world.at(in.images.at(b).frame_id)
                                      : scene.rig_from_world.at(FrameId(b.value));
     pair.b_from_a = b_pose * a_pose.Inverse();
-    if (spec.pure_rotation) pair.b_from_a->translation = Eigen::Vector3d(1, 0, 0);
+    if (!spec.relative_poses) pair.b_from_a.reset();
     if (pair.matches.size() >= 15) in.pairs.push_back(pair);
   };
   const int per_frame = spec.stereo ? 2 : 1;

@@ -27,7 +27,7 @@ struct BundleReport {
   int frames = 0;     // frames adjusted
   int points = 0;     // points adjusted
   int residuals = 0;  // observations
-  double initial_rms_px = 0, final_rms_px = 0;
+  double initial_cost = 0, final_cost = 0;  // Ceres's (robust) cost, priors included
   int iterations = 0;
   bool converged = false;
 };

@@ -32,6 +32,8 @@ struct RegistrationOptions {
   double max_error_px = 4;       // RANSAC and inlier threshold, pixels
   int ransac_iterations = 2000;  // PnP RANSAC iterations
   double confidence = 0.9999;    // PnP RANSAC confidence
+  int seed = 0;                  // shuffles the correspondences before RANSAC (OpenCV's own
+                                 // generator always starts from the same state)
 };
 
 struct MapperOptions {
@@ -45,7 +47,6 @@ struct MapperOptions {
   int max_attempts = 3;              // registration attempts of a frame
   int max_models = 20;               // models started before giving up on the rest
   int min_model_frames = 2;          // smaller models are dropped
-  int seed = 0;                      // OpenCV's random generator (RANSAC)
 
   void Check() const;
 };
