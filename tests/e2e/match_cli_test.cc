@@ -21,16 +21,6 @@ namespace {
 
 using namespace benthic::testing;
 
-std::string Stage(const std::string& tool, const std::string& project, const std::string& extra = "") {
-  return Quote(Tool(tool)) + " --progress none --project " + Quote(project) + " " + extra;
-}
-
-std::string InitStereo(const std::string& project, const std::string& survey) {
-  return Quote(Tool("benthic-init")) + " --progress none --project " + Quote(project) +
-         " --left " + Quote(survey + "/left") + " --right " + Quote(survey + "/right") +
-         " --calibration " + Quote(survey + "/calibration.yaml");
-}
-
 // One survey for the whole suite: 12 frames of the tank at 340 x 256, colour-corrected.
 class MatchCli : public ::testing::Test {
  protected:

@@ -20,10 +20,6 @@ namespace {
 
 using namespace benthic::testing;
 
-std::string Stage(const std::string& tool, const std::string& project, const std::string& extra = "") {
-  return Quote(Tool(tool)) + " --progress none --project " + Quote(project) + " " + extra;
-}
-
 void RunOk(const std::string& command) {
   const CommandResult r = RunCommand(command);
   ASSERT_EQ(r.exit_code, 0) << command << "\n" << r.err;
@@ -60,9 +56,7 @@ class SfmCli : public ::testing::Test {
     mono_ = *dir_ / "mono";
     RunOk(Quote(Tool("benthic-synth")) + " --progress none --scene tank --rig highend --scale 0.25 "
         "--frames 12 --out " + Quote(survey_));
-    RunOk(Quote(Tool("benthic-init")) + " --progress none --project " + Quote(stereo_) + " --left " +
-        Quote(survey_ + "/left") + " --right " + Quote(survey_ + "/right") + " --calibration " +
-        Quote(survey_ + "/calibration.yaml"));
+    RunOk(InitStereo(stereo_, survey_));
     RunOk(Stage("benthic-colour", stereo_));
     RunOk(Stage("benthic-features", stereo_));
     fs::copy(stereo_, mono_, fs::copy_options::recursive);

@@ -106,6 +106,16 @@ bool RunAndKill(const std::vector<std::string>& args, std::chrono::microseconds 
 
 std::string Tool(const std::string& name) { return std::string(BENTHIC_TOOLS_DIR) + "/" + name; }
 
+std::string Stage(const std::string& tool, const std::string& project, const std::string& extra) {
+  return Quote(Tool(tool)) + " --progress none --project " + Quote(project) + " " + extra;
+}
+
+std::string InitStereo(const std::string& project, const std::string& survey) {
+  return Quote(Tool("benthic-init")) + " --progress none --project " + Quote(project) +
+         " --left " + Quote(survey + "/left") + " --right " + Quote(survey + "/right") +
+         " --calibration " + Quote(survey + "/calibration.yaml");
+}
+
 std::string Colmap() { return BENTHIC_COLMAP; }
 
 std::string Quote(const std::string& text) {

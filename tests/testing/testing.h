@@ -49,6 +49,10 @@ bool RunAndKill(const std::vector<std::string>& args, std::chrono::microseconds 
 
 // The path of a built benthic executable, e.g. Tool("benthic-init").
 std::string Tool(const std::string& name);
+// The command line of a stage on a project, quiet: `<tool> --progress none --project P extra`.
+std::string Stage(const std::string& tool, const std::string& project, const std::string& extra = "");
+// benthic-init of a stereo project from a benthic-synth survey (left/, right/, calibration.yaml).
+std::string InitStereo(const std::string& project, const std::string& survey);
 // The real colmap program, or "" when it is not installed.
 std::string Colmap();
 // The message of the BadInput that `f` throws; a test failure (and "") when it throws none.

@@ -16,7 +16,7 @@ struct BundleOptions {
   double distortion_prior = 0.01;  // prior sigma of a distortion coefficient
   bool refine_rig = false;         // adjust right_from_left (with a prior)
   double rig_prior_m = 0.001;      // prior sigma of the baseline's components, metres
-  double rig_prior_deg = 0.05;     // prior sigma of the rig's rotation, degrees
+  double rig_prior_deg = 0.5;      // prior sigma of the rig's rotation, degrees
   int iterative_above = 500;       // frames above which the iterative Schur solver is used
   int threads = 1;                 // Ceres threads (1: runs repeat exactly)
 
