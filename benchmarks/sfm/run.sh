@@ -6,10 +6,13 @@
 #                                     on stdout)
 #   SFM_ONLY=1 benchmarks/sfm/run.sh  (reuses the matched projects of an earlier run: only the
 #                                     structure-from-motion runs again)
+#   REMATCH=1 benchmarks/sfm/run.sh   (reuses the features of an earlier run; matches again)
 #
 # For each synthetic survey (benthic-synth, fixed seed): colour correction, features, stereo
-# matching (stereo frames + left images across frames) and, for mono, matching every image as
-# its own camera. Then, on the same stereo database and matches: benthic-sfm (stereo) and colmap
+# matching (stereo frames, and both images of each frame across frames: --all-images, so that
+# stereo and mono see the same images) and, for mono, matching every image as its own camera. The low-cost rig's calibration.yaml is off by calibration-sized errors (as a
+# real one is); its survey is also run with the true calibration (gt/true_calibration.yaml), to
+# tell the calibration's error from the reconstruction's. Then, on the same stereo database and matches: benthic-sfm (stereo) and colmap
 # mapper (CPU, same thread count); benthic-sfm --mode mono on the mono database. bench_sfm
 # compares each model's camera centres with gt/poses.txt after a rigid fit (scale 1) and after a
 # similarity fit. Scaling: benthic-sfm's wall time per frame on 100 and 500 transect frames.
@@ -25,25 +28,34 @@ quiet=(--progress none --log-level warn)
 mkdir -p "$out"
 echo "benthic sfm benchmark, commit $(git -C "$root" rev-parse --short HEAD), $(nproc) cores, $threads threads"
 
-seconds() { /usr/bin/time -f %e -o "$out/time.txt" "$@" >"$out/last.log" 2>&1; cat "$out/time.txt"; }
+# Wall seconds of a command (its output in last.log); a failing command still reports its time.
+seconds() { /usr/bin/time -f %e -o "$out/time.txt" "$@" >"$out/last.log" 2>&1 || true; tail -n 1 "$out/time.txt"; }
 divide() { awk -v a="$1" -v b="$2" -v d="$3" 'BEGIN { printf "%.*f", d, a / b }'; }
 
-# prepare NAME MONO PAIRS-ARGS -- SYNTH-ARGS...: renders once; a stereo project with matches and,
-# when MONO is 1, a mono one.
+# prepare NAME SURVEY CALIBRATION MONO PAIRS-ARGS -- SYNTH-ARGS...: renders SURVEY once; a stereo
+# project NAME-stereo with matches and, when MONO is 1, a mono one, NAME-mono.
 prepare() {
-  local name=$1 mono=$2; shift 2
+  local name=$1 survey=$2 calibration=$3 mono=$4; shift 4
   local pairs=()
   while [[ $1 != -- ]]; do pairs+=("$1"); shift; done; shift
   local p="$out/$name-stereo" m="$out/$name-mono"
   if [[ ${SFM_ONLY:-0} == 1 && -f "$p/database.db" ]]; then return; fi
-  [[ -d "$out/$name" ]] || "$bin/benthic-synth" "$@" --out "$out/$name" "${quiet[@]}"
+  if [[ ${REMATCH:-0} == 1 && -f "$p/database.db" ]]; then
+    sqlite3 "$p/database.db" "DELETE FROM matches; DELETE FROM two_view_geometries;"
+    "$bin/benthic-match" --project "$p" --threads $threads --all-images "${pairs[@]}" "${quiet[@]}"
+    if [[ $mono == 1 && ! -f "$m/database.db" ]]; then
+      echo "REMATCH=1 needs the mono project of an earlier run: $m" >&2; exit 2
+    fi
+    return
+  fi
+  [[ -d "$out/$survey" ]] || "$bin/benthic-synth" "$@" --out "$out/$survey" "${quiet[@]}"
   rm -rf "$p" "$m"
-  "$bin/benthic-init" --project "$p" --left "$out/$name/left" --right "$out/$name/right" \
-    --calibration "$out/$name/calibration.yaml" "${quiet[@]}"
+  "$bin/benthic-init" --project "$p" --left "$out/$survey/left" --right "$out/$survey/right" \
+    --calibration "$out/$survey/$calibration" "${quiet[@]}"
   "$bin/benthic-colour" --project "$p" --threads $threads "${quiet[@]}"
   "$bin/benthic-features" --project "$p" --threads $threads "${quiet[@]}"
   [[ $mono == 1 ]] && cp -r "$p" "$m"
-  "$bin/benthic-match" --project "$p" --threads $threads "${pairs[@]}" "${quiet[@]}"
+  "$bin/benthic-match" --project "$p" --threads $threads --all-images "${pairs[@]}" "${quiet[@]}"
   if [[ $mono == 1 ]]; then
     "$bin/benthic-match" --project "$m" --threads $threads --mono "${pairs[@]}" "${quiet[@]}"
   fi
@@ -60,17 +72,24 @@ colmap_mapper() {  # PROJECT DIR
       --Mapper.num_threads $threads --Mapper.extract_colors 0)
   local best="" most=-1
   for model in "$dir"/*/; do
+    [[ -d "$model" ]] || continue
     local n
     n=$(colmap model_analyzer --path "$model" 2>&1 | sed -n 's/.*Registered images: \([0-9]*\).*/\1/p')
     if (( n > most )); then most=$n; best=$model; fi
   done
-  colmap model_converter --input_path "$best" --output_path "$best" --output_type TXT >/dev/null 2>&1
-  ln -sfn "$best" "$dir/best"
+  if [[ -n "$best" ]]; then
+    colmap model_converter --input_path "$best" --output_path "$best" --output_type TXT >/dev/null 2>&1
+    ln -sfn "$best" "$dir/best"
+  fi
   echo "$t"
 }
 
 row() {  # LABEL SPARSE SURVEY SECONDS
-  echo "| $1 | $($bench "$2" "$3") | $4 |"
+  if [[ -f "$2/images.txt" ]]; then
+    echo "| $1 | $($bench "$2" "$3") | $4 |"
+  else
+    echo "| $1 | no model | | | | | | $4 |"
+  fi
 }
 
 echo
@@ -78,8 +97,8 @@ echo "## Camera centres against ground truth"
 echo
 echo "| survey, run | cameras | trajectory (m) | rigid RMSE (mm) | rigid / trajectory | similarity RMSE (mm) | similarity scale | wall (s) |"
 echo "|---|---|---|---|---|---|---|---|"
-scene() {  # NAME SYNTH-ARGS... (after the pairs, see prepare)
-  local name=$1 survey="$out/$1"
+scene() {  # NAME SURVEY
+  local name=$1 survey="$out/$2"
   local p="$out/$name-stereo" m="$out/$name-mono"
   local t_stereo t_mono t_colmap
   t_stereo=$(seconds "$bin/benthic-sfm" --project "$p" --force "${quiet[@]}")
@@ -91,22 +110,29 @@ scene() {  # NAME SYNTH-ARGS... (after the pairs, see prepare)
   echo "| $name: colmap / benthic stereo wall time | | | | | | | $(divide "$t_colmap" "$t_stereo" 2) |"
 }
 
-prepare tank-highend 1 --pairs sequential --overlap 10 -- --scene tank --rig highend --frames 80
-scene tank-highend
-prepare tank-lowcost 1 --pairs sequential --overlap 10 -- --scene tank --rig lowcost --frames 80
-scene tank-lowcost
-prepare transect-highend 1 --pairs retrieval --retrieval-k 12 -- --scene transect --rig highend \
-  --scale 0.5 --frames 100
-scene transect-highend
+prepare tank-highend tank-highend calibration.yaml 1 --pairs sequential --overlap 10 -- \
+  --scene tank --rig highend --frames 80
+scene tank-highend tank-highend
+prepare tank-lowcost tank-lowcost calibration.yaml 1 --pairs sequential --overlap 10 -- \
+  --scene tank --rig lowcost --frames 80
+scene tank-lowcost tank-lowcost
+t=$(seconds "$bin/benthic-sfm" --project "$out/tank-lowcost-stereo" --force --refine-rig "${quiet[@]}")
+row "tank-lowcost, benthic-sfm stereo --refine-rig" "$out/tank-lowcost-stereo/sparse" "$out/tank-lowcost" "$t"
+prepare tank-lowcost-truecal tank-lowcost gt/true_calibration.yaml 1 --pairs sequential \
+  --overlap 10 -- --scene tank --rig lowcost --frames 80
+scene tank-lowcost-truecal tank-lowcost
+prepare transect-highend transect-highend calibration.yaml 1 --pairs retrieval --retrieval-k 12 -- \
+  --scene transect --rig highend --scale 0.5 --frames 100
+scene transect-highend transect-highend
 
 echo
-echo "## Scaling: benthic-sfm stereo on transects at 340 x 256 (--scale 0.25), sequential --overlap 10"
+echo "## Scaling: benthic-sfm stereo on transects at 340 x 256 (--scale 0.25), retrieval --retrieval-k 10"
 echo
 echo "| frames | registered images | wall (s) | s per frame |"
 echo "|---|---|---|---|"
 for n in 100 500; do
-  prepare "transect-$n" 0 --pairs sequential --overlap 10 -- --scene transect --rig highend \
-    --scale 0.25 --frames $n
+  prepare "transect-$n" "transect-$n" calibration.yaml 0 --pairs retrieval --retrieval-k 10 -- \
+    --scene transect --rig highend --scale 0.25 --frames $n
   t=$(seconds "$bin/benthic-sfm" --project "$out/transect-$n-stereo" --force "${quiet[@]}")
   images=$(sed -n 's/.*"images": \([0-9]*\).*/\1/p' "$out/transect-$n-stereo/sparse/statistics.json")
   echo "| $n | $images of $((2 * n)) | $t | $(divide "$t" "$n" 4) |"
