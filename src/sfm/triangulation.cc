@@ -37,18 +37,21 @@ std::optional<Eigen::Vector3d> Triangulate(const MapState& state,
   return TriangulateRays(poses, rays);
 }
 
-// The largest angle between any two observations' rays.
-double MaxAngle(const MapState& state, const std::vector<TrackElement>& elements,
-                const Eigen::Vector3d& xyz) {
-  double best = 0;
+// True when some two observations' rays meet at `min_angle_deg` or more. It stops at the
+// first such pair: long tracks would otherwise cost the square of their length at every
+// filtering.
+bool HasAngle(const MapState& state, const std::vector<TrackElement>& elements,
+              const Eigen::Vector3d& xyz, double min_angle_deg) {
+  const double min_angle = min_angle_deg * M_PI / 180;
   std::vector<Eigen::Vector3d> centres;
-  for (const TrackElement& e : elements) centres.push_back(CentreOf(state.CamFromWorld(e.image_id)));
-  for (std::size_t i = 0; i < centres.size(); ++i) {
-    for (std::size_t j = i + 1; j < centres.size(); ++j) {
-      best = std::max(best, TriangulationAngle(centres[i], centres[j], xyz));
+  for (const TrackElement& e : elements) {
+    const Eigen::Vector3d c = CentreOf(state.CamFromWorld(e.image_id));
+    for (const Eigen::Vector3d& other : centres) {
+      if (TriangulationAngle(other, c, xyz) >= min_angle) return true;
     }
+    centres.push_back(c);
   }
-  return best;
+  return false;
 }
 
 std::vector<TrackElement> Fitting(const MapState& state, const std::vector<TrackElement>& elements,
@@ -66,7 +69,7 @@ bool Accept(MapState& state, int track, const std::vector<TrackElement>& element
   const auto xyz = Triangulate(state, elements);
   if (!xyz) return false;
   if (Fitting(state, elements, *xyz, o.max_error_px).size() != elements.size()) return false;
-  if (MaxAngle(state, elements, *xyz) < o.min_angle_deg * M_PI / 180) return false;
+  if (!HasAngle(state, elements, *xyz, o.min_angle_deg)) return false;
   state.SetPoint(track, MapPoint{*xyz, elements});
   return true;
 }
@@ -129,7 +132,7 @@ int FilterPoints(MapState& state, const TriangulationOptions& o, const std::set<
     point.observations = Fitting(state, point.observations, point.xyz, o.max_error_px);
     removed += static_cast<int>(before - point.observations.size());
     if (point.observations.size() < 2 ||
-        MaxAngle(state, point.observations, point.xyz) < o.min_angle_deg * M_PI / 180) {
+        !HasAngle(state, point.observations, point.xyz, o.min_angle_deg)) {
       removed += static_cast<int>(point.observations.size());
       state.RemovePoint(t);
     }
