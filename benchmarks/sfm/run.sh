@@ -7,6 +7,7 @@
 #   SFM_ONLY=1 benchmarks/sfm/run.sh  (reuses the matched projects of an earlier run: only the
 #                                     structure-from-motion runs again)
 #   REMATCH=1 benchmarks/sfm/run.sh   (reuses the features of an earlier run; matches again)
+#   PART=scaling benchmarks/sfm/run.sh  (only the scaling part; PART=accuracy: only the rest)
 #
 # For each synthetic survey (benthic-synth, fixed seed): colour correction, features, stereo
 # matching (stereo frames, and both images of each frame across frames: --all-images, so that
@@ -92,6 +93,7 @@ row() {  # LABEL SPARSE SURVEY SECONDS
   fi
 }
 
+if [[ ${PART:-all} != scaling ]]; then
 echo
 echo "## Camera centres against ground truth"
 echo
@@ -124,6 +126,8 @@ scene tank-lowcost-truecal tank-lowcost
 prepare transect-highend transect-highend calibration.yaml 1 --pairs retrieval --retrieval-k 12 -- \
   --scene transect --rig highend --scale 0.5 --frames 100
 scene transect-highend transect-highend
+fi
+[[ ${PART:-all} == accuracy ]] && exit 0
 
 echo
 echo "## Scaling: benthic-sfm stereo on transects at 340 x 256 (--scale 0.25), retrieval --retrieval-k 10"
