@@ -109,9 +109,11 @@ TEST_F(MatchCli, StereoMatchesLieOnTheGroundTruthSurface) {
   EXPECT_GT(total.matches, 12 * 100);
   // 99.9 % on the full-size survey and on these 340 x 256 images (benchmarks/matching).
   EXPECT_GE(total.Fraction(), 0.99) << total.within << " of " << total.matches;
-  // Across frames: consecutive left images overlap, so their pairs verify.
+  // Across frames: consecutive left images overlap, so their pairs verify. Mid-survey frames:
+  // the tank's end frames have about 100 features, and FLANN's random trees (matching/
+  // descriptor_matcher.h) put their pair's inlier count either side of 50 from run to run.
   const auto frames = db.ReadFrames();
-  const auto next = db.ReadTwoViewGeometry(frames[0].left_image_id, frames[1].left_image_id);
+  const auto next = db.ReadTwoViewGeometry(frames[5].left_image_id, frames[6].left_image_id);
   ASSERT_TRUE(next.has_value());
   EXPECT_EQ(next->config, TwoViewConfig::kCalibrated);
   EXPECT_GT(next->inliers.size(), 50u);
