@@ -8,14 +8,12 @@
 #include "benthic/core/error.h"
 #include "benthic/core/logging.h"
 #include "benthic/sfm/colmap_model.h"
+#include "colmap_common.h"
 
 namespace benthic {
 namespace {
 
-template <typename Tag>
-std::string Str(Id<Tag> id) {
-  return std::to_string(id.value);
-}
+using colmap_detail::Str;
 
 // Up to five names, then how many more.
 std::string FewNames(const std::vector<std::string>& names) {
@@ -208,7 +206,7 @@ double MeanFrameBaseline(const Reconstruction& model) {
   const auto centre = [&model](ImageId id) {
     const auto image = model.images.find(id);
     Ensure(image != model.images.end(), "a frame's image " + Str(id) + " is not in the model");
-    return image->second.cam_from_world.Inverse().translation;
+    return CentreOf(image->second.cam_from_world);
   };
   double sum = 0;
   for (const auto& [id, frame] : model.frames) {

@@ -79,10 +79,6 @@ std::vector<int> MapState::TracksOfFrame(FrameId frame) const {
   return tracks;
 }
 
-Eigen::Vector3d CentreOf(const Rigid3d& cam_from_world) {
-  return -(cam_from_world.rotation.conjugate() * cam_from_world.translation);
-}
-
 double TriangulationAngle(const Eigen::Vector3d& centre_a, const Eigen::Vector3d& centre_b,
                           const Eigen::Vector3d& xyz) {
   const Eigen::Vector3d a = (centre_a - xyz).normalized(), b = (centre_b - xyz).normalized();

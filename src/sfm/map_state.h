@@ -79,6 +79,5 @@ class MapState {
 // The triangulation angle (radians) between the rays from two camera centres to `xyz`.
 double TriangulationAngle(const Eigen::Vector3d& centre_a, const Eigen::Vector3d& centre_b,
                           const Eigen::Vector3d& xyz);
-Eigen::Vector3d CentreOf(const Rigid3d& cam_from_world);
 
 }  // namespace benthic

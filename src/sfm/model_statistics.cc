@@ -2,14 +2,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include "benthic/sfm/import_model.h"
+
 namespace benthic {
-namespace {
-
-Eigen::Vector3d Centre(const Rigid3d& cam_from_world) {
-  return -(cam_from_world.rotation.conjugate() * cam_from_world.translation);
-}
-
-}  // namespace
 
 ModelStatistics ComputeStatistics(const Reconstruction& model) {
   ModelStatistics s;
@@ -28,14 +23,12 @@ ModelStatistics ComputeStatistics(const Reconstruction& model) {
   }
   if (s.points > 0) s.mean_track_length = static_cast<double>(s.observations) / s.points;
   if (s.observations > 0) s.mean_reprojection_px = error / s.observations;
-  double baseline = 0, calibrated = 0;
+  double calibrated = 0;
   for (const auto& [id, frame] : model.frames) {
-    baseline += (Centre(model.images.at(frame.left_image_id).cam_from_world) -
-                 Centre(model.images.at(frame.right_image_id).cam_from_world)).norm();
     calibrated += model.rigs.at(frame.rig_id).right_from_left.translation.norm();
   }
   if (s.frames > 0) {
-    s.mean_baseline_m = baseline / s.frames;
+    s.mean_baseline_m = MeanFrameBaseline(model);
     s.calibrated_baseline_m = calibrated / s.frames;
   }
   return s;

@@ -9,6 +9,7 @@
 
 #include "benthic/core/atomic_file.h"
 #include "benthic/core/error.h"
+#include "colmap_common.h"
 
 namespace benthic {
 namespace {
@@ -18,10 +19,7 @@ constexpr const char* kMagic = "benthic-rig";
 // 1 m, so that a survey kilometres from its origin is held to the same number of digits).
 constexpr double kPoseTolerance = 1e-6;
 
-template <typename Tag>
-std::string Str(Id<Tag> id) {
-  return std::to_string(id.value);
-}
+using colmap_detail::Str;
 
 void AppendPose(std::ostream& out, const Rigid3d& pose) {
   const Eigen::Quaterniond& q = pose.rotation;

@@ -69,4 +69,9 @@ struct Reconstruction {
   std::map<FrameId, ModelFrame> frames;  // registered stereo frames; empty for a mono model
 };
 
+// A camera's centre in world coordinates.
+inline Eigen::Vector3d CentreOf(const Rigid3d& cam_from_world) {
+  return -(cam_from_world.rotation.conjugate() * cam_from_world.translation);
+}
+
 }  // namespace benthic
