@@ -11,16 +11,18 @@
 namespace benthic {
 namespace {
 
-// benthic's own outputs: JPEG at the given quality, zip-compressed TIFF, PNG at level 3 (most of
-// the size gain for a fraction of the time).
+// benthic's own outputs: JPEG at the given quality, TIFF zip-compressed at level 1, PNG at zlib
+// level 1 with every row Sub-filtered. On a 1360 x 1024 survey image the PNG writes 2.4 times
+// faster than at level 3 with libpng's adaptive filter choice, for a file 10 % larger.
 void OutputDefaults(const std::string& format, OIIO::ImageSpec& spec, int jpeg_quality) {
   if (format == "jpeg") {
     spec.attribute("Compression", "jpeg:" + std::to_string(jpeg_quality));
     spec.attribute("jpeg:subsampling", "4:2:0");
   } else if (format == "tiff") {
-    spec.attribute("Compression", "zip");
+    spec.attribute("Compression", "zip:1");  // half zip:6's time, files about 20 % larger
   } else if (format == "png") {
-    spec.attribute("png:compressionLevel", 3);
+    spec.attribute("png:compressionLevel", 1);
+    spec.attribute("png:filter", 0x10);  // PNG_FILTER_SUB
   }
 }
 

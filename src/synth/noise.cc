@@ -6,13 +6,6 @@
 namespace benthic {
 namespace {
 
-std::uint64_t Mix(std::uint64_t z) {
-  z += 0x9e3779b97f4a7c15ull;
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
-  return z ^ (z >> 31);
-}
-
 double Fade(double t) { return t * t * t * (t * (t * 6 - 15) + 10); }
 
 // Dot product of a pseudo-random unit gradient at lattice (ix, iy) with the offset (dx, dy):
@@ -22,24 +15,13 @@ double Gradient(std::uint64_t seed, std::int64_t ix, std::int64_t iy, double dx,
                                   0.0, -0.3826834324, -0.7071067812, -0.9238795325,
                                   -1.0, -0.9238795325, -0.7071067812, -0.3826834324,
                                   0.0, 0.3826834324, 0.7071067812, 0.9238795325};
-  const std::uint64_t h = Mix(seed ^ (static_cast<std::uint64_t>(ix) * 0x9e3779b97f4a7c15ull) ^
+  const std::uint64_t h = HashMix(seed ^ (static_cast<std::uint64_t>(ix) * 0x9e3779b97f4a7c15ull) ^
                               (static_cast<std::uint64_t>(iy) * 0xc2b2ae3d27d4eb4full));
   const unsigned k = static_cast<unsigned>(h >> 60);
   return kCos[k] * dx + kCos[(k + 12) & 15] * dy;  // (cos a, sin a) with sin a = cos(a - 90°)
 }
 
 }  // namespace
-
-std::uint64_t HashInts(std::uint64_t seed, std::int64_t a, std::int64_t b, std::int64_t c,
-                       std::int64_t d) {
-  std::uint64_t h = Mix(seed);
-  h = Mix(h ^ static_cast<std::uint64_t>(a));
-  h = Mix(h ^ static_cast<std::uint64_t>(b));
-  h = Mix(h ^ static_cast<std::uint64_t>(c));
-  return Mix(h ^ static_cast<std::uint64_t>(d));
-}
-
-double HashToUnit(std::uint64_t h) { return static_cast<double>(h >> 11) * 0x1.0p-53; }
 
 double HashToGaussian(std::uint64_t h1, std::uint64_t h2) {
   const double u1 = 1.0 - HashToUnit(h1);  // (0, 1]
@@ -88,8 +70,8 @@ double Speckles(std::uint64_t seed, double x, double y, double density, double r
     for (std::int64_t i = cx - 1; i <= cx + 1; ++i) {
       const std::uint64_t h = HashInts(seed, i, j);
       const double px = (i + HashToUnit(h)) * cell;
-      const double py = (j + HashToUnit(Mix(h))) * cell;
-      const double r = radius * (0.3 + 0.7 * HashToUnit(Mix(h + 1)));
+      const double py = (j + HashToUnit(HashMix(h))) * cell;
+      const double r = radius * (0.3 + 0.7 * HashToUnit(HashMix(h + 1)));
       const double d2 = (x - px) * (x - px) + (y - py) * (y - py);
       if (d2 >= 1.21 * r * r) continue;  // beyond the soft edge
       // A soft edge a fifth of the radius wide.

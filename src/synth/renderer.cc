@@ -13,34 +13,17 @@ namespace benthic {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
+constexpr int kPacket = 16;  // Embree's widest packet: the sample rays of a span of pixels
+constexpr int kSpan = 16;    // pixels shaded together: packets of 16 centre rays, 16 sample rays
 
-// Irradiance-weighted light reaching a surface point from each light, per channel, times
-// albedo / pi: the radiance the surface sends back (before the path to the camera).
-Rgb SurfaceRadiance(const Renderer& renderer, const SurfaceHit& hit, const Rgb& albedo,
-                    const Rigid3d& rig_from_world, const RenderSettings& s, std::uint64_t* rays) {
-  const Rigid3d world_from_rig = rig_from_world.Inverse();
-  Rgb sum{0, 0, 0};
-  for (const Light& light : s.lights) {
-    const Eigen::Vector3d position = world_from_rig * light.position_in_rig;
-    const Eigen::Vector3d axis = world_from_rig.rotation * light.axis_in_rig;
-    Eigen::Vector3d to_light = position - hit.point;
-    const double r = to_light.norm();
-    if (r <= 1e-9) continue;
-    to_light /= r;
-    const double cos_surface = hit.normal.dot(to_light);
-    const double cos_beam = -axis.dot(to_light);
-    if (cos_surface <= 0 || cos_beam <= 0) continue;
-    if (s.shadows) {
-      ++*rays;
-      if (renderer.Occluded(hit.point + 1e-4 * hit.normal, to_light, r - 1e-3)) continue;
-    }
-    const double e = light.intensity * std::pow(cos_beam, light.beam_exponent) * cos_surface /
-                     (r * r);  // pow: once per pixel, not per sample
-    const Rgb t = Transmission(s.water, r);
-    for (int c = 0; c < 3; ++c) sum[c] += e * t[c];
+// cos^m off a light's axis; a whole m (the presets' 5) by multiplication, not std::pow.
+double BeamFalloff(double cos_beam, double m) {
+  if (m >= 0 && m <= 16 && m == std::floor(m)) {
+    double out = 1;
+    for (int i = 0; i < static_cast<int>(m); ++i) out *= cos_beam;
+    return out;
   }
-  for (int c = 0; c < 3; ++c) sum[c] *= albedo[c] / kPi;
-  return sum;
+  return std::pow(cos_beam, m);
 }
 
 }  // namespace
@@ -99,12 +82,14 @@ std::optional<SurfaceHit> Renderer::Cast(const Eigen::Vector3d& origin,
   return Refine(origin, d, rh.hit.primID, rh.ray.tfar, true);
 }
 
-void Renderer::Cast4(const Eigen::Vector3d* origins, const Eigen::Vector3d* d, int count,
-                     std::optional<SurfaceHit>* hits) const {
+void Renderer::CastPacket(const Eigen::Vector3d* origins, const Eigen::Vector3d* d, int count,
+                          std::optional<SurfaceHit>* hits, bool exact) const {
+  Ensure(count >= 0 && count <= kPacket, "Renderer::CastPacket: at most 16 rays");
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
-  alignas(16) RTCRayHit4 rh{};
-  alignas(16) int valid[4] = {0, 0, 0, 0};
+  context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;  // neighbouring pixels' rays
+  alignas(64) RTCRayHit16 rh{};
+  alignas(64) int valid[kPacket] = {};
   for (int i = 0; i < count; ++i) {
     valid[i] = -1;
     rh.ray.org_x[i] = static_cast<float>(origins[i].x());
@@ -118,14 +103,43 @@ void Renderer::Cast4(const Eigen::Vector3d* origins, const Eigen::Vector3d* d, i
     rh.ray.mask[i] = 0xffffffffu;
     rh.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
   }
-  rtcIntersect4(valid, scene_, &context, &rh);
+  rtcIntersect16(valid, scene_, &context, &rh);
   for (int i = 0; i < count; ++i) {
     if (rh.hit.geomID[i] == RTC_INVALID_GEOMETRY_ID) {
       hits[i].reset();
-    } else {
+    } else if (exact) {
       hits[i] = Refine(origins[i], d[i], rh.hit.primID[i], rh.ray.tfar[i], false);
+    } else {
+      SurfaceHit& hit = hits[i].emplace();
+      hit.distance = rh.ray.tfar[i];
+      hit.point = origins[i] + hit.distance * d[i];
+      hit.triangle = rh.hit.primID[i];
     }
   }
+}
+
+void Renderer::OccludedPacket(const Eigen::Vector3d* origins, const Eigen::Vector3d* d,
+                              const double* distances, int count, bool* occluded) const {
+  Ensure(count >= 0 && count <= kPacket, "Renderer::OccludedPacket: at most 16 rays");
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+  alignas(64) RTCRay16 ray{};
+  alignas(64) int valid[kPacket] = {};
+  for (int i = 0; i < count; ++i) {
+    valid[i] = -1;
+    ray.org_x[i] = static_cast<float>(origins[i].x());
+    ray.org_y[i] = static_cast<float>(origins[i].y());
+    ray.org_z[i] = static_cast<float>(origins[i].z());
+    ray.dir_x[i] = static_cast<float>(d[i].x());
+    ray.dir_y[i] = static_cast<float>(d[i].y());
+    ray.dir_z[i] = static_cast<float>(d[i].z());
+    ray.tnear[i] = 0.0f;
+    ray.tfar[i] = static_cast<float>(distances[i]);
+    ray.mask[i] = 0xffffffffu;
+  }
+  rtcOccluded16(valid, scene_, &context, &ray);
+  for (int i = 0; i < count; ++i) occluded[i] = ray.tfar[i] < 0;  // -inf: something blocks it
 }
 
 SurfaceHit Renderer::WithNormal(const SurfaceHit& hit) const {
@@ -184,12 +198,22 @@ bool Renderer::Occluded(const Eigen::Vector3d& origin, const Eigen::Vector3d& d,
 
 RayGrid::RayGrid(const Camera& camera) : width_(camera.width), height_(camera.height) {
   xy_.resize(static_cast<std::size_t>(width_ + 1) * (height_ + 1));
+  centres_.resize(static_cast<std::size_t>(width_) * height_);
   tbb::parallel_for(0, height_ + 1, [&](int v) {
     for (int u = 0; u <= width_; ++u) {
       const Eigen::Vector3d ray = CameraRayFromImage(camera, {double(u), double(v)});
       xy_[static_cast<std::size_t>(v) * (width_ + 1) + u] = ray.head<2>().cast<float>();
+      if (u < width_ && v < height_) {
+        centres_[static_cast<std::size_t>(v) * width_ + u] =
+            CameraRayFromImage(camera, {u + 0.5, v + 0.5}).head<2>();
+      }
     }
   });
+}
+
+Eigen::Vector3d RayGrid::Centre(int x, int y) const {
+  const Eigen::Vector2d& xy = centres_[static_cast<std::size_t>(y) * width_ + x];
+  return {xy.x(), xy.y(), 1.0};
 }
 
 Eigen::Vector3d RayGrid::Ray(double u, double v) const {
@@ -217,7 +241,7 @@ class Encoder {
     }
   }
   std::uint8_t operator()(double signal) const {
-    return table_[static_cast<int>(std::lround(std::clamp(signal, 0.0, 1.0) * kSteps))];
+    return table_[static_cast<int>(std::clamp(signal, 0.0, 1.0) * kSteps + 0.5)];
   }
 
  private:
@@ -239,6 +263,8 @@ struct Renderer::ViewState {
   std::uint64_t seed;
   Encoder encode;
   bool ground_truth;
+  std::vector<Eigen::Vector3d> light_positions;  // world
+  std::vector<Eigen::Vector3d> light_axes;
 
   // The world ray of a camera ray (z = 1, in air): from the camera centre, or from the exit
   // point of the flat port's window, bent into the water.
@@ -256,83 +282,205 @@ struct Renderer::ViewState {
 
 namespace {
 
-// What the sensor reads for a noise-free `signal`: photon and read noise, two independent
-// normals from one Box-Muller pair hashed from the pixel and channel.
-double Measure(double signal, const RenderSettings& s, std::uint64_t pixel_hash, int channel) {
+// What the sensor reads for a noise-free `signal` in each channel: photon and read noise. Their
+// sum is normal with variance electrons + read_noise^2. The deviates come in pairs from
+// Marsaglia's polar method on a chain of hashes that starts at `noise_hash`.
+Rgb Measure(const Rgb& signal, const RenderSettings& s, std::uint64_t noise_hash) {
   if (!s.noise) return signal;
-  const double radius =
-      std::sqrt(-2.0 * std::log(1.0 - HashToUnit(HashInts(pixel_hash, channel, 1))));
-  const double angle = 6.283185307179586 * HashToUnit(HashInts(pixel_hash, channel, 2));
-  const double electrons = std::max(0.0, signal) * s.sensor.full_well_e;
-  const double shot = std::sqrt(electrons) * radius * std::cos(angle);
-  const double read = s.sensor.read_noise_e * radius * std::sin(angle);
-  return (electrons + shot + read) / s.sensor.full_well_e;
+  double normal[4];
+  std::uint64_t h = noise_hash;
+  for (int pair = 0; pair < 2; ++pair) {
+    while (true) {
+      h = HashMix(h);
+      const double a = 2 * HashToUnit(h) - 1;
+      h = HashMix(h);
+      const double b = 2 * HashToUnit(h) - 1;
+      const double r2 = a * a + b * b;
+      if (r2 <= 0 || r2 >= 1) continue;
+      const double f = std::sqrt(-2.0 * std::log(r2) / r2);
+      normal[2 * pair] = a * f;
+      normal[2 * pair + 1] = b * f;
+      break;
+    }
+  }
+  Rgb out;
+  const double read2 = s.sensor.read_noise_e * s.sensor.read_noise_e;
+  for (int c = 0; c < 3; ++c) {
+    const double electrons = std::max(0.0, signal[c]) * s.sensor.full_well_e;
+    out[c] = (electrons + std::sqrt(electrons + read2) * normal[c]) / s.sensor.full_well_e;
+  }
+  return out;
 }
 
 }  // namespace
 
-void Renderer::RenderPixel(const ViewState& v, int x, int y, RenderedView* view,
-                           std::uint64_t* rays) const {
+void Renderer::Irradiance(const ViewState& v, const SurfaceHit* hits, int count, Rgb* irradiance,
+                          std::uint64_t* rays) const {
   const RenderSettings& s = v.settings;
-  const std::size_t p = static_cast<std::size_t>(y) * v.camera.width + x;
-  constexpr double kEdge = 0.005;  // metres: a sample this far from the centre's hit is an edge
-  // The pixel centre, along its exact ray: the depth, and the shading of this pixel's surface
-  // as observed = albedo * gain + offset.
-  Eigen::Vector3d centre_from, centre_direction;
-  v.WorldRay(CameraRayFromImage(v.camera, {x + 0.5, y + 0.5}), &centre_from, &centre_direction);
-  const auto centre = Cast(centre_from, centre_direction);
-  ++*rays;
-  Rgb gain{0, 0, 0}, offset = s.water.backscatter;
-  if (centre) {
-    offset = Backscatter(s.water, centre->distance);
-    gain = ObservedFromSurface(
-        s.water, SurfaceRadiance(*this, *centre, {1, 1, 1}, v.rig_from_world, s, rays),
-        centre->distance);
-    for (int c = 0; c < 3; ++c) gain[c] -= offset[c];
-    if (v.ground_truth) view->depth[p] = static_cast<float>((v.cam_from_world * centre->point).z());
-  }
-  // The samples, four rays at a time.
-  const int n = std::max(1, s.samples_per_axis);
-  Rgb sum{0, 0, 0}, albedo_sum{0, 0, 0};
-  for (int first = 0; first < n * n; first += 4) {
-    const int count = std::min(4, n * n - first);
-    Eigen::Vector3d in_camera[4], origins[4], directions[4];
-    for (int k = 0; k < count; ++k) {
-      const int sx = (first + k) % n, sy = (first + k) / n;
-      const std::uint64_t h = HashInts(v.seed, x, y, first + k);
-      // COLMAP's convention: pixel x covers [x, x + 1).
-      in_camera[k] = v.grid.Ray(x + (sx + HashToUnit(h)) / n, y + (sy + HashToUnit(HashInts(h, 1))) / n);
-      v.WorldRay(in_camera[k], &origins[k], &directions[k]);
+  // The paths to the lights that face the surface and the light, cast as packets of shadow rays.
+  Eigen::Vector3d from[kPacket], direction[kPacket];
+  double shadow_length[kPacket], range[kPacket], weight[kPacket];
+  int owner[kPacket];
+  int paths = 0;
+  const auto add_visible = [&] {
+    bool blocked[kPacket] = {};
+    if (s.shadows) {
+      OccludedPacket(from, direction, shadow_length, paths, blocked);
+      *rays += paths;
     }
-    std::optional<SurfaceHit> hits[4];
-    Cast4(origins, directions, count, hits);
-    *rays += count;
-    for (int k = 0; k < count; ++k) {
-      Rgb albedo{0, 0, 0}, radiance = s.water.backscatter;
-      if (hits[k]) {
-        const SurfaceHit& hit = *hits[k];
-        albedo = albedo_.At(hit.point.x(), hit.point.y());
-        if (centre && std::abs(hit.distance - centre->distance) < kEdge) {
-          for (int c = 0; c < 3; ++c) radiance[c] = albedo[c] * gain[c] + offset[c];
-        } else {  // a depth edge: this sample is shaded on its own
-          const Rgb surface = SurfaceRadiance(*this, WithNormal(hit), albedo, v.rig_from_world, s, rays);
-          radiance = ObservedFromSurface(s.water, surface, hit.distance);
+    for (int i = 0; i < paths; ++i) {
+      if (blocked[i]) continue;
+      const Rgb t = Transmission(s.water, range[i]);
+      for (int c = 0; c < 3; ++c) irradiance[owner[i]][c] += weight[i] * t[c];
+    }
+    paths = 0;
+  };
+  for (int h = 0; h < count; ++h) {
+    irradiance[h] = {0, 0, 0};
+    const SurfaceHit& hit = hits[h];
+    for (std::size_t l = 0; l < s.lights.size(); ++l) {
+      Eigen::Vector3d to_light = v.light_positions[l] - hit.point;
+      const double r = to_light.norm();
+      if (r <= 1e-9) continue;
+      to_light /= r;
+      const double cos_surface = hit.normal.dot(to_light);
+      const double cos_beam = -v.light_axes[l].dot(to_light);
+      if (cos_surface <= 0 || cos_beam <= 0) continue;
+      const Light& light = s.lights[l];
+      from[paths] = hit.point + 1e-4 * hit.normal;
+      direction[paths] = to_light;
+      shadow_length[paths] = r - 1e-3;
+      range[paths] = r;
+      weight[paths] = light.intensity * BeamFalloff(cos_beam, light.beam_exponent) *
+                      cos_surface / (r * r);
+      owner[paths] = h;
+      if (++paths == kPacket) add_visible();
+    }
+  }
+  if (paths > 0) add_visible();
+}
+
+void Renderer::RenderSpan(const ViewState& v, int x0, int y, int count, RenderedView* view,
+                          std::uint64_t* rays) const {
+  const RenderSettings& s = v.settings;
+  constexpr double kEdge = 0.005;  // metres: a sample this far from the centre's hit is an edge
+  // The pixel centres, along their exact rays: the depth, and the shading of each pixel's
+  // surface as observed = albedo * gain + offset.
+  Eigen::Vector3d from[kPacket], direction[kPacket], in_camera[kPacket];
+  std::optional<SurfaceHit> centre[kSpan];
+  for (int k = 0; k < count; ++k) v.WorldRay(v.grid.Centre(x0 + k, y), &from[k], &direction[k]);
+  CastPacket(from, direction, count, centre, true);
+  *rays += count;
+  SurfaceHit lit[kSpan];
+  int lit_pixel[kSpan], lit_count = 0;
+  for (int k = 0; k < count; ++k) {
+    if (!centre[k]) continue;
+    centre[k] = WithNormal(*centre[k]);
+    lit[lit_count] = *centre[k];
+    lit_pixel[lit_count++] = k;
+  }
+  Rgb irradiance[kPacket];
+  Irradiance(v, lit, lit_count, irradiance, rays);
+  Rgb gain[kSpan], offset[kSpan];
+  for (int k = 0; k < count; ++k) {
+    gain[k] = {0, 0, 0};
+    offset[k] = s.water.backscatter;
+  }
+  for (int i = 0; i < lit_count; ++i) {
+    const int k = lit_pixel[i];
+    const double distance = centre[k]->distance;
+    // ObservedFromSurface(albedo * E / pi, d) = albedo * gain + offset.
+    const Rgb t = Transmission(s.water, distance);
+    if (s.water.backscatter_coefficient == s.water.attenuation) {  // the presets: one exp each
+      for (int c = 0; c < 3; ++c) offset[k][c] = s.water.backscatter[c] * (1.0 - t[c]);
+    } else {
+      offset[k] = Backscatter(s.water, distance);
+    }
+    for (int c = 0; c < 3; ++c) gain[k][c] = irradiance[i][c] / kPi * t[c];
+    if (v.ground_truth) {
+      const std::size_t p = static_cast<std::size_t>(y) * v.camera.width + x0 + k;
+      view->depth[p] = static_cast<float>((v.cam_from_world * centre[k]->point).z());
+    }
+  }
+
+  // The samples of all the span's pixels, a packet at a time.
+  const int n = std::max(1, s.samples_per_axis);
+  const int per_pixel = n * n;
+  Rgb sum[kSpan], albedo_sum[kSpan];
+  for (int k = 0; k < count; ++k) sum[k] = albedo_sum[k] = {0, 0, 0};
+  const double inverse_n = 1.0 / n;
+  // Every random number of a pixel comes from a chain of hashes of its seed: the samples'
+  // jitter, then the sensor noise.
+  std::uint64_t pixel_hash[kSpan];
+  for (int k = 0; k < count; ++k) pixel_hash[k] = HashInts(v.seed, x0 + k, y);
+  int k = 0, sx = 0, sy = 0;  // the next sample: pixel x0 + k, stratum (sx, sy)
+  for (int first = 0; first < count * per_pixel; first += kPacket) {
+    const int rays_here = std::min(kPacket, count * per_pixel - first);
+    int pixel_of[kPacket];
+    for (int i = 0; i < rays_here; ++i) {
+      const int x = x0 + k;
+      const std::uint64_t h = HashMix(pixel_hash[k] + 1 + sy * n + sx);
+      // COLMAP's convention: pixel x covers [x, x + 1).
+      in_camera[i] = v.grid.Ray(x + (sx + HashToUnit(h)) * inverse_n,
+                                y + (sy + HashToUnit(HashMix(h))) * inverse_n);
+      v.WorldRay(in_camera[i], &from[i], &direction[i]);
+      pixel_of[i] = k;
+      if (++sx == n) {
+        sx = 0;
+        if (++sy == n) {
+          sy = 0;
+          ++k;
         }
       }
-      const double cos2 = 1.0 / in_camera[k].squaredNorm();
+    }
+    std::optional<SurfaceHit> hits[kPacket];
+    CastPacket(from, direction, rays_here, hits, false);
+    *rays += rays_here;
+    Rgb albedo[kPacket], radiance[kPacket];
+    SurfaceHit edges[kPacket];
+    int edge_sample[kPacket], edge_count = 0;
+    for (int i = 0; i < rays_here; ++i) {
+      const int k = pixel_of[i];
+      albedo[i] = {0, 0, 0};
+      radiance[i] = s.water.backscatter;
+      if (!hits[i]) continue;
+      const SurfaceHit& hit = *hits[i];
+      albedo[i] = albedo_.At(hit.point.x(), hit.point.y());
+      if (centre[k] && std::abs(hit.distance - centre[k]->distance) < kEdge) {
+        for (int c = 0; c < 3; ++c) radiance[i][c] = albedo[i][c] * gain[k][c] + offset[k][c];
+      } else {  // a depth edge: this sample is shaded on its own
+        edges[edge_count] = WithNormal(hit);
+        edge_sample[edge_count++] = i;
+      }
+    }
+    Irradiance(v, edges, edge_count, irradiance, rays);
+    for (int e = 0; e < edge_count; ++e) {
+      const int i = edge_sample[e];
+      Rgb surface;
+      for (int c = 0; c < 3; ++c) surface[c] = irradiance[e][c] * albedo[i][c] / kPi;
+      radiance[i] = ObservedFromSurface(s.water, surface, edges[e].distance);
+    }
+    for (int i = 0; i < rays_here; ++i) {
+      const int k = pixel_of[i];
+      const double cos2 = 1.0 / in_camera[i].squaredNorm();
       const double vignette = s.vignetting ? cos2 * cos2 : 1.0;
       for (int c = 0; c < 3; ++c) {
-        sum[c] += radiance[c] * vignette;
-        albedo_sum[c] += albedo[c];
+        sum[k][c] += radiance[i][c] * vignette;
+        albedo_sum[k][c] += albedo[i][c];
       }
     }
   }
-  const std::uint64_t pixel_hash = HashInts(v.seed ^ 0x5eed, x, y);
-  for (int c = 0; c < 3; ++c) {
-    const double signal = s.exposure * sum[c] / (n * n);
-    view->linear[3 * p + c] = static_cast<float>(signal);
-    view->rgb[3 * p + c] = v.encode(Measure(signal, s, pixel_hash, c));
-    if (v.ground_truth) view->albedo[3 * p + c] = v.encode(albedo_sum[c] / (n * n));
+  for (int k = 0; k < count; ++k) {
+    const int x = x0 + k;
+    const std::size_t p = static_cast<std::size_t>(y) * v.camera.width + x;
+    Rgb signal;
+    for (int c = 0; c < 3; ++c) signal[c] = s.exposure * sum[k][c] / per_pixel;
+    const Rgb measured = Measure(signal, s, pixel_hash[k] ^ 0x5eed5eed5eed5eedull);
+    for (int c = 0; c < 3; ++c) {
+      view->linear[3 * p + c] = static_cast<float>(signal[c]);
+      view->rgb[3 * p + c] = v.encode(measured[c]);
+      if (v.ground_truth) view->albedo[3 * p + c] = v.encode(albedo_sum[k][c] / per_pixel);
+    }
   }
 }
 
@@ -351,7 +499,7 @@ RenderedView Renderer::Render(const Camera& camera, const RayGrid& grid,
     view.albedo.resize(pixels * 3);
   }
   const Rigid3d world_from_cam = cam_from_world.Inverse();
-  const ViewState state{camera,
+  ViewState state{camera,
                         grid,
                         cam_from_world,
                         rig_from_world,
@@ -360,11 +508,20 @@ RenderedView Renderer::Render(const Camera& camera, const RayGrid& grid,
                         world_from_cam.translation,
                         HashInts(s.seed, static_cast<std::int64_t>(view_id)),
                         Encoder(s.sensor.gamma),
-                        ground_truth};
+                        ground_truth,
+                        {},
+                        {}};
+  const Rigid3d world_from_rig = rig_from_world.Inverse();
+  for (const Light& light : s.lights) {
+    state.light_positions.push_back(world_from_rig * light.position_in_rig);
+    state.light_axes.push_back(world_from_rig.rotation * light.axis_in_rig);
+  }
   std::atomic<std::uint64_t> rays{0};
   tbb::parallel_for(0, camera.height, [&](int y) {
     std::uint64_t row_rays = 0;
-    for (int x = 0; x < camera.width; ++x) RenderPixel(state, x, y, &view, &row_rays);
+    for (int x = 0; x < camera.width; x += kSpan) {
+      RenderSpan(state, x, y, std::min(kSpan, camera.width - x), &view, &row_rays);
+    }
     rays += row_rays;
   });
   view.rays = rays.load();

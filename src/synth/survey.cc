@@ -4,9 +4,10 @@
 
 #include <cerrno>
 #include <chrono>
-#include <cstdlib>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
+#include <future>
 #include <optional>
 
 #include "benthic/camera/calibration.h"
@@ -221,36 +222,47 @@ SynthSummary GenerateSurvey(const SynthOptions& o, const ToolContext& context) {
   }
   const std::string extension = rs.sensor.jpeg_quality ? ".jpg" : ".png";
   std::uint64_t rays = 0;
-  double write_seconds = 0;
+  double wait_seconds = 0;
   const RayGrid left_rays(preset.truth.left), right_rays(preset.truth.right);
   Progress progress(context.progress, "synth", "render", static_cast<std::size_t>(frames) * 2);
+  // Each view is written on its own thread while the next one renders; at most one is pending.
+  std::future<void> writing;
+  const auto finish_writing = [&] {
+    if (!writing.valid()) return;
+    const auto wait_start = std::chrono::steady_clock::now();
+    writing.get();  // rethrows a failed write
+    wait_seconds += Seconds(wait_start);
+    progress.Advance();
+  };
   for (int i = 0; i < frames; ++i) {
     const Rigid3d& rig_from_world = scene.rig_from_world[i];
     for (int side = 0; side < 2; ++side) {
       const Camera& camera = side == 0 ? preset.truth.left : preset.truth.right;
       const Rigid3d cam_from_world =
           side == 0 ? rig_from_world : preset.truth.right_from_left * rig_from_world;
-      const RenderedView view = renderer.Render(camera, side == 0 ? left_rays : right_rays,
-                                                cam_from_world, rig_from_world, rs,
-                                                static_cast<std::uint64_t>(2 * i + side),
-                                                side == 0);
+      RenderedView view = renderer.Render(camera, side == 0 ? left_rays : right_rays,
+                                          cam_from_world, rig_from_world, rs,
+                                          static_cast<std::uint64_t>(2 * i + side), side == 0);
       rays += view.rays;
-      const auto write_start = std::chrono::steady_clock::now();
-      const std::string name = FrameName(i, extension);
-      WriteImage8((staging / (side == 0 ? "left" : "right") / name).string(), view.rgb.data(),
-                  view.width, view.height, 3, rs.sensor.jpeg_quality);
-      if (side == 0) {
-        WriteImageFloat((staging / "gt/depth" / FrameName(i, ".tif")).string(), view.depth.data(),
-                        view.width, view.height, 1);
-        WriteImage8((staging / "gt/albedo" / FrameName(i, ".png")).string(), view.albedo.data(),
-                    view.width, view.height, 3);
-      }
-      write_seconds += Seconds(write_start);
-      progress.Advance();
+      finish_writing();
+      writing = std::async(std::launch::async, [&staging, &extension, &rs, i, side,
+                                                view = std::move(view)] {
+        const std::string name = FrameName(i, extension);
+        WriteImage8((staging / (side == 0 ? "left" : "right") / name).string(), view.rgb.data(),
+                    view.width, view.height, 3, rs.sensor.jpeg_quality);
+        if (side == 0) {
+          WriteImageFloat((staging / "gt/depth" / FrameName(i, ".tif")).string(),
+                          view.depth.data(), view.width, view.height, 1);
+          WriteImage8((staging / "gt/albedo" / FrameName(i, ".png")).string(),
+                      view.albedo.data(), view.width, view.height, 3);
+        }
+      });
     }
   }
+  finish_writing();
   progress.Finish();
-  spdlog::debug("synth: {:.2f} s of the rendering time went to writing images", write_seconds);
+  spdlog::debug("synth: {:.2f} s of the rendering time went to waiting for images to be written",
+                wait_seconds);
   spdlog::debug("synth: rendered at {:.2f} s", Seconds(start));
   WriteStereoCalibration(preset.calibration, (staging / "calibration.yaml").string());
   WriteStereoCalibration(preset.truth, (staging / "gt/true_calibration.yaml").string());

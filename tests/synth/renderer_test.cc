@@ -4,7 +4,10 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
+#include <optional>
+#include <vector>
 
 #include "benthic/camera/camera.h"
 
@@ -50,6 +53,60 @@ TEST(Renderer, CastHitsThePlaneWhereGeometrySays) {
   EXPECT_FALSE(renderer.Cast(origin, Eigen::Vector3d(0, 0, 1)).has_value());
   EXPECT_TRUE(renderer.Occluded(origin, d, 10.0));
   EXPECT_FALSE(renderer.Occluded(origin, d, 0.5 * hit->distance));
+}
+
+TEST(Renderer, PacketsAgreeWithSingleRays) {
+  // The plane at z = 0 and, above part of it, a small square at z = 0.5 that hides some rays.
+  Plane scene(0.0, 0.5);
+  const auto base = static_cast<int>(scene.mesh.vertices.size());
+  for (const auto& v : {Eigen::Vector3f(-0.2f, -0.2f, 0.5f), Eigen::Vector3f(0.2f, -0.2f, 0.5f),
+                        Eigen::Vector3f(0.2f, 0.2f, 0.5f), Eigen::Vector3f(-0.2f, 0.2f, 0.5f)}) {
+    scene.mesh.vertices.push_back(v);
+    scene.mesh.normals.emplace_back(0, 0, 1);
+    scene.mesh.albedo.emplace_back(0.5f, 0.5f, 0.5f);
+  }
+  scene.mesh.triangles.emplace_back(base, base + 1, base + 2);
+  scene.mesh.triangles.emplace_back(base, base + 2, base + 3);
+  const Renderer renderer(scene.mesh, scene.albedo);
+  // 16 rays from above, fanned out so that some hit the square, some the plane, some nothing.
+  Eigen::Vector3d origins[16], directions[16];
+  double lengths[16];
+  for (int i = 0; i < 16; ++i) {
+    origins[i] = Eigen::Vector3d(0.013 + 0.05 * (i % 4), -0.03 * (i / 4), 1.5);  // off the diagonals
+    directions[i] = Eigen::Vector3d(0.35 * (i % 4 - 1.5), 0.35 * (i / 4 - 1.5), -1).normalized();
+    if (i == 5) directions[i] = Eigen::Vector3d(0, 0, 1);  // upwards: no hit
+    lengths[i] = 1.2 + 0.1 * i;
+  }
+  for (int count : {1, 7, 16}) {
+    SCOPED_TRACE(count);
+    std::optional<SurfaceHit> exact[16], fast[16];
+    renderer.CastPacket(origins, directions, count, exact, true);
+    renderer.CastPacket(origins, directions, count, fast, false);
+    bool occluded[16];
+    renderer.OccludedPacket(origins, directions, lengths, count, occluded);
+    int hits = 0, on_square = 0, blocked = 0;
+    for (int i = 0; i < count; ++i) {
+      const auto single = renderer.Cast(origins[i], directions[i]);
+      ASSERT_EQ(single.has_value(), exact[i].has_value()) << "ray " << i;
+      ASSERT_EQ(single.has_value(), fast[i].has_value()) << "ray " << i;
+      EXPECT_EQ(occluded[i], renderer.Occluded(origins[i], directions[i], lengths[i])) << i;
+      blocked += occluded[i];
+      if (!single) continue;
+      ++hits;
+      on_square += single->point.z() > 0.25;
+      EXPECT_EQ(exact[i]->triangle, single->triangle);
+      EXPECT_EQ(exact[i]->distance, single->distance);  // the same double-precision refinement
+      EXPECT_NEAR(fast[i]->distance, single->distance, 1e-6 * single->distance);
+      EXPECT_LT((fast[i]->point - single->point).norm(), 1e-6);
+    }
+    if (count == 16) {  // the rays cover all the cases
+      EXPECT_GT(on_square, 0);
+      EXPECT_GT(hits - on_square, 0);
+      EXPECT_LT(hits, count);
+      EXPECT_GT(blocked, 0);
+      EXPECT_LT(blocked, count);
+    }
+  }
 }
 
 TEST(Renderer, WhitePlaneHasTheChannelRatiosOfTheWaterModel) {
@@ -140,6 +197,49 @@ TEST(Renderer, NoiseIsDeterministicAndOfTheRightSize) {
   }
   const double sd = std::sqrt(sum2 / n - (sum / n) * (sum / n));
   EXPECT_NEAR(sd, 255.0 * std::sqrt(500.0) / 1000.0, 0.6);
+}
+
+TEST(Renderer, PhotonAndReadNoiseAddUpAndChannelsAreIndependent) {
+  const Plane plane(0.0, 0.5);
+  const Renderer renderer(plane.mesh, plane.albedo);
+  RenderSettings s;
+  s.lights = {{{0, 0, 0}, {0, 0, 1}, 1.0, 0.0}};
+  s.water.attenuation = {0, 0, 0};  // the same signal in every channel
+  s.water.backscatter_coefficient = {0, 0, 0};
+  s.sensor.full_well_e = 1000;
+  s.sensor.read_noise_e = 15;
+  s.sensor.gamma = 1.0;
+  s.vignetting = false;
+  s.exposure = ExposureFor(s, 1.0, 0.5, 0.5);
+  Camera camera = CameraFromOpenCv(
+      (Eigen::Matrix3d() << 2000, 0, 63.5, 0, 2000, 63.5, 0, 0, 1).finished(), {}, 128, 128);
+  const Rigid3d pose = LookingDown(1.0);
+  const RenderedView view = renderer.Render(camera, RayGrid(camera), pose, pose, s, 3, false);
+  // Each pixel's deviation from its noise-free value, in units of the predicted standard
+  // deviation sqrt(electrons + read noise^2) / full well.
+  const std::size_t n = view.rgb.size() / 3;
+  std::vector<std::array<double, 3>> z(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    for (int c = 0; c < 3; ++c) {
+      const double linear = view.linear[3 * i + c];
+      const double sd = 255.0 * std::sqrt(linear * 1000 + 15.0 * 15.0) / 1000;
+      z[i][c] = (view.rgb[3 * i + c] - 255.0 * linear) / sd;
+    }
+  }
+  const auto moment = [&](int a, int b) {
+    double sum = 0;
+    for (const auto& v : z) sum += (a < 0 ? 1.0 : v[a]) * v[b];
+    return sum / n;
+  };
+  for (int c = 0; c < 3; ++c) {
+    SCOPED_TRACE(c);
+    EXPECT_NEAR(moment(-1, c), 0.0, 0.05);        // mean
+    EXPECT_NEAR(std::sqrt(moment(c, c)), 1.0, 0.04);  // photon noise alone would give 0.83
+  }
+  // Channels 0 and 1 share a polar-method pair, 1 and 2 do not: none correlated.
+  EXPECT_NEAR(moment(0, 1), 0.0, 0.06);
+  EXPECT_NEAR(moment(1, 2), 0.0, 0.06);
+  EXPECT_NEAR(moment(0, 2), 0.0, 0.06);
 }
 
 }  // namespace

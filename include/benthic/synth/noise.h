@@ -6,11 +6,27 @@
 
 namespace benthic {
 
-// A 64-bit hash of up to four integers and a seed (splitmix64 rounds).
-std::uint64_t HashInts(std::uint64_t seed, std::int64_t a, std::int64_t b = 0, std::int64_t c = 0,
-                       std::int64_t d = 0);
+// One splitmix64 round.
+inline std::uint64_t HashMix(std::uint64_t z) {
+  z += 0x9e3779b97f4a7c15ull;
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+  return z ^ (z >> 31);
+}
+
+// A 64-bit hash of up to four integers and a seed (splitmix64 rounds). Inline: the renderer
+// calls it for every sample.
+inline std::uint64_t HashInts(std::uint64_t seed, std::int64_t a, std::int64_t b = 0,
+                              std::int64_t c = 0, std::int64_t d = 0) {
+  std::uint64_t h = HashMix(seed);
+  h = HashMix(h ^ static_cast<std::uint64_t>(a));
+  h = HashMix(h ^ static_cast<std::uint64_t>(b));
+  h = HashMix(h ^ static_cast<std::uint64_t>(c));
+  return HashMix(h ^ static_cast<std::uint64_t>(d));
+}
+
 // Uniform in [0, 1) from a hash.
-double HashToUnit(std::uint64_t h);
+inline double HashToUnit(std::uint64_t h) { return static_cast<double>(h >> 11) * 0x1.0p-53; }
 // A standard normal deviate from two hashes (Box-Muller).
 double HashToGaussian(std::uint64_t h1, std::uint64_t h2);
 

@@ -15,11 +15,13 @@
 //   depth edge) or a pixel whose centre misses is shaded in full for every sample. Sample rays
 //   are interpolated from a grid of exact rays at pixel corners (RayGrid).
 //   signal_c   = exposure * mean over samples of L_c * cos^4(angle off the optical axis)
-//   electrons  = signal * full_well + sqrt(signal * full_well) N(0,1) + read_noise N(0,1)
+//   electrons  = signal * full_well + sqrt(signal * full_well + read_noise^2) N(0,1)
+//                (photon and read noise: independent normals, one of the summed variance)
 //   value      = round(255 * clamp(electrons / full_well, 0, 1)^(1 / gamma))
 //
-// Every random number is a hash of (seed, view, pixel, sample), so results do not depend on
-// the number of threads.
+// Every random number comes from a chain of hashes of (seed, view, pixel), so results do not
+// depend on the number of threads. Sixteen neighbouring pixels are rendered together, so that
+// their centre, shadow and sample rays go to Embree as packets of 16.
 #include <embree3/rtcore.h>
 
 #include <cstdint>
@@ -75,14 +77,17 @@ struct RenderedView {
 };
 
 // Exact rays (z = 1) through every pixel corner of a camera; rays in between are bilinear.
+// The rays through the pixel centres are kept exactly too (double precision).
 class RayGrid {
  public:
   explicit RayGrid(const Camera& camera);
   Eigen::Vector3d Ray(double u, double v) const;  // COLMAP pixel coordinates
+  Eigen::Vector3d Centre(int x, int y) const;     // CameraRayFromImage(camera, (x + 0.5, y + 0.5))
 
  private:
   int width_ = 0, height_ = 0;
-  std::vector<Eigen::Vector2f> xy_;  // (width + 1) x (height + 1)
+  std::vector<Eigen::Vector2f> xy_;       // (width + 1) x (height + 1)
+  std::vector<Eigen::Vector2d> centres_;  // width x height
 };
 
 class Renderer {
@@ -94,14 +99,19 @@ class Renderer {
 
   std::optional<SurfaceHit> Cast(const Eigen::Vector3d& origin,
                                  const Eigen::Vector3d& unit_direction) const;
-  // Four rays at once (Embree's packet traversal); `count` <= 4 are used. These hits carry no
-  // normal (it is zero): WithNormal() adds it when a sample needs shading.
-  void Cast4(const Eigen::Vector3d* origins, const Eigen::Vector3d* unit_directions, int count,
-             std::optional<SurfaceHit>* hits) const;
+  // Up to 16 rays at once (Embree's packet traversal). `exact`: the hit is refined in double
+  // precision like Cast(); otherwise its distance is Embree's (single precision, about 1e-7
+  // relative), enough to look up the albedo. These hits carry no normal (it is zero):
+  // WithNormal() adds it when a hit needs shading.
+  void CastPacket(const Eigen::Vector3d* origins, const Eigen::Vector3d* unit_directions,
+                  int count, std::optional<SurfaceHit>* hits, bool exact) const;
   SurfaceHit WithNormal(const SurfaceHit& hit) const;
   // True when a surface lies along the ray closer than `distance`.
   bool Occluded(const Eigen::Vector3d& origin, const Eigen::Vector3d& unit_direction,
                 double distance) const;
+  // Occluded() for up to 16 rays at once.
+  void OccludedPacket(const Eigen::Vector3d* origins, const Eigen::Vector3d* unit_directions,
+                      const double* distances, int count, bool* occluded) const;
 
   // `rays` must be RayGrid(camera) (built once per camera, reused for every view).
   RenderedView Render(const Camera& camera, const RayGrid& rays, const Rigid3d& cam_from_world,
@@ -110,8 +120,13 @@ class Renderer {
 
  private:
   struct ViewState;
-  void RenderPixel(const ViewState& view_state, int x, int y, RenderedView* view,
-                   std::uint64_t* rays) const;
+  // Pixels x0 .. x0 + count - 1 (count <= 16) of row y.
+  void RenderSpan(const ViewState& view_state, int x0, int y, int count, RenderedView* view,
+                  std::uint64_t* rays) const;
+  // The light reaching each surface point from the visible lights, per channel:
+  // sum of I * cos^m(beam) * max(0, n . l) / r^2 * T_c(r).
+  void Irradiance(const ViewState& view_state, const SurfaceHit* hits, int count, Rgb* irradiance,
+                  std::uint64_t* rays) const;
   // The exact hit of a ray on triangle `triangle` (double precision), with the normal on request.
   SurfaceHit Refine(const Eigen::Vector3d& origin, const Eigen::Vector3d& d, unsigned triangle,
                     double embree_distance, bool with_normal) const;
