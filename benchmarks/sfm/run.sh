@@ -16,7 +16,8 @@
 # tell the calibration's error from the reconstruction's. Then, on the same stereo database and matches: benthic-sfm (stereo) and colmap
 # mapper (CPU, same thread count); benthic-sfm --mode mono on the mono database. bench_sfm
 # compares each model's camera centres with gt/poses.txt after a rigid fit (scale 1) and after a
-# similarity fit. Scaling: benthic-sfm's wall time per frame on 100 and 500 transect frames.
+# similarity fit. Scaling: benthic-sfm's wall time per frame on 100 and 500 frames of one
+# transect survey (the first 100 of its 500 frames, and all of them).
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
 "$root/tools/setup.sh" >/dev/null
@@ -130,14 +131,30 @@ fi
 [[ ${PART:-all} == accuracy ]] && exit 0
 
 echo
-echo "## Scaling: benthic-sfm stereo on transects at 340 x 256 (--scale 0.25), retrieval --retrieval-k 10"
+echo "## Scaling: benthic-sfm stereo on the first 100 and all 500 frames of a transect at 340 x 256 (--scale 0.25), retrieval --retrieval-k 10"
 echo
 echo "| frames | registered images | wall (s) | s per frame |"
 echo "|---|---|---|---|"
-for n in 100 500; do
-  prepare "transect-$n" "transect-$n" calibration.yaml 0 --pairs retrieval --retrieval-k 10 -- \
-    --scene transect --rig highend --scale 0.25 --frames $n
-  t=$(seconds "$bin/benthic-sfm" --project "$out/transect-$n-stereo" --force "${quiet[@]}")
-  images=$(sed -n 's/.*"images": \([0-9]*\).*/\1/p' "$out/transect-$n-stereo/sparse/statistics.json")
+# benthic-synth's transect has a fixed length, so --frames sets the frame spacing: 100 frames of
+# their own would be five times sparser than 500, with five times shorter tracks. The 100-frame
+# run takes the first 100 frames of the 500-frame survey instead: the same spacing and image
+# content, a fifth of the path.
+prepare transect-500 transect-500 calibration.yaml 0 --pairs retrieval --retrieval-k 10 -- \
+  --scene transect --rig highend --scale 0.25 --frames 500
+first="$out/transect-500-first100"
+if [[ ! -d "$first" ]]; then
+  mkdir -p "$first/left" "$first/right"
+  for side in left right; do
+    find "$out/transect-500/$side" -maxdepth 1 -type f | sort | head -n 100 |
+      while read -r image; do ln -s "$image" "$first/$side/"; done
+  done
+  ln -s "$out/transect-500/calibration.yaml" "$first/calibration.yaml"
+fi
+prepare transect-first100 transect-500-first100 calibration.yaml 0 --pairs retrieval \
+  --retrieval-k 10 --
+for run in transect-first100:100 transect-500:500; do
+  name=${run%:*} n=${run#*:}
+  t=$(seconds "$bin/benthic-sfm" --project "$out/$name-stereo" --force "${quiet[@]}")
+  images=$(sed -n 's/.*"images": \([0-9]*\).*/\1/p' "$out/$name-stereo/sparse/statistics.json")
   echo "| $n | $images of $((2 * n)) | $t | $(divide "$t" "$n" 4) |"
 done
