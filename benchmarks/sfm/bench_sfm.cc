@@ -1,22 +1,28 @@
 // The accuracy of a sparse model's cameras against benthic-synth's ground truth, as one row of
 // benchmarks/sfm/RESULTS.md:
 //
-//   bench_sfm SPARSE_DIR SURVEY_DIR
+//   bench_sfm SPARSE_DIR SURVEY_DIR [--per-camera]
 //
 // prints "registered | trajectory m | rigid RMSE mm | % of trajectory | similarity RMSE mm |
 // similarity scale": the cameras (left and right images) matched to gt/poses.txt by name, the
 // camera-centre RMSE after a rigid fit (scale 1) and after a similarity fit, and the length of
-// the true left-camera path.
+// the true left-camera path. --per-camera also prints, on stderr, each camera's centre error
+// after the similarity fit (mm), in frame order: where along the survey the error is.
+#include <algorithm>
 #include <cstdio>
 #include <exception>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "benthic/camera/calibration.h"
 #include "benthic/eval/coarse_alignment.h"
 #include "benthic/eval/poses.h"
 
 int main(int argc, char** argv) {
-  if (argc != 3) {
-    std::fprintf(stderr, "usage: bench_sfm SPARSE_DIR SURVEY_DIR\n");
+  const bool per_camera = argc == 4 && std::string(argv[3]) == "--per-camera";
+  if (argc != 3 && !per_camera) {
+    std::fprintf(stderr, "usage: bench_sfm SPARSE_DIR SURVEY_DIR [--per-camera]\n");
     return 2;
   }
   try {
@@ -32,6 +38,19 @@ int main(int argc, char** argv) {
     const double rigid = benthic::ComparePoses(pairs, benthic::FitCameraCentres(pairs, false)).position_rmse;
     const benthic::Sim3d sim = benthic::FitCameraCentres(pairs, true);
     const double similar = benthic::ComparePoses(pairs, sim).position_rmse;
+    if (per_camera) {
+      std::vector<std::pair<int, std::string>> order;
+      for (std::size_t i = 0; i < pairs.size(); ++i) order.emplace_back(pairs[i].frame, pairs[i].name);
+      std::sort(order.begin(), order.end());
+      for (const auto& [frame, name] : order) {
+        for (const benthic::PosePair& p : pairs) {
+          if (p.name != name) continue;
+          const Eigen::Vector3d error = sim * benthic::CameraCentre(p.model_cam_from_world) -
+                                        benthic::CameraCentre(p.gt_cam_from_world);
+          std::fprintf(stderr, "%d %s %.3f\n", frame, name.c_str(), 1000 * error.norm());
+        }
+      }
+    }
     std::printf("%zu | %.3f | %.2f | %.3f %% | %.2f | %.5f\n", pairs.size(), length, 1000 * rigid,
                 100 * rigid / length, 1000 * similar, sim.scale);
     return 0;

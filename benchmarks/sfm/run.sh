@@ -8,6 +8,11 @@
 #                                     structure-from-motion runs again)
 #   REMATCH=1 benchmarks/sfm/run.sh   (reuses the features of an earlier run; matches again)
 #   PART=scaling benchmarks/sfm/run.sh  (only the scaling part; PART=accuracy: only the rest)
+#   ONLY="tank-lowcost tank-lowcost-truecal" benchmarks/sfm/run.sh  (only these accuracy surveys)
+#
+# Features: SIFT with --contrast-threshold 0.02 (COLMAP's default; benthic-features' default,
+# OpenCV's 0.04, leaves the low-cost rig's end frames, over the dim tank floor, with 35 to 70
+# features each, and their poses 5 to 15 mm off).
 #
 # For each synthetic survey (benthic-synth, fixed seed): colour correction, features, stereo
 # matching (stereo frames, and both images of each frame across frames: --all-images, so that
@@ -55,7 +60,7 @@ prepare() {
   "$bin/benthic-init" --project "$p" --left "$out/$survey/left" --right "$out/$survey/right" \
     --calibration "$out/$survey/$calibration" "${quiet[@]}"
   "$bin/benthic-colour" --project "$p" --threads $threads "${quiet[@]}"
-  "$bin/benthic-features" --project "$p" --threads $threads "${quiet[@]}"
+  "$bin/benthic-features" --project "$p" --threads $threads --contrast-threshold 0.02 "${quiet[@]}"
   [[ $mono == 1 ]] && cp -r "$p" "$m"
   "$bin/benthic-match" --project "$p" --threads $threads --all-images "${pairs[@]}" "${quiet[@]}"
   if [[ $mono == 1 ]]; then
@@ -113,20 +118,29 @@ scene() {  # NAME SURVEY
   echo "| $name: colmap / benthic stereo wall time | | | | | | | $(divide "$t_colmap" "$t_stereo" 2) |"
 }
 
+wanted() { [[ -z ${ONLY:-} || " $ONLY " == *" $1 "* ]]; }
+if wanted tank-highend; then
 prepare tank-highend tank-highend calibration.yaml 1 --pairs sequential --overlap 10 -- \
   --scene tank --rig highend --frames 80
 scene tank-highend tank-highend
+fi
+if wanted tank-lowcost; then
 prepare tank-lowcost tank-lowcost calibration.yaml 1 --pairs sequential --overlap 10 -- \
   --scene tank --rig lowcost --frames 80
 scene tank-lowcost tank-lowcost
 t=$(seconds "$bin/benthic-sfm" --project "$out/tank-lowcost-stereo" --force --refine-rig "${quiet[@]}")
 row "tank-lowcost, benthic-sfm stereo --refine-rig" "$out/tank-lowcost-stereo/sparse" "$out/tank-lowcost" "$t"
+fi
+if wanted tank-lowcost-truecal; then
 prepare tank-lowcost-truecal tank-lowcost gt/true_calibration.yaml 1 --pairs sequential \
   --overlap 10 -- --scene tank --rig lowcost --frames 80
 scene tank-lowcost-truecal tank-lowcost
+fi
+if wanted transect-highend; then
 prepare transect-highend transect-highend calibration.yaml 1 --pairs retrieval --retrieval-k 12 -- \
   --scene transect --rig highend --scale 0.5 --frames 100
 scene transect-highend transect-highend
+fi
 fi
 [[ ${PART:-all} == accuracy ]] && exit 0
 
