@@ -15,6 +15,7 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr int kPacket = 16;  // Embree's widest packet: the sample rays of a span of pixels
 constexpr int kSpan = 16;    // pixels shaded together: packets of 16 centre rays, 16 sample rays
+static_assert(kSpan <= kPacket, "a span's centre rays and lit points fill at most one packet");
 
 // cos^m off a light's axis; a whole m (the presets' 5) by multiplication, not std::pow.
 double BeamFalloff(double cos_beam, double m) {

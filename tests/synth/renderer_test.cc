@@ -168,18 +168,32 @@ TEST(Renderer, ExposureMakesTheNominalSurfaceTheTargetSignal) {
   EXPECT_NEAR(view.linear[p + 1], 0.45, 0.01);
 }
 
-TEST(Renderer, NoiseIsDeterministicAndOfTheRightSize) {
-  const Plane plane(0.0, 0.5);
-  const Renderer renderer(plane.mesh, plane.albedo);
+// The noise tests: a linear sensor of 1000 electrons full well, no vignetting, one light at the
+// camera, exposed so that the plane below (albedo 0.5, 1 m away) gives signal 0.5.
+RenderSettings NoiseSettings(double read_noise_e, WaterProperties water = WaterPreset("pure")) {
   RenderSettings s;
+  s.water = water;
   s.lights = {{{0, 0, 0}, {0, 0, 1}, 1.0, 0.0}};
   s.sensor.full_well_e = 1000;
-  s.sensor.read_noise_e = 0;
+  s.sensor.read_noise_e = read_noise_e;
   s.sensor.gamma = 1.0;
   s.vignetting = false;
   s.exposure = ExposureFor(s, 1.0, 0.5, 0.5);
-  Camera camera = CameraFromOpenCv(
-      (Eigen::Matrix3d() << 2000, 0, 31.5, 0, 2000, 31.5, 0, 0, 1).finished(), {}, 64, 64);
+  return s;
+}
+
+// A square camera of `size` pixels, f = 2000 px, principal point at the centre.
+Camera SquareCamera(int size) {
+  const double c = 0.5 * size - 0.5;
+  return CameraFromOpenCv((Eigen::Matrix3d() << 2000, 0, c, 0, 2000, c, 0, 0, 1).finished(), {},
+                          size, size);
+}
+
+TEST(Renderer, NoiseIsDeterministicAndOfTheRightSize) {
+  const Plane plane(0.0, 0.5);
+  const Renderer renderer(plane.mesh, plane.albedo);
+  const RenderSettings s = NoiseSettings(0);
+  const Camera camera = SquareCamera(64);
   const Rigid3d pose = LookingDown(1.0);
   const RayGrid rays(camera);
   const RenderedView a = renderer.Render(camera, rays, pose, pose, s, 3, false);
@@ -202,17 +216,11 @@ TEST(Renderer, NoiseIsDeterministicAndOfTheRightSize) {
 TEST(Renderer, PhotonAndReadNoiseAddUpAndChannelsAreIndependent) {
   const Plane plane(0.0, 0.5);
   const Renderer renderer(plane.mesh, plane.albedo);
-  RenderSettings s;
-  s.lights = {{{0, 0, 0}, {0, 0, 1}, 1.0, 0.0}};
-  s.water.attenuation = {0, 0, 0};  // the same signal in every channel
-  s.water.backscatter_coefficient = {0, 0, 0};
-  s.sensor.full_well_e = 1000;
-  s.sensor.read_noise_e = 15;
-  s.sensor.gamma = 1.0;
-  s.vignetting = false;
-  s.exposure = ExposureFor(s, 1.0, 0.5, 0.5);
-  Camera camera = CameraFromOpenCv(
-      (Eigen::Matrix3d() << 2000, 0, 63.5, 0, 2000, 63.5, 0, 0, 1).finished(), {}, 128, 128);
+  WaterProperties clear = WaterPreset("pure");
+  clear.attenuation = {0, 0, 0};  // the same signal in every channel
+  clear.backscatter_coefficient = {0, 0, 0};
+  const RenderSettings s = NoiseSettings(15, clear);
+  const Camera camera = SquareCamera(128);
   const Rigid3d pose = LookingDown(1.0);
   const RenderedView view = renderer.Render(camera, RayGrid(camera), pose, pose, s, 3, false);
   // Each pixel's deviation from its noise-free value, in units of the predicted standard
