@@ -392,11 +392,7 @@ void Renderer::RenderSpan(const ViewState& v, int x0, int y, int count, Rendered
     const double distance = centre[k]->distance;
     // ObservedFromSurface(albedo * E / pi, d) = albedo * gain + offset.
     const Rgb t = Transmission(s.water, distance);
-    if (s.water.backscatter_coefficient == s.water.attenuation) {  // the presets: one exp each
-      for (int c = 0; c < 3; ++c) offset[k][c] = s.water.backscatter[c] * (1.0 - t[c]);
-    } else {
-      offset[k] = Backscatter(s.water, distance);
-    }
+    offset[k] = Backscatter(s.water, distance);
     for (int c = 0; c < 3; ++c) gain[k][c] = irradiance[i][c] / kPi * t[c];
     if (v.ground_truth) {
       const std::size_t p = static_cast<std::size_t>(y) * v.camera.width + x0 + k;
