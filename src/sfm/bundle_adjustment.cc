@@ -36,7 +36,9 @@ class Problem {
     Rigid3d& rig = state_.rig_from_world.at(slot.frame_id);
     double* k = state_.intrinsics.at(state_.Input().images.at(image).camera_id).data();
     const Eigen::Vector2d& observed = state_.Keypoint(e);
-    if (!options_.refine_intrinsics && !options_.refine_rig) {
+    // Held blocks enter as constants of the residual where they can: automatic differentiation
+    // carries a derivative for every number of every block, held or not.
+    if (!options_.refine_intrinsics && (!options_.refine_rig || slot.sensor == 0)) {
       const Rigid3d sensor = state_.SensorFromRig(image);
       problem_->AddResidualBlock(
           new ceres::AutoDiffCostFunction<FixedCameraReprojection, 2, 4, 3, 3>(
@@ -44,6 +46,15 @@ class Problem {
                   state_.intrinsics.at(state_.Input().images.at(image).camera_id),
                   sensor.rotation, sensor.translation, observed)),
           loss_.get(), rig.rotation.coeffs().data(), rig.translation.data(), point.xyz.data());
+    } else if (!options_.refine_intrinsics) {
+      Rigid3d& sensor = state_.right_from_left.at(state_.Input().frames.at(slot.frame_id).rig_id);
+      problem_->AddResidualBlock(
+          new ceres::AutoDiffCostFunction<FixedIntrinsicsRigReprojection, 2, 4, 3, 4, 3, 3>(
+              new FixedIntrinsicsRigReprojection(
+                  state_.intrinsics.at(state_.Input().images.at(image).camera_id), observed)),
+          loss_.get(), sensor.rotation.coeffs().data(), sensor.translation.data(),
+          rig.rotation.coeffs().data(), rig.translation.data(), point.xyz.data());
+      rigs_.insert(state_.Input().frames.at(slot.frame_id).rig_id);
     } else if (slot.sensor == 0) {
       problem_->AddResidualBlock(
           new ceres::AutoDiffCostFunction<Reprojection, 2, kIntrinsicsSize, 4, 3, 3>(

@@ -267,9 +267,10 @@ class Mapper {
     const BundleReport r = BundleAdjust(state, all, o_.bundle);
     const int removed = FilterPoints(state, o_.triangulation);
     const int added = RetriangulateAll(state, o_.triangulation);
-    spdlog::debug("sfm: global adjustment of {} frames, {} points: cost {:.6g} -> {:.6g}; {} "
-                  "observations filtered, {} points re-triangulated",
-                  r.frames, r.points, r.initial_cost, r.final_cost, removed, added);
+    spdlog::debug("sfm: global adjustment of {} frames, {} points: cost {:.6g} -> {:.6g} in {} "
+                  "iterations{}; {} observations filtered, {} points re-triangulated",
+                  r.frames, r.points, r.initial_cost, r.final_cost, r.iterations,
+                  r.converged ? "" : " (not converged)", removed, added);
   }
 
   const SfmInput& input_;

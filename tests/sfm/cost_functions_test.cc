@@ -101,39 +101,68 @@ TEST(CostFunctions, LeftResidualIsTheRigResidualWithIdentitySensor) {
   EXPECT_DOUBLE_EQ(a[1], b[1]);
 }
 
-TEST(CostFunctions, FixedCameraResidualIsTheRigResidualWithConstants) {
-  const Camera camera = FullCamera();
-  auto k = IntrinsicsBlock(camera);
-  Eigen::Quaterniond sensor_q(Eigen::AngleAxisd(0.02, Eigen::Vector3d(0.1, 1, 0.2).normalized()));
-  Eigen::Vector3d sensor_t(-0.25, 0.003, 0.002);
-  Eigen::Quaterniond rig_q(Eigen::AngleAxisd(2.9, Eigen::Vector3d(1, 0.1, 0.05).normalized()));
-  Eigen::Vector3d rig_t(0.4, -0.2, 1.6), point(0.3, 0.1, 0.05);
-  const Eigen::Vector2d observed(650, 480);
-  ceres::AutoDiffCostFunction<RigReprojection, 2, kIntrinsicsSize, 4, 3, 4, 3, 3> full(
-      new RigReprojection(observed));
-  ceres::AutoDiffCostFunction<FixedCameraReprojection, 2, 4, 3, 3> fixed(
-      new FixedCameraReprojection(k, sensor_q, sensor_t, observed));
-  std::vector<double*> full_blocks{k.data(), sensor_q.coeffs().data(), sensor_t.data(),
-                                   rig_q.coeffs().data(), rig_t.data(), point.data()};
-  std::vector<double*> fixed_blocks{rig_q.coeffs().data(), rig_t.data(), point.data()};
-  std::vector<std::vector<double>> jf{std::vector<double>(2 * kIntrinsicsSize), std::vector<double>(8),
-                                      std::vector<double>(6), std::vector<double>(8),
-                                      std::vector<double>(6), std::vector<double>(6)};
-  std::vector<std::vector<double>> jx{std::vector<double>(8), std::vector<double>(6),
-                                      std::vector<double>(6)};
-  std::vector<double*> pf, px;
-  for (auto& j : jf) pf.push_back(j.data());
-  for (auto& j : jx) px.push_back(j.data());
-  double rf[2], rx[2];
-  ASSERT_TRUE(full.Evaluate(full_blocks.data(), rf, pf.data()));
-  ASSERT_TRUE(fixed.Evaluate(fixed_blocks.data(), rx, px.data()));
-  EXPECT_NEAR(rf[0], rx[0], 1e-9);
-  EXPECT_NEAR(rf[1], rx[1], 1e-9);
-  for (int b = 0; b < 3; ++b) {
-    for (std::size_t i = 0; i < jx[b].size(); ++i) {
-      EXPECT_NEAR(jx[b][i], jf[b + 3][i], 1e-9 * std::max(1.0, std::abs(jf[b + 3][i])));
+// A cost function's residual and Jacobians (row-major, one per block) at `blocks`.
+struct Evaluation {
+  double residual[2];
+  std::vector<std::vector<double>> jacobians;
+};
+Evaluation Evaluate(const ceres::CostFunction& cost, const std::vector<double*>& blocks) {
+  Evaluation e;
+  std::vector<double*> pointers;
+  for (const int size : cost.parameter_block_sizes()) {
+    e.jacobians.emplace_back(2 * size);
+    pointers.push_back(e.jacobians.back().data());
+  }
+  EXPECT_TRUE(cost.Evaluate(blocks.data(), e.residual, pointers.data()));
+  return e;
+}
+
+// The residual with some leading blocks as constants equals the full rig residual, and its
+// Jacobians are the full one's for the remaining blocks.
+void ExpectSameAsRigResidual(const Evaluation& full, const Evaluation& part) {
+  EXPECT_NEAR(full.residual[0], part.residual[0], 1e-9);
+  EXPECT_NEAR(full.residual[1], part.residual[1], 1e-9);
+  const std::size_t skipped = full.jacobians.size() - part.jacobians.size();
+  for (std::size_t b = 0; b < part.jacobians.size(); ++b) {
+    const std::vector<double>& expected = full.jacobians[b + skipped];
+    ASSERT_EQ(part.jacobians[b].size(), expected.size());
+    for (std::size_t i = 0; i < expected.size(); ++i) {
+      EXPECT_NEAR(part.jacobians[b][i], expected[i], 1e-9 * std::max(1.0, std::abs(expected[i])))
+          << "block " << b << " entry " << i;
     }
   }
+}
+
+class HeldBlocks : public ::testing::Test {
+ protected:
+  std::array<double, kIntrinsicsSize> k = IntrinsicsBlock(FullCamera());
+  Eigen::Quaterniond sensor_q{Eigen::AngleAxisd(0.02, Eigen::Vector3d(0.1, 1, 0.2).normalized())};
+  Eigen::Vector3d sensor_t{-0.25, 0.003, 0.002};
+  Eigen::Quaterniond rig_q{Eigen::AngleAxisd(2.9, Eigen::Vector3d(1, 0.1, 0.05).normalized())};
+  Eigen::Vector3d rig_t{0.4, -0.2, 1.6}, point{0.3, 0.1, 0.05};
+  Eigen::Vector2d observed{650, 480};
+
+  Evaluation Full() {
+    const ceres::AutoDiffCostFunction<RigReprojection, 2, kIntrinsicsSize, 4, 3, 4, 3, 3> full(
+        new RigReprojection(observed));
+    return Evaluate(full, {k.data(), sensor_q.coeffs().data(), sensor_t.data(),
+                           rig_q.coeffs().data(), rig_t.data(), point.data()});
+  }
+};
+
+TEST_F(HeldBlocks, FixedCameraResidualIsTheRigResidualWithConstants) {
+  const ceres::AutoDiffCostFunction<FixedCameraReprojection, 2, 4, 3, 3> fixed(
+      new FixedCameraReprojection(k, sensor_q, sensor_t, observed));
+  ExpectSameAsRigResidual(Full(),
+                          Evaluate(fixed, {rig_q.coeffs().data(), rig_t.data(), point.data()}));
+}
+
+TEST_F(HeldBlocks, FixedIntrinsicsResidualIsTheRigResidualWithConstantIntrinsics) {
+  const ceres::AutoDiffCostFunction<FixedIntrinsicsRigReprojection, 2, 4, 3, 4, 3, 3> fixed(
+      new FixedIntrinsicsRigReprojection(k, observed));
+  ExpectSameAsRigResidual(Full(), Evaluate(fixed, {sensor_q.coeffs().data(), sensor_t.data(),
+                                                   rig_q.coeffs().data(), rig_t.data(),
+                                                   point.data()}));
 }
 
 }  // namespace

@@ -85,8 +85,9 @@ struct RigReprojection {
 };
 
 // RigReprojection with the intrinsics and sensor_from_rig as constants of the residual: what
-// bundle adjustment uses while they are held (the default), since automatic differentiation
-// would otherwise carry 29 derivatives where 10 (rig pose and point) vary.
+// bundle adjustment uses while they are held (the default; and for the left images, whose
+// sensor_from_rig is the identity, when only the rig is refined), since automatic
+// differentiation would otherwise carry 29 derivatives where 10 (rig pose and point) vary.
 struct FixedCameraReprojection {
   FixedCameraReprojection(const std::array<double, kIntrinsicsSize>& intrinsics,
                           const Eigen::Quaterniond& sensor_q, const Eigen::Vector3d& sensor_t,
@@ -109,6 +110,30 @@ struct FixedCameraReprojection {
   std::array<double, kIntrinsicsSize> intrinsics;
   Eigen::Vector4d sensor_q;  // x y z w
   Eigen::Vector3d sensor_t;
+  Eigen::Vector2d observed;
+};
+
+// RigReprojection with the intrinsics as constants of the residual: what bundle adjustment uses
+// for the right images when it refines right_from_left but holds the intrinsics (--refine-rig
+// alone): 17 derivatives where RigReprojection carries 29.
+struct FixedIntrinsicsRigReprojection {
+  FixedIntrinsicsRigReprojection(const std::array<double, kIntrinsicsSize>& intrinsics,
+                                 const Eigen::Vector2d& observed)
+      : intrinsics(intrinsics), observed(observed) {}
+
+  template <typename T>
+  bool operator()(const T* sensor_q, const T* sensor_t, const T* rig_q, const T* rig_t,
+                  const T* point, T* residual) const {
+    const Eigen::Map<const Eigen::Matrix<T, 3, 1>> ts(sensor_t), tr(rig_t), x(point);
+    const Eigen::Matrix<T, 3, 1> in_rig = RotateByQuaternion(rig_q, Eigen::Matrix<T, 3, 1>(x)) + tr;
+    const Eigen::Matrix<T, 3, 1> in_camera = RotateByQuaternion(sensor_q, in_rig) + ts;
+    const Eigen::Matrix<T, 2, 1> uv = ProjectWithIntrinsics(intrinsics.data(), in_camera);
+    residual[0] = uv.x() - T(observed.x());
+    residual[1] = uv.y() - T(observed.y());
+    return true;
+  }
+
+  std::array<double, kIntrinsicsSize> intrinsics;
   Eigen::Vector2d observed;
 };
 
