@@ -5,8 +5,8 @@ target_link_libraries(bench_colour PRIVATE benthic::colour benthic::image benthi
 benthic_warnings(bench_colour)
 
 add_executable(bench_stereo matching/bench_stereo.cc)
-target_link_libraries(bench_stereo PRIVATE benthic::matching benthic::image benthic::camera
-                      opencv_core opencv_calib3d)
+target_link_libraries(bench_stereo PRIVATE benthic::matching benthic::eval benthic::image
+                      benthic::camera opencv_core opencv_calib3d)
 benthic_warnings(bench_stereo)
 
 add_executable(bench_eval eval/bench_eval.cc)

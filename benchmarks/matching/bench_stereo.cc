@@ -6,6 +6,13 @@
 //       with the calibration the pipeline was given and with the true one; and the same for
 //       plain matching of the same features (ratio test and cross check through FLANN, then a
 //       RANSAC fundamental matrix by OpenCV's USAC)
+//   bench_stereo bias PROJECT SURVEY
+//       the systematic part of the verified matches' error: each match of a left image (whose
+//       gt/depth is known) is lifted to 3D with the true depth and moved into the other image
+//       with the true poses (gt/poses.txt) and calibration; the mean of (keypoint - that
+//       prediction) in pixels, and its component along the true image motion as a fraction of
+//       it (a flow bias of -0.001: the matches show 0.1 % less motion than there was), for stereo
+//       pairs and for pairs across frames by frame gap
 //   bench_stereo middlebury PROJECT GT_DISPARITY SCALE|auto
 //       a rectified pair matched in PROJECT: the fraction of matches whose disparity is within
 //       1 px of the ground truth (GT value x SCALE; auto: the median ratio of the matches'
@@ -22,6 +29,7 @@
 #include "benthic/camera/calibration.h"
 #include "benthic/camera/rig.h"
 #include "benthic/core/project.h"
+#include "benthic/eval/poses.h"
 #include "benthic/image/image.h"
 #include "benthic/matching/descriptor_matcher.h"
 #include "benthic/matching/stereo_check.h"
@@ -110,6 +118,98 @@ int Synth(const std::string& project_dir, const std::string& survey) {
   return 0;
 }
 
+// Sums of match residuals r against the ground truth and of the true motions f.
+struct Bias {
+  long matches = 0;
+  Eigen::Vector2d residual = Eigen::Vector2d::Zero();
+  double along = 0, motion = 0;  // sums of r . f and f . f
+  void Add(const Eigen::Vector2d& r, const Eigen::Vector2d& f) {
+    ++matches;
+    residual += r;
+    along += r.dot(f);
+    motion += f.dot(f);
+  }
+};
+
+int MatchBias(const std::string& project_dir, const std::string& survey) {
+  Project project = Project::Open(project_dir);
+  const Database& db = project.Db();
+  const StereoRig truth = ReadStereoCalibration({survey + "/gt/true_calibration.yaml"}, "m");
+  // Each image's true pose, by its name (eval/poses.h's rule: the frame is the name's last number).
+  std::vector<NamedPose> named;
+  for (const auto& image : db.ReadImages()) named.push_back({image.name, Rigid3d()});
+  std::map<std::string, PosePair> poses;
+  for (PosePair& p : MatchPoses(named, ReadGroundTruthPoses(survey + "/gt/poses.txt"),
+                                truth.right_from_left)) {
+    poses.emplace(p.name, std::move(p));
+  }
+  std::map<ImageId, const PosePair*> pose_of;
+  for (const auto& image : db.ReadImages()) {
+    const auto found = poses.find(image.name);
+    if (found != poses.end()) pose_of[image.image_id] = &found->second;
+  }
+  const auto is_left = [](const PosePair& p) { return p.name.find("left") != std::string::npos; };
+  std::map<int, DepthMap> depths;  // by frame
+  const auto depth_of = [&](const PosePair& p) -> const DepthMap& {
+    auto found = depths.find(p.frame);
+    if (found == depths.end()) {
+      const Image depth = ReadImage(survey + "/gt/depth/" + fs::path(p.name).stem().string() + ".tif");
+      found = depths.emplace(p.frame, DepthMap{depth.Width(), depth.Height(), depth.Pixels()}).first;
+    }
+    return found->second;
+  };
+  constexpr int kGaps = 6;  // frame gaps 1 .. 5, and 6 or more
+  Bias stereo, left_left[kGaps + 1], left_right[kGaps + 1];
+  for (const std::int64_t pair : db.ReadTwoViewGeometryPairIds()) {
+    auto [a, b] = ImageIdsFromPairId(pair);
+    if (!pose_of.count(a) || !pose_of.count(b)) continue;
+    bool swapped = false;
+    if (!is_left(*pose_of[a])) {
+      if (!is_left(*pose_of[b])) continue;
+      std::swap(a, b);
+      swapped = true;
+    }
+    const auto geometry = db.ReadTwoViewGeometry(a, b);
+    if (!geometry) continue;
+    const PosePair& pa = *pose_of[a];
+    const PosePair& pb = *pose_of[b];
+    const Camera& camera_b = is_left(pb) ? truth.left : truth.right;
+    const Rigid3d b_from_a = pb.gt_cam_from_world * pa.gt_cam_from_world.Inverse();
+    const DepthMap& depth = depth_of(pa);
+    const Keypoints ka = *db.ReadKeypoints(a), kb = *db.ReadKeypoints(b);
+    const int gap = std::min(std::abs(pa.frame - pb.frame), kGaps);
+    Bias& bias = gap == 0 ? stereo : is_left(pb) ? left_left[gap] : left_right[gap];
+    for (auto [i, j] : geometry->inliers) {
+      if (swapped) std::swap(i, j);
+      const Eigen::Vector2d xa(ka.data[i * ka.cols], ka.data[i * ka.cols + 1]);
+      const Eigen::Vector2d xb(kb.data[j * kb.cols], kb.data[j * kb.cols + 1]);
+      // Neighbouring depths more than 5 mm apart: an edge, where the depth is ambiguous.
+      const double z = BilinearDepth(depth, xa.x(), xa.y(), 0.005);
+      if (!std::isfinite(z)) continue;
+      const Eigen::Vector3d in_b = b_from_a * (CameraRayFromImage(truth.left, xa) * z);
+      if (in_b.z() <= 0) continue;
+      const Eigen::Vector2d predicted = ImageFromCamera(camera_b, in_b);
+      const Eigen::Vector2d r = xb - predicted;
+      if (r.norm() > 3) continue;  // a wrong match, not a bias
+      bias.Add(r, predicted - xa);
+    }
+  }
+  std::printf("| pairs | frame gap | matches | mean residual x (px) | mean residual y (px) | flow bias |\n");
+  std::printf("|---|---|---|---|---|---|\n");
+  const auto row = [](const char* pairs, const std::string& gap, const Bias& b) {
+    if (b.matches == 0) return;
+    std::printf("| %s | %s | %ld | %+.4f | %+.4f | %+.5f |\n", pairs, gap.c_str(), b.matches,
+                b.residual.x() / b.matches, b.residual.y() / b.matches, b.along / b.motion);
+  };
+  row("left-right", "0", stereo);
+  for (int g = 1; g <= kGaps; ++g) {
+    const std::string gap = g < kGaps ? std::to_string(g) : std::to_string(kGaps) + "+";
+    row("left-left", gap, left_left[g]);
+    row("left-right", gap, left_right[g]);
+  }
+  return 0;
+}
+
 int Middlebury(const std::string& project_dir, const std::string& gt_path, const std::string& scale_arg) {
   Project project = Project::Open(project_dir);
   const Database& db = project.Db();
@@ -155,9 +255,11 @@ int Middlebury(const std::string& project_dir, const std::string& gt_path, const
 int main(int argc, char** argv) {
   const std::string mode = argc > 1 ? argv[1] : "";
   if (mode == "synth" && argc == 4) return Synth(argv[2], argv[3]);
+  if (mode == "bias" && argc == 4) return MatchBias(argv[2], argv[3]);
   if (mode == "middlebury" && argc == 5) return Middlebury(argv[2], argv[3], argv[4]);
   std::fprintf(stderr,
                "usage: bench_stereo synth PROJECT SURVEY\n"
+               "       bench_stereo bias PROJECT SURVEY\n"
                "       bench_stereo middlebury PROJECT GT_DISPARITY SCALE|auto\n");
   return 2;
 }

@@ -21,12 +21,13 @@
 # tell the calibration's error from the reconstruction's. Then, on the same stereo database and matches: benthic-sfm (stereo) and colmap
 # mapper (CPU, same thread count); benthic-sfm --mode mono on the mono database. bench_sfm
 # compares each model's camera centres with gt/poses.txt after a rigid fit (scale 1) and after a
-# similarity fit. Scaling: benthic-sfm's wall time per frame on 100 and 500 frames of one
+# similarity fit. For the transect, bench_stereo bias gives the systematic part of the matches'
+# error against the true depth and poses. Scaling: benthic-sfm's wall time per frame on 100 and 500 frames of one
 # transect survey (the first 100 of its 500 frames, and all of them).
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
 "$root/tools/setup.sh" >/dev/null
-"$root/tools/build.sh" benthic-tools bench_sfm >/dev/null
+"$root/tools/build.sh" benthic-tools bench_sfm bench_stereo >/dev/null
 bin="$root/build/tools"
 bench="$root/build/benchmarks/bench_sfm"
 out="$root/build/benchmarks/sfm"
@@ -140,6 +141,10 @@ if wanted transect-highend; then
 prepare transect-highend transect-highend calibration.yaml 1 --pairs retrieval --retrieval-k 12 -- \
   --scene transect --rig highend --scale 0.5 --frames 100
 scene transect-highend transect-highend
+echo
+echo "transect-highend: the verified matches against the ground truth (bench_stereo bias)"
+echo
+"$root/build/benchmarks/bench_stereo" bias "$out/transect-highend-stereo" "$out/transect-highend"
 fi
 fi
 [[ ${PART:-all} == accuracy ]] && exit 0

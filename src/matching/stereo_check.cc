@@ -13,26 +13,49 @@ float DepthAt(const DepthMap& map, int x, int y) {
   return map.depth[static_cast<std::size_t>(y) * map.width + x];
 }
 
-// The ground truth seen at COLMAP pixel (u, v), judged against depth z with tolerance `tol`.
-double TruthNear(const DepthMap& map, double u, double v, double z, double tol) {
-  // Pixel centres are at integer + 0.5: the four around (u, v).
+// The four pixels around COLMAP pixel (u, v) (centres at integer + 0.5) and the bilinear
+// weights of (u, v) between them.
+struct Neighbours {
+  float d[4];  // (x0, y0), (x0 + 1, y0), (x0, y0 + 1), (x0 + 1, y0 + 1)
+  double fx, fy;
+};
+
+Neighbours Around(const DepthMap& map, double u, double v) {
   const double x = u - 0.5, y = v - 0.5;
   const int x0 = static_cast<int>(std::floor(x)), y0 = static_cast<int>(std::floor(y));
-  const double fx = x - x0, fy = y - y0;
-  const float d[4] = {DepthAt(map, x0, y0), DepthAt(map, x0 + 1, y0), DepthAt(map, x0, y0 + 1),
-                      DepthAt(map, x0 + 1, y0 + 1)};
-  const auto [lo, hi] = std::minmax({d[0], d[1], d[2], d[3]});
-  if (std::isfinite(lo) && std::isfinite(hi) && hi - lo <= tol) {
-    return (1 - fy) * ((1 - fx) * d[0] + fx * d[1]) + fy * ((1 - fx) * d[2] + fx * d[3]);
+  return {{DepthAt(map, x0, y0), DepthAt(map, x0 + 1, y0), DepthAt(map, x0, y0 + 1),
+           DepthAt(map, x0 + 1, y0 + 1)},
+          x - x0,
+          y - y0};
+}
+
+double Bilinear(const Neighbours& n, double tolerance) {
+  const auto [lo, hi] = std::minmax({n.d[0], n.d[1], n.d[2], n.d[3]});
+  if (!std::isfinite(lo) || !std::isfinite(hi) || hi - lo > tolerance) {
+    return std::numeric_limits<double>::quiet_NaN();
   }
+  return (1 - n.fy) * ((1 - n.fx) * n.d[0] + n.fx * n.d[1]) +
+         n.fy * ((1 - n.fx) * n.d[2] + n.fx * n.d[3]);
+}
+
+// The ground truth seen at COLMAP pixel (u, v), judged against depth z with tolerance `tol`:
+// bilinear where the four agree, else the one nearest to z (the pixel straddles an edge).
+double TruthNear(const DepthMap& map, double u, double v, double z, double tol) {
+  const Neighbours n = Around(map, u, v);
+  const double bilinear = Bilinear(n, tol);
+  if (std::isfinite(bilinear)) return bilinear;
   double best = std::numeric_limits<double>::quiet_NaN();
-  for (float c : d) {
+  for (float c : n.d) {
     if (std::isfinite(c) && (!std::isfinite(best) || std::abs(c - z) < std::abs(best - z))) best = c;
   }
   return best;
 }
 
 }  // namespace
+
+double BilinearDepth(const DepthMap& map, double u, double v, double tolerance) {
+  return Bilinear(Around(map, u, v), tolerance);
+}
 
 StereoCheck CheckStereoMatches(const StereoGeometry& g, const Keypoints& left,
                                const Keypoints& right, const FeatureMatches& matches,

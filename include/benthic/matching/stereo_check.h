@@ -30,6 +30,10 @@ struct StereoCheck {
   }
 };
 
+// The depth at COLMAP pixel (u, v): bilinear between the four nearest pixel centres when they
+// are all finite and within `tolerance` of each other, else NaN (nothing there, or an edge).
+double BilinearDepth(const DepthMap& map, double u, double v, double tolerance);
+
 StereoCheck CheckStereoMatches(const StereoGeometry& geometry, const Keypoints& left,
                                const Keypoints& right, const FeatureMatches& matches,
                                const DepthMap& truth, double disparity_sigma_px = 0.5,
