@@ -187,10 +187,10 @@ int MatchBias(const std::string& project_dir, const std::string& survey) {
       const double z = BilinearDepth(depth, xa.x(), xa.y(), 0.005);
       if (!std::isfinite(z)) continue;
       const Eigen::Vector3d in_b = b_from_a * (CameraRayFromImage(truth.left, xa) * z);
-      if (in_b.z() <= 0) continue;
+      if (!(in_b.z() > 0)) continue;
       const Eigen::Vector2d predicted = ImageFromCamera(camera_b, in_b);
       const Eigen::Vector2d r = xb - predicted;
-      if (r.norm() > 3) continue;  // a wrong match, not a bias
+      if (!(r.norm() <= 3)) continue;  // a wrong match (or no projection), not a bias
       bias.Add(r, predicted - xa);
     }
   }
