@@ -137,16 +137,15 @@ int MatchBias(const std::string& project_dir, const std::string& survey) {
   const StereoRig truth = ReadStereoCalibration({survey + "/gt/true_calibration.yaml"}, "m");
   // Each image's true pose, by its name (eval/poses.h's rule: the frame is the name's last number).
   std::vector<NamedPose> named;
-  for (const auto& image : db.ReadImages()) named.push_back({image.name, Rigid3d()});
-  std::map<std::string, PosePair> poses;
+  std::map<std::string, ImageId> id_of;
+  for (const auto& image : db.ReadImages()) {
+    named.push_back({image.name, Rigid3d()});
+    id_of.emplace(image.name, image.image_id);
+  }
+  std::map<ImageId, PosePair> pose_of;
   for (PosePair& p : MatchPoses(named, ReadGroundTruthPoses(survey + "/gt/poses.txt"),
                                 truth.right_from_left)) {
-    poses.emplace(p.name, std::move(p));
-  }
-  std::map<ImageId, const PosePair*> pose_of;
-  for (const auto& image : db.ReadImages()) {
-    const auto found = poses.find(image.name);
-    if (found != poses.end()) pose_of[image.image_id] = &found->second;
+    pose_of.emplace(id_of.at(p.name), std::move(p));
   }
   const auto is_left = [](const PosePair& p) { return p.name.find("left") != std::string::npos; };
   std::map<int, DepthMap> depths;  // by frame
@@ -164,15 +163,15 @@ int MatchBias(const std::string& project_dir, const std::string& survey) {
     auto [a, b] = ImageIdsFromPairId(pair);
     if (!pose_of.count(a) || !pose_of.count(b)) continue;
     bool swapped = false;
-    if (!is_left(*pose_of[a])) {
-      if (!is_left(*pose_of[b])) continue;
+    if (!is_left(pose_of.at(a))) {
+      if (!is_left(pose_of.at(b))) continue;
       std::swap(a, b);
       swapped = true;
     }
     const auto geometry = db.ReadTwoViewGeometry(a, b);
     if (!geometry) continue;
-    const PosePair& pa = *pose_of[a];
-    const PosePair& pb = *pose_of[b];
+    const PosePair& pa = pose_of.at(a);
+    const PosePair& pb = pose_of.at(b);
     const Camera& camera_b = is_left(pb) ? truth.left : truth.right;
     const Rigid3d b_from_a = pb.gt_cam_from_world * pa.gt_cam_from_world.Inverse();
     const DepthMap& depth = depth_of(pa);

@@ -49,6 +49,19 @@ Eigen::Matrix<T, 3, 1> RotateByQuaternion(const Q* q, const Eigen::Matrix<T, 3, 
   return v + T(q[3]) * t + u.cross(t);
 }
 
+// The pixel of world point `point` in the camera sensor_from_rig * rig_from_world. The intrinsics
+// k and the sensor's pose may be constants (double) while the rig pose and point are
+// differentiated, or all of one type.
+template <typename T, typename K, typename S>
+Eigen::Matrix<T, 2, 1> RigPixel(const K* k, const S* sensor_q, const S* sensor_t, const T* rig_q,
+                                const T* rig_t, const T* point) {
+  const Eigen::Map<const Eigen::Matrix<T, 3, 1>> tr(rig_t), x(point);
+  const Eigen::Matrix<T, 3, 1> in_rig = RotateByQuaternion(rig_q, Eigen::Matrix<T, 3, 1>(x)) + tr;
+  const Eigen::Matrix<T, 3, 1> ts =
+      Eigen::Matrix<T, 3, 1>(T(sensor_t[0]), T(sensor_t[1]), T(sensor_t[2]));
+  return ProjectWithIntrinsics(k, Eigen::Matrix<T, 3, 1>(RotateByQuaternion(sensor_q, in_rig) + ts));
+}
+
 struct Reprojection {
   explicit Reprojection(const Eigen::Vector2d& observed) : observed(observed) {}
 
@@ -72,10 +85,7 @@ struct RigReprojection {
   template <typename T>
   bool operator()(const T* intrinsics, const T* sensor_q, const T* sensor_t, const T* rig_q,
                   const T* rig_t, const T* point, T* residual) const {
-    const Eigen::Map<const Eigen::Matrix<T, 3, 1>> ts(sensor_t), tr(rig_t), x(point);
-    const Eigen::Matrix<T, 3, 1> in_rig = RotateByQuaternion(rig_q, Eigen::Matrix<T, 3, 1>(x)) + tr;
-    const Eigen::Matrix<T, 3, 1> in_camera = RotateByQuaternion(sensor_q, in_rig) + ts;
-    const Eigen::Matrix<T, 2, 1> uv = ProjectWithIntrinsics(intrinsics, in_camera);
+    const Eigen::Matrix<T, 2, 1> uv = RigPixel(intrinsics, sensor_q, sensor_t, rig_q, rig_t, point);
     residual[0] = uv.x() - T(observed.x());
     residual[1] = uv.y() - T(observed.y());
     return true;
@@ -97,11 +107,8 @@ struct FixedCameraReprojection {
 
   template <typename T>
   bool operator()(const T* rig_q, const T* rig_t, const T* point, T* residual) const {
-    const Eigen::Map<const Eigen::Matrix<T, 3, 1>> tr(rig_t), x(point);
-    const Eigen::Matrix<T, 3, 1> in_rig = RotateByQuaternion(rig_q, Eigen::Matrix<T, 3, 1>(x)) + tr;
-    const Eigen::Matrix<T, 3, 1> in_camera =
-        RotateByQuaternion(sensor_q.data(), in_rig) + sensor_t.cast<T>();
-    const Eigen::Matrix<T, 2, 1> uv = ProjectWithIntrinsics(intrinsics.data(), in_camera);
+    const Eigen::Matrix<T, 2, 1> uv =
+        RigPixel(intrinsics.data(), sensor_q.data(), sensor_t.data(), rig_q, rig_t, point);
     residual[0] = uv.x() - T(observed.x());
     residual[1] = uv.y() - T(observed.y());
     return true;
@@ -124,10 +131,8 @@ struct FixedIntrinsicsRigReprojection {
   template <typename T>
   bool operator()(const T* sensor_q, const T* sensor_t, const T* rig_q, const T* rig_t,
                   const T* point, T* residual) const {
-    const Eigen::Map<const Eigen::Matrix<T, 3, 1>> ts(sensor_t), tr(rig_t), x(point);
-    const Eigen::Matrix<T, 3, 1> in_rig = RotateByQuaternion(rig_q, Eigen::Matrix<T, 3, 1>(x)) + tr;
-    const Eigen::Matrix<T, 3, 1> in_camera = RotateByQuaternion(sensor_q, in_rig) + ts;
-    const Eigen::Matrix<T, 2, 1> uv = ProjectWithIntrinsics(intrinsics.data(), in_camera);
+    const Eigen::Matrix<T, 2, 1> uv =
+        RigPixel(intrinsics.data(), sensor_q, sensor_t, rig_q, rig_t, point);
     residual[0] = uv.x() - T(observed.x());
     residual[1] = uv.y() - T(observed.y());
     return true;
