@@ -12,7 +12,7 @@
 #include <cstdio>
 #include <exception>
 #include <string>
-#include <utility>
+#include <tuple>
 #include <vector>
 
 #include "benthic/camera/calibration.h"
@@ -39,16 +39,15 @@ int main(int argc, char** argv) {
     const benthic::Sim3d sim = benthic::FitCameraCentres(pairs, true);
     const double similar = benthic::ComparePoses(pairs, sim).position_rmse;
     if (per_camera) {
-      std::vector<std::pair<int, std::string>> order;
-      for (std::size_t i = 0; i < pairs.size(); ++i) order.emplace_back(pairs[i].frame, pairs[i].name);
-      std::sort(order.begin(), order.end());
-      for (const auto& [frame, name] : order) {
-        for (const benthic::PosePair& p : pairs) {
-          if (p.name != name) continue;
-          const Eigen::Vector3d error = sim * benthic::CameraCentre(p.model_cam_from_world) -
-                                        benthic::CameraCentre(p.gt_cam_from_world);
-          std::fprintf(stderr, "%d %s %.3f\n", frame, name.c_str(), 1000 * error.norm());
-        }
+      std::vector<const benthic::PosePair*> order;
+      for (const benthic::PosePair& p : pairs) order.push_back(&p);
+      std::sort(order.begin(), order.end(), [](const auto* a, const auto* b) {
+        return std::tie(a->frame, a->name) < std::tie(b->frame, b->name);
+      });
+      for (const benthic::PosePair* p : order) {
+        const Eigen::Vector3d error = sim * benthic::CameraCentre(p->model_cam_from_world) -
+                                      benthic::CameraCentre(p->gt_cam_from_world);
+        std::fprintf(stderr, "%d %s %.3f\n", p->frame, p->name.c_str(), 1000 * error.norm());
       }
     }
     std::printf("%zu | %.3f | %.2f | %.3f %% | %.2f | %.5f\n", pairs.size(), length, 1000 * rigid,
