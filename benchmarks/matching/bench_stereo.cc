@@ -13,6 +13,11 @@
 //       prediction) in pixels, and its component along the true image motion as a fraction of
 //       it (a flow bias of -0.001: the matches show 0.1 % less motion than there was), for stereo
 //       pairs and for pairs across frames by frame gap
+//   bench_stereo ideal PROJECT SURVEY SIGMA_PX
+//       rewrites PROJECT's keypoints in place (work on a copy): each track of the verified
+//       matches gets one true 3D point, and its keypoints are moved onto that point's true
+//       projections plus Gaussian noise of SIGMA_PX; the matches stay. A mapper run on the
+//       result has the same correspondences without the features' systematic error
 //   bench_stereo middlebury PROJECT GT_DISPARITY SCALE|auto
 //       a rectified pair matched in PROJECT: the fraction of matches whose disparity is within
 //       1 px of the ground truth (GT value x SCALE; auto: the median ratio of the matches'
@@ -24,6 +29,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <map>
+#include <numeric>
 #include <string>
 
 #include "benthic/camera/calibration.h"
@@ -33,6 +39,7 @@
 #include "benthic/image/image.h"
 #include "benthic/matching/descriptor_matcher.h"
 #include "benthic/matching/stereo_check.h"
+#include "benthic/synth/noise.h"
 
 namespace fs = std::filesystem;
 using namespace benthic;
@@ -131,32 +138,57 @@ struct Bias {
   }
 };
 
-int MatchBias(const std::string& project_dir, const std::string& survey) {
-  Project project = Project::Open(project_dir);
-  const Database& db = project.Db();
-  const StereoRig truth = ReadStereoCalibration({survey + "/gt/true_calibration.yaml"}, "m");
-  // Each image's true pose, by its name (eval/poses.h's rule: the frame is the name's last number).
-  std::vector<NamedPose> named;
-  std::map<std::string, ImageId> id_of;
-  for (const auto& image : db.ReadImages()) {
-    named.push_back({image.name, Rigid3d()});
-    id_of.emplace(image.name, image.image_id);
-  }
+// A survey's ground truth for a project's images: each image's true pose (by its name,
+// eval/poses.h's rule: the frame is the name's last number), camera, and its frame's depth.
+struct SurveyTruth {
+  StereoRig rig;
   std::map<ImageId, PosePair> pose_of;
-  for (PosePair& p : MatchPoses(named, ReadGroundTruthPoses(survey + "/gt/poses.txt"),
-                                truth.right_from_left)) {
-    pose_of.emplace(id_of.at(p.name), std::move(p));
+  std::string survey;
+  std::map<int, DepthMap> depths;  // by frame, read when first asked for
+
+  SurveyTruth(const Database& db, const std::string& survey_dir)
+      : rig(ReadStereoCalibration({survey_dir + "/gt/true_calibration.yaml"}, "m")),
+        survey(survey_dir) {
+    std::vector<NamedPose> named;
+    std::map<std::string, ImageId> id_of;
+    for (const auto& image : db.ReadImages()) {
+      named.push_back({image.name, Rigid3d()});
+      id_of.emplace(image.name, image.image_id);
+    }
+    for (PosePair& p : MatchPoses(named, ReadGroundTruthPoses(survey + "/gt/poses.txt"),
+                                  rig.right_from_left)) {
+      pose_of.emplace(id_of.at(p.name), std::move(p));
+    }
   }
-  const auto is_left = [](const PosePair& p) { return p.name.find("left") != std::string::npos; };
-  std::map<int, DepthMap> depths;  // by frame
-  const auto depth_of = [&](const PosePair& p) -> const DepthMap& {
+  static bool IsLeft(const PosePair& p) { return p.name.find("left") != std::string::npos; }
+  const Camera& CameraOf(const PosePair& p) const { return IsLeft(p) ? rig.left : rig.right; }
+  const DepthMap& DepthOf(const PosePair& p) {
     auto found = depths.find(p.frame);
     if (found == depths.end()) {
       const Image depth = ReadImage(survey + "/gt/depth/" + fs::path(p.name).stem().string() + ".tif");
       found = depths.emplace(p.frame, DepthMap{depth.Width(), depth.Height(), depth.Pixels()}).first;
     }
     return found->second;
-  };
+  }
+  // A left image's keypoint lifted with the true depth into the world; nullopt at a depth edge
+  // (neighbouring depths more than 5 mm apart, where the depth is ambiguous) or with no depth.
+  std::optional<Eigen::Vector3d> Lift(const PosePair& p, const Eigen::Vector2d& x) {
+    const double z = BilinearDepth(DepthOf(p), x.x(), x.y(), 0.005);
+    if (!std::isfinite(z)) return std::nullopt;
+    return p.gt_cam_from_world.Inverse() * (CameraRayFromImage(rig.left, x) * z);
+  }
+};
+
+Eigen::Vector2d KeypointAt(const Keypoints& k, std::size_t i) {
+  return {k.data[i * k.cols], k.data[i * k.cols + 1]};
+}
+
+int MatchBias(const std::string& project_dir, const std::string& survey) {
+  Project project = Project::Open(project_dir);
+  const Database& db = project.Db();
+  SurveyTruth truth(db, survey);
+  const auto& pose_of = truth.pose_of;
+  const auto is_left = SurveyTruth::IsLeft;
   constexpr int kGaps = 6;  // frame gaps 1 .. 5, and 6 or more
   Bias stereo, left_left[kGaps + 1], left_right[kGaps + 1];
   for (const std::int64_t pair : db.ReadTwoViewGeometryPairIds()) {
@@ -172,22 +204,17 @@ int MatchBias(const std::string& project_dir, const std::string& survey) {
     if (!geometry) continue;
     const PosePair& pa = pose_of.at(a);
     const PosePair& pb = pose_of.at(b);
-    const Camera& camera_b = is_left(pb) ? truth.left : truth.right;
-    const Rigid3d b_from_a = pb.gt_cam_from_world * pa.gt_cam_from_world.Inverse();
-    const DepthMap& depth = depth_of(pa);
     const Keypoints ka = *db.ReadKeypoints(a), kb = *db.ReadKeypoints(b);
     const int gap = std::min(std::abs(pa.frame - pb.frame), kGaps);
     Bias& bias = gap == 0 ? stereo : is_left(pb) ? left_left[gap] : left_right[gap];
     for (auto [i, j] : geometry->inliers) {
       if (swapped) std::swap(i, j);
-      const Eigen::Vector2d xa(ka.data[i * ka.cols], ka.data[i * ka.cols + 1]);
-      const Eigen::Vector2d xb(kb.data[j * kb.cols], kb.data[j * kb.cols + 1]);
-      // Neighbouring depths more than 5 mm apart: an edge, where the depth is ambiguous.
-      const double z = BilinearDepth(depth, xa.x(), xa.y(), 0.005);
-      if (!std::isfinite(z)) continue;
-      const Eigen::Vector3d in_b = b_from_a * (CameraRayFromImage(truth.left, xa) * z);
+      const Eigen::Vector2d xa = KeypointAt(ka, i), xb = KeypointAt(kb, j);
+      const auto world = truth.Lift(pa, xa);
+      if (!world) continue;
+      const Eigen::Vector3d in_b = pb.gt_cam_from_world * *world;
       if (!(in_b.z() > 0)) continue;
-      const Eigen::Vector2d predicted = ImageFromCamera(camera_b, in_b);
+      const Eigen::Vector2d predicted = ImageFromCamera(truth.CameraOf(pb), in_b);
       const Eigen::Vector2d r = xb - predicted;
       if (!(r.norm() <= 3)) continue;  // a wrong match (or no projection), not a bias
       bias.Add(r, predicted - xa);
@@ -206,6 +233,114 @@ int MatchBias(const std::string& project_dir, const std::string& survey) {
     row("left-left", gap, left_left[g]);
     row("left-right", gap, left_right[g]);
   }
+  return 0;
+}
+
+// Union-find over (image, keypoint) nodes.
+struct Forest {
+  std::vector<std::size_t> parent;
+  explicit Forest(std::size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), 0); }
+  std::size_t Root(std::size_t i) {
+    while (parent[i] != i) i = parent[i] = parent[parent[i]];
+    return i;
+  }
+  void Join(std::size_t a, std::size_t b) { parent[Root(a)] = Root(b); }
+};
+
+// Rewrites PROJECT's keypoints to ideal ones, in place: the tracks of its verified matches
+// (union-find over every pair's inliers, as benthic-sfm builds them) each get one true 3D
+// point, the first left-image keypoint of the track with a true depth lifted into the world,
+// and every keypoint of the track within 3 px of that point's true projection is moved onto
+// it, plus Gaussian noise of `sigma` px (a hash of the keypoint: the same input gives the same
+// output). The rest (wrong matches, tracks with no depth) stay as they were. The matches are unchanged, so
+// a mapper run on the result sees the same correspondences without the features' systematic
+// error: what is left of its error is the mapper's own.
+int Idealise(const std::string& project_dir, const std::string& survey, double sigma) {
+  Project project = Project::Open(project_dir);
+  Database& db = project.Db();
+  SurveyTruth truth(db, survey);
+  std::vector<ImageId> images;
+  std::map<ImageId, std::size_t> first;  // each image's first node
+  std::map<ImageId, Keypoints> keypoints;
+  std::size_t nodes = 0;
+  for (const auto& [id, pose] : truth.pose_of) {
+    auto k = db.ReadKeypoints(id);
+    if (!k) continue;
+    images.push_back(id);
+    first[id] = nodes;
+    nodes += static_cast<std::size_t>(k->rows);
+    keypoints.emplace(id, std::move(*k));
+  }
+  Forest forest(nodes);
+  for (const std::int64_t pair : db.ReadTwoViewGeometryPairIds()) {
+    const auto [a, b] = ImageIdsFromPairId(pair);
+    if (!first.count(a) || !first.count(b)) continue;
+    const auto geometry = db.ReadTwoViewGeometry(a, b);
+    if (!geometry) continue;
+    for (const auto& [i, j] : geometry->inliers) forest.Join(first[a] + i, first[b] + j);
+  }
+  // Each track's point, from its first left keypoint (images in id order) with a depth.
+  std::map<std::size_t, Eigen::Vector3d> point_of;
+  for (const ImageId id : images) {
+    const PosePair& pose = truth.pose_of.at(id);
+    if (!SurveyTruth::IsLeft(pose)) continue;
+    const Keypoints& k = keypoints.at(id);
+    for (std::size_t i = 0; i < static_cast<std::size_t>(k.rows); ++i) {
+      const std::size_t root = forest.Root(first[id] + i);
+      if (point_of.count(root)) continue;
+      if (auto world = truth.Lift(pose, KeypointAt(k, i))) point_of.emplace(root, *world);
+    }
+  }
+  std::map<std::size_t, int> size;  // keypoints of each track with a point
+  for (const ImageId id : images) {
+    for (int i = 0; i < keypoints.at(id).rows; ++i) {
+      const std::size_t root = forest.Root(first[id] + static_cast<std::size_t>(i));
+      if (point_of.count(root)) ++size[root];
+    }
+  }
+  long moved = 0, kept = 0, tracked = 0;
+  double shift = 0;  // sum of the distances of tracked keypoints from their ideal positions
+  Database::Transaction transaction(db);
+  for (const ImageId id : images) {
+    const PosePair& pose = truth.pose_of.at(id);
+    Keypoints& k = keypoints.at(id);
+    for (std::size_t i = 0; i < static_cast<std::size_t>(k.rows); ++i) {
+      const auto found = point_of.find(forest.Root(first[id] + i));
+      if (found == point_of.end()) continue;
+      const Eigen::Vector3d in_camera = pose.gt_cam_from_world * found->second;
+      const Eigen::Vector2d x = KeypointAt(k, i);
+      const Eigen::Vector2d ideal =
+          in_camera.z() > 0 ? ImageFromCamera(truth.CameraOf(pose), in_camera)
+                            : Eigen::Vector2d::Constant(std::numeric_limits<double>::quiet_NaN());
+      if (!((ideal - x).norm() <= 3)) {
+        ++kept;
+        continue;
+      }
+      // The noise is a function of the frame, the side and the keypoint's index, so projects
+      // with the same features (a stereo and a mono one) get the same noise.
+      const int side = SurveyTruth::IsLeft(pose) ? 0 : 1;
+      const auto index = static_cast<std::int64_t>(i);
+      const auto gauss = [&](int axis) {
+        return HashToGaussian(HashInts(7, pose.frame, side, index, 2 * axis),
+                              HashInts(7, pose.frame, side, index, 2 * axis + 1));
+      };
+      const Eigen::Vector2d noisy = ideal + sigma * Eigen::Vector2d(gauss(0), gauss(1));
+      if (size.at(found->first) > 1) {
+        shift += (ideal - x).norm();
+        ++tracked;
+      }
+      k.data[i * k.cols] = static_cast<float>(noisy.x());
+      k.data[i * k.cols + 1] = static_cast<float>(noisy.y());
+      ++moved;
+    }
+    db.WriteKeypoints(id, k);
+  }
+  transaction.Commit();
+  std::printf("%s: %zu tracks with a true point; %ld keypoints moved onto them, plus noise of "
+              "%.2f px (those in tracks of two or more were %.3f px from it on average); %ld left "
+              "(more than 3 px off)\n",
+              project_dir.c_str(), point_of.size(), moved, sigma, tracked ? shift / tracked : 0.0,
+              kept);
   return 0;
 }
 
@@ -255,10 +390,12 @@ int main(int argc, char** argv) {
   const std::string mode = argc > 1 ? argv[1] : "";
   if (mode == "synth" && argc == 4) return Synth(argv[2], argv[3]);
   if (mode == "bias" && argc == 4) return MatchBias(argv[2], argv[3]);
+  if (mode == "ideal" && argc == 5) return Idealise(argv[2], argv[3], std::stod(argv[4]));
   if (mode == "middlebury" && argc == 5) return Middlebury(argv[2], argv[3], argv[4]);
   std::fprintf(stderr,
                "usage: bench_stereo synth PROJECT SURVEY\n"
                "       bench_stereo bias PROJECT SURVEY\n"
+               "       bench_stereo ideal PROJECT SURVEY SIGMA_PX\n"
                "       bench_stereo middlebury PROJECT GT_DISPARITY SCALE|auto\n");
   return 2;
 }

@@ -22,8 +22,10 @@
 # mapper (CPU, same thread count); benthic-sfm --mode mono on the mono database. bench_sfm
 # compares each model's camera centres with gt/poses.txt after a rigid fit (scale 1) and after a
 # similarity fit. For the transect, bench_stereo bias gives the systematic part of the matches'
-# error against the true depth and poses. Scaling: benthic-sfm's wall time per frame on 100 and 500 frames of one
-# transect survey (the first 100 of its 500 frames, and all of them).
+# error against the true depth and poses, and bench_stereo ideal, the same databases with ideal
+# keypoints, the mappers' own error (ONLY=transect-highend-ideal, after a transect run).
+# Scaling: benthic-sfm's wall time per frame on 100 and 500 frames of one transect survey (the
+# first 100 of its 500 frames, and all of them).
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
 "$root/tools/setup.sh" >/dev/null
@@ -145,6 +147,29 @@ echo
 echo "transect-highend: the verified matches against the ground truth (bench_stereo bias)"
 echo
 "$root/build/benchmarks/bench_stereo" bias "$out/transect-highend-stereo" "$out/transect-highend"
+fi
+if wanted transect-highend-ideal; then
+# The mapper's own error: copies of the transect's two databases whose keypoints are moved onto
+# the true projections of their tracks' points, plus 0.1 px of noise (the same noise on the same
+# keypoint in both), the matches unchanged (bench_stereo ideal).
+echo
+echo "transect-highend with ideal keypoints (bench_stereo ideal, 0.1 px of noise)"
+echo
+echo "| survey, run | cameras | trajectory (m) | rigid RMSE (mm) | rigid / trajectory | similarity RMSE (mm) | similarity scale | wall (s) |"
+echo "|---|---|---|---|---|---|---|---|"
+for mode in stereo mono; do
+  if [[ ! -f "$out/transect-highend-$mode/database.db" ]]; then
+    echo "transect-highend-ideal needs the matched transect of an earlier run: $out/transect-highend-$mode" >&2
+    exit 2
+  fi
+  ideal="$out/transect-highend-ideal-$mode"
+  rm -rf "$ideal" && mkdir -p "$ideal"
+  cp "$out/transect-highend-$mode/database.db" "$ideal/"
+  ln -s "$out/transect-highend-$mode/images" "$ideal/images"
+  "$root/build/benchmarks/bench_stereo" ideal "$ideal" "$out/transect-highend" 0.1 >&2
+  t=$(seconds "$bin/benthic-sfm" --project "$ideal" --mode $mode --force "${quiet[@]}")
+  row "transect-highend ideal keypoints, benthic-sfm $mode" "$ideal/sparse" "$out/transect-highend" "$t"
+done
 fi
 fi
 [[ ${PART:-all} == accuracy ]] && exit 0
