@@ -6,7 +6,8 @@ benthic_warnings(bench_colour)
 
 add_executable(bench_stereo matching/bench_stereo.cc)
 target_link_libraries(bench_stereo PRIVATE benthic::matching benthic::eval benthic::image
-                      benthic::camera benthic::synth opencv_core opencv_calib3d)
+                      benthic::camera benthic::sfm benthic::synth opencv_core
+                      opencv_calib3d)
 benthic_warnings(bench_stereo)
 
 add_executable(bench_eval eval/bench_eval.cc)

@@ -29,7 +29,6 @@
 #include <cstdio>
 #include <filesystem>
 #include <map>
-#include <numeric>
 #include <string>
 
 #include "benthic/camera/calibration.h"
@@ -39,6 +38,8 @@
 #include "benthic/image/image.h"
 #include "benthic/matching/descriptor_matcher.h"
 #include "benthic/matching/stereo_check.h"
+#include "benthic/sfm/correspondences.h"
+#include "benthic/sfm/tracks.h"
 #include "benthic/synth/noise.h"
 
 namespace fs = std::filesystem;
@@ -171,11 +172,33 @@ struct SurveyTruth {
     return found->second;
   }
   // A left image's keypoint lifted with the true depth into the world; nullopt at a depth edge
-  // (neighbouring depths more than 5 mm apart, where the depth is ambiguous) or with no depth.
-  std::optional<Eigen::Vector3d> Lift(const PosePair& p, const Eigen::Vector2d& x) {
-    const double z = BilinearDepth(DepthOf(p), x.x(), x.y(), 0.005);
+  // (neighbouring depths more than `edge` metres apart, where the depth is ambiguous) or with
+  // no depth.
+  std::optional<Eigen::Vector3d> Lift(const PosePair& p, const Eigen::Vector2d& x, double edge) {
+    const double z = BilinearDepth(DepthOf(p), x.x(), x.y(), edge);
     if (!std::isfinite(z)) return std::nullopt;
     return p.gt_cam_from_world.Inverse() * (CameraRayFromImage(rig.left, x) * z);
+  }
+  // A right image's keypoint lifted with its frame's left depth map (only left images have
+  // one): the point t along its ray whose depth in the left camera is the map's depth where it
+  // projects, by Newton steps on t; nullopt where that does not settle to 1e-6 m.
+  std::optional<Eigen::Vector3d> LiftRight(const PosePair& p, const Eigen::Vector2d& x,
+                                           double edge) {
+    const Rigid3d left_from_right = rig.right_from_left.Inverse();
+    const Eigen::Vector3d origin = left_from_right.translation;
+    const Eigen::Vector3d direction = left_from_right.rotation * CameraRayFromImage(rig.right, x);
+    const DepthMap& map = DepthOf(p);
+    double t = BilinearDepth(map, x.x(), x.y(), edge);  // the left depth at the same pixel
+    for (int step = 0; step < 20 && std::isfinite(t); ++step) {
+      const Eigen::Vector3d in_left = origin + t * direction;
+      const Eigen::Vector2d u = ImageFromCamera(rig.left, in_left);
+      const double error = BilinearDepth(map, u.x(), u.y(), edge) - in_left.z();
+      if (std::abs(error) < 1e-6) {
+        return p.gt_cam_from_world.Inverse() * (rig.right_from_left * in_left);
+      }
+      t += error / direction.z();
+    }
+    return std::nullopt;
   }
 };
 
@@ -210,7 +233,7 @@ int MatchBias(const std::string& project_dir, const std::string& survey) {
     for (auto [i, j] : geometry->inliers) {
       if (swapped) std::swap(i, j);
       const Eigen::Vector2d xa = KeypointAt(ka, i), xb = KeypointAt(kb, j);
-      const auto world = truth.Lift(pa, xa);
+      const auto world = truth.Lift(pa, xa, 0.005);  // 5 mm: the depth must be exact here
       if (!world) continue;
       const Eigen::Vector3d in_b = pb.gt_cam_from_world * *world;
       if (!(in_b.z() > 0)) continue;
@@ -236,78 +259,48 @@ int MatchBias(const std::string& project_dir, const std::string& survey) {
   return 0;
 }
 
-// Union-find over (image, keypoint) nodes.
-struct Forest {
-  std::vector<std::size_t> parent;
-  explicit Forest(std::size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), 0); }
-  std::size_t Root(std::size_t i) {
-    while (parent[i] != i) i = parent[i] = parent[parent[i]];
-    return i;
-  }
-  void Join(std::size_t a, std::size_t b) { parent[Root(a)] = Root(b); }
-};
-
-// Rewrites PROJECT's keypoints to ideal ones, in place: the tracks of its verified matches
-// (union-find over every pair's inliers, as benthic-sfm builds them) each get one true 3D
-// point, the first left-image keypoint of the track with a true depth lifted into the world,
-// and every keypoint of the track within 3 px of that point's true projection is moved onto
-// it, plus Gaussian noise of `sigma` px (a hash of the keypoint: the same input gives the same
-// output). The rest (wrong matches, tracks with no depth) stay as they were. The matches are unchanged, so
-// a mapper run on the result sees the same correspondences without the features' systematic
-// error: what is left of its error is the mapper's own.
+// Rewrites PROJECT's keypoints to ideal ones, in place. benthic-sfm's own tracks (BuildTracks
+// over the pairs it would use) each get one true 3D point: the track's first left-image
+// keypoint with a true depth, lifted into the world (or, in a track with none, its first
+// right-image keypoint, lifted with the frame's left depth map). Every keypoint of the track within 3 px of
+// that point's true projection is moved onto it, plus Gaussian noise of `sigma` px (a hash of
+// the keypoint: the same input gives the same output). The rest (wrong matches, tracks with no
+// depth, keypoints in no track) stay as they were. The matches are unchanged, so a mapper run on
+// the result sees the same correspondences without the features' systematic error: what is left
+// of its error is the mapper's own.
 int Idealise(const std::string& project_dir, const std::string& survey, double sigma) {
   Project project = Project::Open(project_dir);
   Database& db = project.Db();
   SurveyTruth truth(db, survey);
-  std::vector<ImageId> images;
-  std::map<ImageId, std::size_t> first;  // each image's first node
+  // Mono input: the tracks do not depend on the mode, and every project has it.
+  const Tracks tracks = BuildTracks(ReadSfmInput(db, false, CorrespondenceOptions{}));
   std::map<ImageId, Keypoints> keypoints;
-  std::size_t nodes = 0;
-  for (const auto& [id, pose] : truth.pose_of) {
-    auto k = db.ReadKeypoints(id);
-    if (!k) continue;
-    images.push_back(id);
-    first[id] = nodes;
-    nodes += static_cast<std::size_t>(k->rows);
-    keypoints.emplace(id, std::move(*k));
+  for (const auto& [id, track] : tracks.track_of) {
+    if (truth.pose_of.count(id)) keypoints.emplace(id, *db.ReadKeypoints(id));
   }
-  Forest forest(nodes);
-  for (const std::int64_t pair : db.ReadTwoViewGeometryPairIds()) {
-    const auto [a, b] = ImageIdsFromPairId(pair);
-    if (!first.count(a) || !first.count(b)) continue;
-    const auto geometry = db.ReadTwoViewGeometry(a, b);
-    if (!geometry) continue;
-    for (const auto& [i, j] : geometry->inliers) forest.Join(first[a] + i, first[b] + j);
-  }
-  // Each track's point, from its first left keypoint (images in id order) with a depth.
-  std::map<std::size_t, Eigen::Vector3d> point_of;
-  for (const ImageId id : images) {
-    const PosePair& pose = truth.pose_of.at(id);
-    if (!SurveyTruth::IsLeft(pose)) continue;
-    const Keypoints& k = keypoints.at(id);
-    for (std::size_t i = 0; i < static_cast<std::size_t>(k.rows); ++i) {
-      const std::size_t root = forest.Root(first[id] + i);
-      if (point_of.count(root)) continue;
-      if (auto world = truth.Lift(pose, KeypointAt(k, i))) point_of.emplace(root, *world);
+  long moved = 0, kept = 0, no_point = 0;
+  double shift = 0;  // sum of the moved keypoints' distances from their ideal positions
+  for (const auto& elements : tracks.elements) {
+    std::optional<Eigen::Vector3d> point;
+    for (const bool left : {true, false}) {  // a left keypoint if any has a depth
+      for (const TrackElement& e : elements) {
+        const PosePair& pose = truth.pose_of.at(e.image_id);
+        if (point || SurveyTruth::IsLeft(pose) != left) continue;
+        const Eigen::Vector2d x = KeypointAt(keypoints.at(e.image_id), e.point2d_idx);
+        // Any point near the feature's will do (its projections must still come within 3 px of
+        // the keypoints): a steep surface (5 cm between neighbouring depths) is not an edge here.
+        point = left ? truth.Lift(pose, x, 0.05) : truth.LiftRight(pose, x, 0.05);
+      }
     }
-  }
-  std::map<std::size_t, int> size;  // keypoints of each track with a point
-  for (const ImageId id : images) {
-    for (int i = 0; i < keypoints.at(id).rows; ++i) {
-      const std::size_t root = forest.Root(first[id] + static_cast<std::size_t>(i));
-      if (point_of.count(root)) ++size[root];
+    if (!point) {
+      no_point += static_cast<long>(elements.size());
+      continue;
     }
-  }
-  long moved = 0, kept = 0, tracked = 0;
-  double shift = 0;  // sum of the distances of tracked keypoints from their ideal positions
-  Database::Transaction transaction(db);
-  for (const ImageId id : images) {
-    const PosePair& pose = truth.pose_of.at(id);
-    Keypoints& k = keypoints.at(id);
-    for (std::size_t i = 0; i < static_cast<std::size_t>(k.rows); ++i) {
-      const auto found = point_of.find(forest.Root(first[id] + i));
-      if (found == point_of.end()) continue;
-      const Eigen::Vector3d in_camera = pose.gt_cam_from_world * found->second;
+    for (const TrackElement& e : elements) {
+      const PosePair& pose = truth.pose_of.at(e.image_id);
+      Keypoints& k = keypoints.at(e.image_id);
+      const std::size_t i = e.point2d_idx;
+      const Eigen::Vector3d in_camera = pose.gt_cam_from_world * *point;
       const Eigen::Vector2d x = KeypointAt(k, i);
       const Eigen::Vector2d ideal =
           in_camera.z() > 0 ? ImageFromCamera(truth.CameraOf(pose), in_camera)
@@ -325,22 +318,20 @@ int Idealise(const std::string& project_dir, const std::string& survey, double s
                               HashInts(7, pose.frame, side, index, 2 * axis + 1));
       };
       const Eigen::Vector2d noisy = ideal + sigma * Eigen::Vector2d(gauss(0), gauss(1));
-      if (size.at(found->first) > 1) {
-        shift += (ideal - x).norm();
-        ++tracked;
-      }
+      shift += (ideal - x).norm();
       k.data[i * k.cols] = static_cast<float>(noisy.x());
       k.data[i * k.cols + 1] = static_cast<float>(noisy.y());
       ++moved;
     }
-    db.WriteKeypoints(id, k);
   }
+  Database::Transaction transaction(db);
+  for (const auto& [id, k] : keypoints) db.WriteKeypoints(id, k);
   transaction.Commit();
-  std::printf("%s: %zu tracks with a true point; %ld keypoints moved onto them, plus noise of "
-              "%.2f px (those in tracks of two or more were %.3f px from it on average); %ld left "
-              "(more than 3 px off)\n",
-              project_dir.c_str(), point_of.size(), moved, sigma, tracked ? shift / tracked : 0.0,
-              kept);
+  std::printf("%s: %zu tracks; %ld keypoints moved onto their track's true point, plus noise of "
+              "%.2f px (they were %.3f px from it on average); left as they were: %ld more than "
+              "3 px off, %ld in tracks with no true depth\n",
+              project_dir.c_str(), tracks.elements.size(), moved, sigma,
+              moved ? shift / moved : 0.0, kept, no_point);
   return 0;
 }
 
