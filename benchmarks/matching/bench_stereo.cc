@@ -260,9 +260,9 @@ int MatchBias(const std::string& project_dir, const std::string& survey) {
 }
 
 // Rewrites PROJECT's keypoints to ideal ones, in place. benthic-sfm's own tracks (BuildTracks
-// over the pairs it would use) each get one true 3D point: the track's first left-image
-// keypoint with a true depth, lifted into the world (or, in a track with none, its first
-// right-image keypoint, lifted with the frame's left depth map). Every keypoint of the track within 3 px of
+// over the pairs it would use) each get one true 3D point: of its keypoints lifted into the
+// world with the true depth (gt/depth is the left images'; a right keypoint is lifted with its
+// frame's left map), the one whose projections agree with the most of the track's keypoints. Every keypoint of the track within 3 px of
 // that point's true projection is moved onto it, plus Gaussian noise of `sigma` px (a hash of
 // the keypoint: the same input gives the same output). The rest (wrong matches, tracks with no
 // depth, keypoints in no track) stay as they were. The matches are unchanged, so a mapper run on
@@ -281,30 +281,44 @@ int Idealise(const std::string& project_dir, const std::string& survey, double s
   long moved = 0, kept = 0, no_point = 0;
   double shift = 0;  // sum of the moved keypoints' distances from their ideal positions
   for (const auto& elements : tracks.elements) {
+    // The point whose projections come within 3 px of the most keypoints of the track, from
+    // every keypoint that lifts (left ones with their depth, right ones with the left depth
+    // map; a depth on a surface as steep as 5 cm between neighbouring pixels counts, though
+    // across an occluding edge it is a blend and the point floats between the two surfaces,
+    // which the count then rejects). Ties go to the first: left images first, in id order.
+    const auto projection = [&](const TrackElement& e, const Eigen::Vector3d& world) {
+      const PosePair& pose = truth.pose_of.at(e.image_id);
+      const Eigen::Vector3d in_camera = pose.gt_cam_from_world * world;
+      return in_camera.z() > 0
+                 ? ImageFromCamera(truth.CameraOf(pose), in_camera)
+                 : Eigen::Vector2d::Constant(std::numeric_limits<double>::quiet_NaN());
+    };
     std::optional<Eigen::Vector3d> point;
-    for (const bool left : {true, false}) {  // a left keypoint if any has a depth
+    int best = 0;
+    for (const bool left : {true, false}) {
       for (const TrackElement& e : elements) {
         const PosePair& pose = truth.pose_of.at(e.image_id);
-        if (point || SurveyTruth::IsLeft(pose) != left) continue;
+        if (SurveyTruth::IsLeft(pose) != left) continue;
         const Eigen::Vector2d x = KeypointAt(keypoints.at(e.image_id), e.point2d_idx);
-        // Any point near the feature's will do (its projections must still come within 3 px of
-        // the keypoints): a steep surface (5 cm between neighbouring depths) is not an edge here.
-        point = left ? truth.Lift(pose, x, 0.05) : truth.LiftRight(pose, x, 0.05);
+        const auto world = left ? truth.Lift(pose, x, 0.05) : truth.LiftRight(pose, x, 0.05);
+        if (!world) continue;
+        int near = 0;
+        for (const TrackElement& other : elements) {
+          const Eigen::Vector2d y = KeypointAt(keypoints.at(other.image_id), other.point2d_idx);
+          near += (projection(other, *world) - y).norm() <= 3;
+        }
+        if (near > best) {
+          best = near;
+          point = world;
+        }
       }
-    }
-    if (!point) {
-      no_point += static_cast<long>(elements.size());
-      continue;
     }
     for (const TrackElement& e : elements) {
       const PosePair& pose = truth.pose_of.at(e.image_id);
       Keypoints& k = keypoints.at(e.image_id);
       const std::size_t i = e.point2d_idx;
-      const Eigen::Vector3d in_camera = pose.gt_cam_from_world * *point;
       const Eigen::Vector2d x = KeypointAt(k, i);
-      const Eigen::Vector2d ideal =
-          in_camera.z() > 0 ? ImageFromCamera(truth.CameraOf(pose), in_camera)
-                            : Eigen::Vector2d::Constant(std::numeric_limits<double>::quiet_NaN());
+      const Eigen::Vector2d ideal = projection(e, *point);
       if (!((ideal - x).norm() <= 3)) {
         ++kept;
         continue;
