@@ -262,9 +262,10 @@ int MatchBias(const std::string& project_dir, const std::string& survey) {
 // Rewrites PROJECT's keypoints to ideal ones, in place. benthic-sfm's own tracks (BuildTracks
 // over the pairs it would use) each get one true 3D point: of its keypoints lifted into the
 // world with the true depth (gt/depth is the left images'; a right keypoint is lifted with its
-// frame's left map), the one whose projections agree with the most of the track's keypoints. Every keypoint of the track within 3 px of
-// that point's true projection is moved onto it, plus Gaussian noise of `sigma` px (a hash of
-// the keypoint: the same input gives the same output). The rest (wrong matches, tracks with no
+// frame's left map), the one whose projections agree with the most of the track's keypoints.
+// Every keypoint of the track within 3 px of that point's true projection is moved onto it,
+// plus Gaussian noise of `sigma` px (a hash of the keypoint: the same input gives the same
+// output). The rest (wrong matches, tracks with no
 // depth, keypoints in no track) stay as they were. The matches are unchanged, so a mapper run on
 // the result sees the same correspondences without the features' systematic error: what is left
 // of its error is the mapper's own.
@@ -312,6 +313,10 @@ int Idealise(const std::string& project_dir, const std::string& survey, double s
           point = world;
         }
       }
+    }
+    if (!point) {
+      no_point += static_cast<long>(elements.size());
+      continue;
     }
     for (const TrackElement& e : elements) {
       const PosePair& pose = truth.pose_of.at(e.image_id);
