@@ -279,6 +279,14 @@ int Idealise(const std::string& project_dir, const std::string& survey, double s
   for (const auto& [id, track] : tracks.track_of) {
     if (truth.pose_of.count(id)) keypoints.emplace(id, *db.ReadKeypoints(id));
   }
+  // A track element's true projection of a world point (NaN behind the camera).
+  const auto projection = [&](const TrackElement& e, const Eigen::Vector3d& world) {
+    const PosePair& pose = truth.pose_of.at(e.image_id);
+    const Eigen::Vector3d in_camera = pose.gt_cam_from_world * world;
+    return in_camera.z() > 0
+               ? ImageFromCamera(truth.CameraOf(pose), in_camera)
+               : Eigen::Vector2d::Constant(std::numeric_limits<double>::quiet_NaN());
+  };
   long moved = 0, kept = 0, no_point = 0;
   double shift = 0;  // sum of the moved keypoints' distances from their ideal positions
   for (const auto& elements : tracks.elements) {
@@ -287,13 +295,6 @@ int Idealise(const std::string& project_dir, const std::string& survey, double s
     // map; a depth on a surface as steep as 5 cm between neighbouring pixels counts, though
     // across an occluding edge it is a blend and the point floats between the two surfaces,
     // which the count then rejects). Ties go to the first: left images first, in id order.
-    const auto projection = [&](const TrackElement& e, const Eigen::Vector3d& world) {
-      const PosePair& pose = truth.pose_of.at(e.image_id);
-      const Eigen::Vector3d in_camera = pose.gt_cam_from_world * world;
-      return in_camera.z() > 0
-                 ? ImageFromCamera(truth.CameraOf(pose), in_camera)
-                 : Eigen::Vector2d::Constant(std::numeric_limits<double>::quiet_NaN());
-    };
     std::optional<Eigen::Vector3d> point;
     int best = 0;
     for (const bool left : {true, false}) {
