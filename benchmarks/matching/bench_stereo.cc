@@ -6,13 +6,15 @@
 //       with the calibration the pipeline was given and with the true one; and the same for
 //       plain matching of the same features (ratio test and cross check through FLANN, then a
 //       RANSAC fundamental matrix by OpenCV's USAC)
-//   bench_stereo bias PROJECT SURVEY
+//   bench_stereo bias PROJECT SURVEY [CELLS]
 //       the systematic part of the verified matches' error: each match of a left image (whose
 //       gt/depth is known) is lifted to 3D with the true depth and moved into the other image
 //       with the true poses (gt/poses.txt) and calibration; the mean of (keypoint - that
 //       prediction) in pixels, and its component along the true image motion as a fraction of
 //       it (a flow bias of -0.001: the matches show 0.1 % less motion than there was), for stereo
-//       pairs and for pairs across frames by frame gap
+//       pairs and for pairs across frames by frame gap. With CELLS, also the stereo and the
+//       gap-one left-left matches' mean residuals on a CELLS x CELLS grid over the left image and
+//       by the left keypoint's scale
 //   bench_stereo ideal PROJECT SURVEY SIGMA_PX
 //       rewrites PROJECT's keypoints in place (work on a copy): each track of the verified
 //       matches gets one true 3D point, and its keypoints are moved onto that point's true
@@ -206,7 +208,60 @@ Eigen::Vector2d KeypointAt(const Keypoints& k, std::size_t i) {
   return {k.data[i * k.cols], k.data[i * k.cols + 1]};
 }
 
-int MatchBias(const std::string& project_dir, const std::string& survey) {
+// Where the bias is: the mean residuals of one class of matches by the position of their left
+// keypoint on a cells x cells grid over the image, and by that keypoint's scale.
+struct BiasMap {
+  int cells;
+  double width, height;
+  std::vector<Bias> grid;
+  static constexpr double kScaleBands[] = {1, 1.5, 2, 3, 4.5, 6, 12};  // px, COLMAP scale (size / 2)
+  Bias by_scale[std::size(kScaleBands) + 1];
+  BiasMap(int cells, const Camera& camera)
+      : cells(cells), width(camera.width), height(camera.height), grid(cells * cells) {}
+  void Add(const Eigen::Vector2d& at, double scale, const Eigen::Vector2d& r,
+           const Eigen::Vector2d& f) {
+    const int cx = std::clamp(static_cast<int>(at.x() / width * cells), 0, cells - 1);
+    const int cy = std::clamp(static_cast<int>(at.y() / height * cells), 0, cells - 1);
+    grid[cy * cells + cx].Add(r, f);
+    int band = 0;
+    while (band < static_cast<int>(std::size(kScaleBands)) && scale >= kScaleBands[band]) ++band;
+    by_scale[band].Add(r, f);
+  }
+  void Print(const char* what) const {
+    for (int axis = 0; axis < 2; ++axis) {
+      std::printf("\n%s: mean residual %c (px) by the left keypoint's place, %d x %d cells\n\n", what,
+                  axis == 0 ? 'x' : 'y', cells, cells);
+      std::printf("|");
+      for (int c = 0; c <= cells; ++c) std::printf(" |");
+      std::printf("\n|");
+      for (int c = 0; c <= cells; ++c) std::printf("---|");
+      std::printf("\n");
+      for (int y = 0; y < cells; ++y) {
+        std::printf("| row %d |", y);
+        for (int x = 0; x < cells; ++x) {
+          const Bias& b = grid[y * cells + x];
+          if (b.matches < 100) std::printf(" |");
+          else std::printf(" %+.4f |", b.residual[axis] / b.matches);
+        }
+        std::printf("\n");
+      }
+    }
+    std::printf("\n%s: by the left keypoint's scale\n\n", what);
+    std::printf("| scale (px) | matches | mean residual x (px) | mean residual y (px) | flow bias |\n");
+    std::printf("|---|---|---|---|---|\n");
+    for (std::size_t band = 0; band <= std::size(kScaleBands); ++band) {
+      const Bias& b = by_scale[band];
+      if (b.matches == 0) continue;
+      const std::string from = band == 0 ? "0" : std::to_string(kScaleBands[band - 1]);
+      const std::string to = band == std::size(kScaleBands) ? "" : std::to_string(kScaleBands[band]);
+      std::printf("| %.4s - %.4s | %ld | %+.4f | %+.4f | %+.5f |\n", from.c_str(), to.c_str(),
+                  b.matches, b.residual.x() / b.matches, b.residual.y() / b.matches,
+                  b.along / b.motion);
+    }
+  }
+};
+
+int MatchBias(const std::string& project_dir, const std::string& survey, int cells) {
   Project project = Project::Open(project_dir);
   const Database& db = project.Db();
   SurveyTruth truth(db, survey);
@@ -214,6 +269,7 @@ int MatchBias(const std::string& project_dir, const std::string& survey) {
   const auto is_left = SurveyTruth::IsLeft;
   constexpr int kGaps = 6;  // frame gaps 1 .. 5, and 6 or more
   Bias stereo, left_left[kGaps + 1], left_right[kGaps + 1];
+  BiasMap stereo_map(cells, truth.rig.left), gap_one_map(cells, truth.rig.left);
   for (const std::int64_t pair : db.ReadTwoViewGeometryPairIds()) {
     auto [a, b] = ImageIdsFromPairId(pair);
     if (!pose_of.count(a) || !pose_of.count(b)) continue;
@@ -241,6 +297,10 @@ int MatchBias(const std::string& project_dir, const std::string& survey) {
       const Eigen::Vector2d r = xb - predicted;
       if (!(r.norm() <= 3)) continue;  // a wrong match (or no projection), not a bias
       bias.Add(r, predicted - xa);
+      if (cells > 0 && (gap == 0 || (gap == 1 && is_left(pb)))) {
+        const double scale = std::hypot(ka.data[i * ka.cols + 2], ka.data[i * ka.cols + 4]);
+        (gap == 0 ? stereo_map : gap_one_map).Add(xa, scale, r, predicted - xa);
+      }
     }
   }
   std::printf("| pairs | frame gap | matches | mean residual x (px) | mean residual y (px) | flow bias |\n");
@@ -255,6 +315,10 @@ int MatchBias(const std::string& project_dir, const std::string& survey) {
     const std::string gap = g < kGaps ? std::to_string(g) : std::to_string(kGaps) + "+";
     row("left-left", gap, left_left[g]);
     row("left-right", gap, left_right[g]);
+  }
+  if (cells > 0) {
+    stereo_map.Print("left-right, frame gap 0");
+    gap_one_map.Print("left-left, frame gap 1");
   }
   return 0;
 }
@@ -400,12 +464,14 @@ int Middlebury(const std::string& project_dir, const std::string& gt_path, const
 int main(int argc, char** argv) {
   const std::string mode = argc > 1 ? argv[1] : "";
   if (mode == "synth" && argc == 4) return Synth(argv[2], argv[3]);
-  if (mode == "bias" && argc == 4) return MatchBias(argv[2], argv[3]);
+  if (mode == "bias" && (argc == 4 || argc == 5)) {
+    return MatchBias(argv[2], argv[3], argc == 5 ? std::stoi(argv[4]) : 0);
+  }
   if (mode == "ideal" && argc == 5) return Idealise(argv[2], argv[3], std::stod(argv[4]));
   if (mode == "middlebury" && argc == 5) return Middlebury(argv[2], argv[3], argv[4]);
   std::fprintf(stderr,
                "usage: bench_stereo synth PROJECT SURVEY\n"
-               "       bench_stereo bias PROJECT SURVEY\n"
+               "       bench_stereo bias PROJECT SURVEY [CELLS]\n"
                "       bench_stereo ideal PROJECT SURVEY SIGMA_PX\n"
                "       bench_stereo middlebury PROJECT GT_DISPARITY SCALE|auto\n");
   return 2;
