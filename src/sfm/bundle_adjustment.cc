@@ -1,5 +1,6 @@
 #include <ceres/ceres.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "benthic/core/error.h"
@@ -11,6 +12,7 @@ void BundleOptions::Check() const {
   if (!(loss_px > 0)) throw BadInput("--ba-loss must be positive (pixels)");
   if (max_iterations < 1) throw BadInput("--ba-iterations must be at least 1");
   if (threads < 1) throw BadInput("--ba-threads must be at least 1");
+  if (!(scale_sigma_px >= 0)) throw BadInput("--ba-scale-sigma must be 0 (off) or positive (pixels)");
   if (!(focal_prior > 0) || !(distortion_prior > 0)) {
     throw BadInput("--focal-prior and --distortion-prior must be positive");
   }
@@ -36,6 +38,9 @@ class Problem {
     Rigid3d& rig = state_.rig_from_world.at(slot.frame_id);
     double* k = state_.intrinsics.at(state_.Input().images.at(image).camera_id).data();
     const Eigen::Vector2d& observed = state_.Keypoint(e);
+    const double weight = options_.scale_sigma_px > 0
+                              ? 1 / std::max(1.0, state_.KeypointScale(e) / options_.scale_sigma_px)
+                              : 1.0;
     // Held blocks enter as constants of the residual where they can: automatic differentiation
     // carries a derivative for every number of every block, held or not.
     if (!options_.refine_intrinsics && (!options_.refine_rig || slot.sensor == 0)) {
@@ -44,28 +49,29 @@ class Problem {
           new ceres::AutoDiffCostFunction<FixedCameraReprojection, 2, 4, 3, 3>(
               new FixedCameraReprojection(
                   state_.intrinsics.at(state_.Input().images.at(image).camera_id),
-                  sensor.rotation, sensor.translation, observed)),
+                  sensor.rotation, sensor.translation, observed, weight)),
           loss_.get(), rig.rotation.coeffs().data(), rig.translation.data(), point.xyz.data());
     } else if (!options_.refine_intrinsics) {
       Rigid3d& sensor = state_.right_from_left.at(state_.Input().frames.at(slot.frame_id).rig_id);
       problem_->AddResidualBlock(
           new ceres::AutoDiffCostFunction<FixedIntrinsicsRigReprojection, 2, 4, 3, 4, 3, 3>(
               new FixedIntrinsicsRigReprojection(
-                  state_.intrinsics.at(state_.Input().images.at(image).camera_id), observed)),
+                  state_.intrinsics.at(state_.Input().images.at(image).camera_id), observed,
+                  weight)),
           loss_.get(), sensor.rotation.coeffs().data(), sensor.translation.data(),
           rig.rotation.coeffs().data(), rig.translation.data(), point.xyz.data());
       rigs_.insert(state_.Input().frames.at(slot.frame_id).rig_id);
     } else if (slot.sensor == 0) {
       problem_->AddResidualBlock(
           new ceres::AutoDiffCostFunction<Reprojection, 2, kIntrinsicsSize, 4, 3, 3>(
-              new Reprojection(observed)),
+              new Reprojection(observed, weight)),
           loss_.get(), k, rig.rotation.coeffs().data(), rig.translation.data(), point.xyz.data());
       cameras_.insert(state_.Input().images.at(image).camera_id);
     } else {
       Rigid3d& sensor = state_.right_from_left.at(state_.Input().frames.at(slot.frame_id).rig_id);
       problem_->AddResidualBlock(
           new ceres::AutoDiffCostFunction<RigReprojection, 2, kIntrinsicsSize, 4, 3, 4, 3, 3>(
-              new RigReprojection(observed)),
+              new RigReprojection(observed, weight)),
           loss_.get(), k, sensor.rotation.coeffs().data(), sensor.translation.data(),
           rig.rotation.coeffs().data(), rig.translation.data(), point.xyz.data());
       cameras_.insert(state_.Input().images.at(image).camera_id);

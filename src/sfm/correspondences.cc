@@ -1,5 +1,7 @@
 #include "benthic/sfm/correspondences.h"
 
+#include <cmath>
+
 #include "benthic/camera/rig.h"
 #include "benthic/core/error.h"
 
@@ -12,6 +14,21 @@ std::vector<Eigen::Vector2d> KeypointPositions(const Keypoints& keypoints) {
     points[i] = {keypoints.data[i * keypoints.cols], keypoints.data[i * keypoints.cols + 1]};
   }
   return points;
+}
+
+// A keypoint's scale as COLMAP reads it: the mean length of its affine shape's two columns
+// (6 columns), the scale column (4), or 1 when the database holds positions only.
+std::vector<float> KeypointScales(const Keypoints& keypoints) {
+  std::vector<float> scales(keypoints.rows, 1.0f);
+  for (int i = 0; i < keypoints.rows; ++i) {
+    const float* k = &keypoints.data[i * keypoints.cols];
+    if (keypoints.cols == 6) {
+      scales[i] = 0.5f * (std::hypot(k[2], k[4]) + std::hypot(k[3], k[5]));
+    } else if (keypoints.cols == 4) {
+      scales[i] = k[2];
+    }
+  }
+  return scales;
 }
 
 void ReadFrames(const Database& db, bool stereo, SfmInput& input) {
@@ -86,7 +103,8 @@ SfmInput ReadSfmInput(const Database& db, bool stereo, const CorrespondenceOptio
     const auto keypoints = db.ReadKeypoints(row.image_id);
     if (!keypoints || keypoints->rows == 0) continue;
     input.images[row.image_id] =
-        SfmImage{row.image_id, row.camera_id, FrameId(), row.name, KeypointPositions(*keypoints)};
+        SfmImage{row.image_id, row.camera_id, FrameId(), row.name, KeypointPositions(*keypoints),
+                 KeypointScales(*keypoints)};
   }
   ReadFrames(db, stereo, input);
   ReadPairs(db, options, input);

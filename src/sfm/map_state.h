@@ -43,6 +43,10 @@ class MapState {
   const Eigen::Vector2d& Keypoint(const TrackElement& e) const {
     return input_.images.at(e.image_id).keypoints[e.point2d_idx];
   }
+  double KeypointScale(const TrackElement& e) const {
+    const auto& scales = input_.images.at(e.image_id).scales;
+    return e.point2d_idx < scales.size() ? scales[e.point2d_idx] : 1.0;
+  }
   // The reprojection error (pixels) of `xyz` in the element's image; +inf behind the camera.
   double ReprojectionError(const TrackElement& e, const Eigen::Vector3d& xyz) const;
 

@@ -35,6 +35,9 @@ void SfmOptions::Register(OptionRegistry& r) {
   r.Add("max-models", &mapper.max_models, "models started before the rest is given up");
   r.Add("min-model-frames", &mapper.min_model_frames, "smaller models are dropped");
   r.Add("ba-loss", &mapper.bundle.loss_px, "scale of bundle adjustment's Cauchy loss, pixels");
+  r.Add("ba-scale-sigma", &mapper.bundle.scale_sigma_px,
+        "bundle adjustment divides an observation's residual by max(1, its keypoint's scale / "
+        "this, pixels): keypoints of coarse scales weigh less; 0 weighs all alike");
   r.Add("ba-iterations", &mapper.bundle.max_iterations,
         "Levenberg-Marquardt iterations of each bundle adjustment");
   r.Add("refine-intrinsics", &mapper.bundle.refine_intrinsics,

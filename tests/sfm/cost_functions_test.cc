@@ -165,5 +165,44 @@ TEST_F(HeldBlocks, FixedIntrinsicsResidualIsTheRigResidualWithConstantIntrinsics
                                                    point.data()}));
 }
 
+// A weight multiplies the residual and every Jacobian entry, in each of the rig residuals.
+TEST_F(HeldBlocks, WeightScalesTheResidualAndItsJacobians) {
+  constexpr double w = 0.125;
+  const auto expect_scaled = [&](const Evaluation& plain, const Evaluation& weighted) {
+    for (int i = 0; i < 2; ++i) EXPECT_NEAR(weighted.residual[i], w * plain.residual[i], 1e-12);
+    ASSERT_EQ(plain.jacobians.size(), weighted.jacobians.size());
+    for (std::size_t b = 0; b < plain.jacobians.size(); ++b) {
+      for (std::size_t i = 0; i < plain.jacobians[b].size(); ++i) {
+        EXPECT_NEAR(weighted.jacobians[b][i], w * plain.jacobians[b][i],
+                    1e-12 * std::max(1.0, std::abs(plain.jacobians[b][i])));
+      }
+    }
+  };
+  const std::vector<double*> all{k.data(), sensor_q.coeffs().data(), sensor_t.data(),
+                                 rig_q.coeffs().data(), rig_t.data(), point.data()};
+  const ceres::AutoDiffCostFunction<RigReprojection, 2, kIntrinsicsSize, 4, 3, 4, 3, 3> rig(
+      new RigReprojection(observed, w));
+  expect_scaled(Full(), Evaluate(rig, all));
+  const std::vector<double*> left{k.data(), rig_q.coeffs().data(), rig_t.data(), point.data()};
+  const ceres::AutoDiffCostFunction<Reprojection, 2, kIntrinsicsSize, 4, 3, 3> plain_left(
+      new Reprojection(observed));
+  const ceres::AutoDiffCostFunction<Reprojection, 2, kIntrinsicsSize, 4, 3, 3> weighted_left(
+      new Reprojection(observed, w));
+  expect_scaled(Evaluate(plain_left, left), Evaluate(weighted_left, left));
+  const std::vector<double*> pose_point{rig_q.coeffs().data(), rig_t.data(), point.data()};
+  const ceres::AutoDiffCostFunction<FixedCameraReprojection, 2, 4, 3, 3> plain_fixed(
+      new FixedCameraReprojection(k, sensor_q, sensor_t, observed));
+  const ceres::AutoDiffCostFunction<FixedCameraReprojection, 2, 4, 3, 3> weighted_fixed(
+      new FixedCameraReprojection(k, sensor_q, sensor_t, observed, w));
+  expect_scaled(Evaluate(plain_fixed, pose_point), Evaluate(weighted_fixed, pose_point));
+  const std::vector<double*> rig_blocks{sensor_q.coeffs().data(), sensor_t.data(),
+                                        rig_q.coeffs().data(), rig_t.data(), point.data()};
+  const ceres::AutoDiffCostFunction<FixedIntrinsicsRigReprojection, 2, 4, 3, 4, 3, 3> plain_rig(
+      new FixedIntrinsicsRigReprojection(k, observed));
+  const ceres::AutoDiffCostFunction<FixedIntrinsicsRigReprojection, 2, 4, 3, 4, 3, 3> weighted_rig(
+      new FixedIntrinsicsRigReprojection(k, observed, w));
+  expect_scaled(Evaluate(plain_rig, rig_blocks), Evaluate(weighted_rig, rig_blocks));
+}
+
 }  // namespace
 }  // namespace benthic

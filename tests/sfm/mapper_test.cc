@@ -161,6 +161,49 @@ TEST(Mapper, RefiningIntrinsicsMovesTheFocalLengthTowardsTheTruth) {
   EXPECT_EQ(models[0].model.cameras.at(CameraId(1)).params[2], scene.input.cameras.at(CameraId(1)).params[2]);
 }
 
+// Coarse keypoints that follow the camera a little (as shading features do under a vehicle's
+// own lamps): every fourth point's keypoints, at scale 8 px, sit 0.15 px x frame index along the
+// direction of travel from the truth in both images of each frame, so across frames they show
+// less motion than there was and the stereo matches none. Weighting by scale leaves the fine
+// keypoints, which are exact, to decide the poses.
+TEST(Mapper, CoarseKeypointsWeighLessWithScaleSigma) {
+  auto scene = MakeScene({});
+  for (auto& [id, image] : scene.input.images) {
+    const int frame = static_cast<int>(image.frame_id.value) - 1;
+    image.scales.assign(image.keypoints.size(), 1.0f);
+    for (std::size_t k = 0; k < image.keypoints.size(); k += 4) {
+      image.scales[k] = 8;
+      image.keypoints[k].x() += 0.15 * frame;
+    }
+  }
+  const auto worst_centre_error = [&](double scale_sigma_px) {
+    MapperOptions o;
+    o.bundle.scale_sigma_px = scale_sigma_px;
+    const auto models = RunMapper(scene.input, BuildTracks(scene.input), o);
+    EXPECT_EQ(models.size(), 1u);
+    EXPECT_EQ(models[0].model.frames.size(), 8u);
+    // Both models start from the same frame, so their worlds are the same: the worst of the
+    // frames' rig centres against the truth moved into that world.
+    const ModelFrame* start = nullptr;
+    for (const auto& [id, frame] : models[0].model.frames) {
+      if (frame.rig_from_world.translation.norm() < 1e-12) start = &frame;
+    }
+    EXPECT_NE(start, nullptr);
+    if (!start) return 0.0;
+    const Rigid3d start_truth = scene.rig_from_world.at(start->frame_id);
+    double worst = 0;
+    for (const auto& [id, frame] : models[0].model.frames) {
+      const Rigid3d expected = scene.rig_from_world.at(id) * start_truth.Inverse();
+      worst = std::max(worst, (CentreOf(frame.rig_from_world) - CentreOf(expected)).norm());
+    }
+    return worst;
+  };
+  const double alike = worst_centre_error(0);
+  const double weighted = worst_centre_error(1);
+  EXPECT_GT(alike, 1e-4) << "the coarse keypoints' error should show when all weigh alike";
+  EXPECT_LT(weighted, 0.15 * alike) << "weighted " << weighted << " m against " << alike << " m";
+}
+
 TEST(Mapper, SameInputSameModel) {
   const auto scene = MakeScene({});
   const Tracks tracks = BuildTracks(scene.input);

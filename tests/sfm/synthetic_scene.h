@@ -77,7 +77,7 @@ inline SyntheticScene MakeScene(const SceneSpec& spec) {
       const Rigid3d cam = s == 0 ? rig_from_world : right_from_left * rig_from_world;
       const Camera& camera = in.cameras.at(CameraId(s + 1));
       SfmImage image{image_id, camera.camera_id, frame_id,
-                     (s == 0 ? "left/" : "right/") + std::to_string(f) + ".png", {}};
+                     (s == 0 ? "left/" : "right/") + std::to_string(f) + ".png", {}, {}};
       for (int p = 0; p < static_cast<int>(scene.points.size()); ++p) {
         const Eigen::Vector3d x = cam * scene.points[p];
         if (x.z() <= 0.1) continue;

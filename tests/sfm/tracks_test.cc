@@ -9,7 +9,7 @@ namespace {
 SfmInput ThreeImages() {
   SfmInput in;
   for (int i = 1; i <= 3; ++i) {
-    SfmImage image{ImageId(i), CameraId(1), FrameId(i), std::to_string(i), {}};
+    SfmImage image{ImageId(i), CameraId(1), FrameId(i), std::to_string(i), {}, {}};
     image.keypoints.assign(5, Eigen::Vector2d::Zero());
     in.images[ImageId(i)] = image;
   }

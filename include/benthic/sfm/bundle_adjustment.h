@@ -19,6 +19,10 @@ struct BundleOptions {
   double rig_prior_deg = 0.5;      // prior sigma of the rig's rotation, degrees
   int iterative_above = 500;       // frames above which the iterative Schur solver is used
   int threads = 1;                 // Ceres threads (1: runs repeat exactly)
+  // An observation's residual is divided by max(1, its keypoint's scale / this): a keypoint
+  // found at a coarse scale is located less well (0: every observation weighs the same).
+  // docs/sfm.md says why the default is 1.
+  double scale_sigma_px = 1;
 
   void Check() const;
 };

@@ -38,6 +38,7 @@ struct SfmImage {
   FrameId frame_id;
   std::string name;
   std::vector<Eigen::Vector2d> keypoints;  // pixels, COLMAP convention
+  std::vector<float> scales;               // each keypoint's scale, pixels (1 without a shape)
 };
 
 struct SfmPair {

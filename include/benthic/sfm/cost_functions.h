@@ -9,7 +9,8 @@
 //   RigReprojection: a 2D point of a rig's sensor; the camera is
 //     cam_from_world = sensor_from_rig * rig_from_world
 //   Reprojection: the same with sensor_from_rig the identity (the left camera, or mono)
-// Both return (projected - observed) in pixels.
+// Both return (projected - observed) in pixels, times a weight: 1 / the observation's standard
+// deviation in pixels (bundle adjustment's BundleOptions::scale_sigma_px; 1 by default).
 #include <array>
 #include <vector>
 
@@ -63,7 +64,8 @@ Eigen::Matrix<T, 2, 1> RigPixel(const K* k, const S* sensor_q, const S* sensor_t
 }
 
 struct Reprojection {
-  explicit Reprojection(const Eigen::Vector2d& observed) : observed(observed) {}
+  explicit Reprojection(const Eigen::Vector2d& observed, double weight = 1)
+      : observed(observed), weight(weight) {}
 
   template <typename T>
   bool operator()(const T* intrinsics, const T* rig_q, const T* rig_t, const T* point,
@@ -71,27 +73,30 @@ struct Reprojection {
     const Eigen::Map<const Eigen::Matrix<T, 3, 1>> t(rig_t), x(point);
     const Eigen::Matrix<T, 3, 1> in_camera = RotateByQuaternion(rig_q, Eigen::Matrix<T, 3, 1>(x)) + t;
     const Eigen::Matrix<T, 2, 1> uv = ProjectWithIntrinsics(intrinsics, in_camera);
-    residual[0] = uv.x() - T(observed.x());
-    residual[1] = uv.y() - T(observed.y());
+    residual[0] = T(weight) * (uv.x() - T(observed.x()));
+    residual[1] = T(weight) * (uv.y() - T(observed.y()));
     return true;
   }
 
   Eigen::Vector2d observed;
+  double weight;
 };
 
 struct RigReprojection {
-  explicit RigReprojection(const Eigen::Vector2d& observed) : observed(observed) {}
+  explicit RigReprojection(const Eigen::Vector2d& observed, double weight = 1)
+      : observed(observed), weight(weight) {}
 
   template <typename T>
   bool operator()(const T* intrinsics, const T* sensor_q, const T* sensor_t, const T* rig_q,
                   const T* rig_t, const T* point, T* residual) const {
     const Eigen::Matrix<T, 2, 1> uv = RigPixel(intrinsics, sensor_q, sensor_t, rig_q, rig_t, point);
-    residual[0] = uv.x() - T(observed.x());
-    residual[1] = uv.y() - T(observed.y());
+    residual[0] = T(weight) * (uv.x() - T(observed.x()));
+    residual[1] = T(weight) * (uv.y() - T(observed.y()));
     return true;
   }
 
   Eigen::Vector2d observed;
+  double weight;
 };
 
 // RigReprojection with the intrinsics and sensor_from_rig as constants of the residual: what
@@ -101,16 +106,16 @@ struct RigReprojection {
 struct FixedCameraReprojection {
   FixedCameraReprojection(const std::array<double, kIntrinsicsSize>& intrinsics,
                           const Eigen::Quaterniond& sensor_q, const Eigen::Vector3d& sensor_t,
-                          const Eigen::Vector2d& observed)
+                          const Eigen::Vector2d& observed, double weight = 1)
       : intrinsics(intrinsics), sensor_q(sensor_q.coeffs()), sensor_t(sensor_t),
-        observed(observed) {}
+        observed(observed), weight(weight) {}
 
   template <typename T>
   bool operator()(const T* rig_q, const T* rig_t, const T* point, T* residual) const {
     const Eigen::Matrix<T, 2, 1> uv =
         RigPixel(intrinsics.data(), sensor_q.data(), sensor_t.data(), rig_q, rig_t, point);
-    residual[0] = uv.x() - T(observed.x());
-    residual[1] = uv.y() - T(observed.y());
+    residual[0] = T(weight) * (uv.x() - T(observed.x()));
+    residual[1] = T(weight) * (uv.y() - T(observed.y()));
     return true;
   }
 
@@ -118,6 +123,7 @@ struct FixedCameraReprojection {
   Eigen::Vector4d sensor_q;  // x y z w
   Eigen::Vector3d sensor_t;
   Eigen::Vector2d observed;
+  double weight;
 };
 
 // RigReprojection with the intrinsics as constants of the residual: what bundle adjustment uses
@@ -125,21 +131,22 @@ struct FixedCameraReprojection {
 // alone): 17 derivatives where RigReprojection carries 29.
 struct FixedIntrinsicsRigReprojection {
   FixedIntrinsicsRigReprojection(const std::array<double, kIntrinsicsSize>& intrinsics,
-                                 const Eigen::Vector2d& observed)
-      : intrinsics(intrinsics), observed(observed) {}
+                                 const Eigen::Vector2d& observed, double weight = 1)
+      : intrinsics(intrinsics), observed(observed), weight(weight) {}
 
   template <typename T>
   bool operator()(const T* sensor_q, const T* sensor_t, const T* rig_q, const T* rig_t,
                   const T* point, T* residual) const {
     const Eigen::Matrix<T, 2, 1> uv =
         RigPixel(intrinsics.data(), sensor_q, sensor_t, rig_q, rig_t, point);
-    residual[0] = uv.x() - T(observed.x());
-    residual[1] = uv.y() - T(observed.y());
+    residual[0] = T(weight) * (uv.x() - T(observed.x()));
+    residual[1] = T(weight) * (uv.y() - T(observed.y()));
     return true;
   }
 
   std::array<double, kIntrinsicsSize> intrinsics;
   Eigen::Vector2d observed;
+  double weight;
 };
 
 // A Gaussian prior on some parameters of a block: (value - prior) / sigma for each index.
