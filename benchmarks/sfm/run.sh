@@ -146,7 +146,7 @@ scene transect-highend transect-highend
 echo
 echo "transect-highend: the verified matches against the ground truth (bench_stereo bias)"
 echo
-"$root/build/benchmarks/bench_stereo" bias "$out/transect-highend-stereo" "$out/transect-highend"
+"$root/build/benchmarks/bench_stereo" bias "$out/transect-highend-stereo" "$out/transect-highend" 4
 fi
 if wanted transect-highend-ideal; then
 # The mapper's own error: copies of the transect's two databases whose keypoints are moved onto
