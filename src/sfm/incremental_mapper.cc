@@ -4,6 +4,7 @@
 #include <opencv2/core/eigen.hpp>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 
 #include "benthic/core/error.h"
@@ -195,6 +196,26 @@ Reconstruction ToReconstruction(const MapState& state) {
   return model;
 }
 
+// Wall seconds spent in each step of growing one model, for the debug log.
+struct StepTimes {
+  double registration = 0, triangulation = 0, local = 0, global = 0;
+};
+
+// Adds the seconds from its making to its end to `sum`.
+class StepTimer {
+ public:
+  explicit StepTimer(double& sum) : sum_(sum), start_(std::chrono::steady_clock::now()) {}
+  ~StepTimer() {
+    sum_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  }
+  StepTimer(const StepTimer&) = delete;
+  StepTimer& operator=(const StepTimer&) = delete;
+
+ private:
+  double& sum_;
+  std::chrono::steady_clock::time_point start_;
+};
+
 class Mapper {
  public:
   Mapper(const SfmInput& input, const Tracks& tracks, const MapperOptions& o, ProgressSink& sink)
@@ -203,6 +224,7 @@ class Mapper {
   // One model grown from the free frames; nullopt when no start is possible.
   std::optional<Reconstruction> Grow(std::set<FrameId>& free, double* best_angle_deg) {
     MapState state(input_, tracks_);
+    times_ = {};
     const bool started = input_.stereo ? StartStereo(state, free, o_)
                                        : StartMono(state, free, o_, best_angle_deg);
     if (!started) return std::nullopt;
@@ -212,10 +234,17 @@ class Mapper {
     std::map<FrameId, int> attempts;
     std::size_t last_global = state.rig_from_world.size();
     while (true) {
-      const std::optional<FrameId> next = RegisterNext(state, free, attempts);
+      std::optional<FrameId> next;
+      {
+        StepTimer timer(times_.registration);
+        next = RegisterNext(state, free, attempts);
+      }
       if (!next) break;
       progress.Advance();
-      TriangulateFrame(state, *next, o_.triangulation);
+      {
+        StepTimer timer(times_.triangulation);
+        TriangulateFrame(state, *next, o_.triangulation);
+      }
       LocalAdjust(state, *next);
       if (state.rig_from_world.size() >= o_.global_growth * last_global) {
         GlobalAdjust(state);
@@ -225,6 +254,10 @@ class Mapper {
     GlobalAdjust(state);
     GlobalAdjust(state);  // once more with the points the first one let re-triangulate
     progress.Finish();
+    spdlog::debug("sfm: a model of {} frames: registration {:.1f} s, triangulation {:.1f} s, "
+                  "local adjustments {:.1f} s, global adjustments {:.1f} s (each with its "
+                  "filtering)", state.rig_from_world.size(), times_.registration,
+                  times_.triangulation, times_.local, times_.global);
     for (const auto& [f, pose] : state.rig_from_world) free.erase(f);
     return ToReconstruction(state);
   }
@@ -248,6 +281,7 @@ class Mapper {
   }
 
   void LocalAdjust(MapState& state, FrameId frame) {
+    StepTimer timer(times_.local);
     std::vector<std::pair<int, FrameId>> ranked;
     for (const auto& [f, n] : Neighbours(state, frame)) {
       if (state.IsRegistered(f)) ranked.emplace_back(-n, f);
@@ -262,6 +296,7 @@ class Mapper {
   }
 
   void GlobalAdjust(MapState& state) {
+    StepTimer timer(times_.global);
     std::set<FrameId> all;
     for (const auto& [f, pose] : state.rig_from_world) all.insert(f);
     const BundleReport r = BundleAdjust(state, all, o_.bundle);
@@ -277,6 +312,7 @@ class Mapper {
   const Tracks& tracks_;
   const MapperOptions& o_;
   ProgressSink& sink_;
+  StepTimes times_;
 };
 
 }  // namespace
