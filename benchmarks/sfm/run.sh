@@ -177,7 +177,7 @@ fi
 echo
 echo "## Scaling: benthic-sfm stereo on the first 100 and all 500 frames of a transect at 340 x 256 (--scale 0.25), retrieval --retrieval-k 10"
 echo
-echo "| frames | registered images | wall (s) | s per frame |"
+echo "| frames | registered images | wall (s), two runs | s per frame (the faster run) |"
 echo "|---|---|---|---|"
 # benthic-synth's transect has a fixed length, so --frames sets the frame spacing: 100 frames of
 # their own would be five times sparser than 500, with five times shorter tracks. The 100-frame
@@ -196,9 +196,21 @@ if [[ ! -d "$first" ]]; then
 fi
 prepare transect-first100 transect-500-first100 calibration.yaml 0 --pairs retrieval \
   --retrieval-k 10 --
-for run in transect-first100:100 transect-500:500; do
-  name=${run%:*} n=${run#*:}
-  t=$(seconds "$bin/benthic-sfm" --project "$out/$name-stereo" --force "${quiet[@]}")
-  images=$(sed -n 's/.*"images": \([0-9]*\).*/\1/p' "$out/$name-stereo/sparse/statistics.json")
-  echo "| $n | $images of $((2 * n)) | $t | $(divide "$t" "$n" 4) |"
+# The machine's speed drifts from one minute to the next, so each size runs twice, the two sizes
+# alternating, and the faster run of each counts.
+declare -A walls per_frame
+for round in 1 2; do
+  for n in 100 500; do
+    name=transect-500; [[ $n == 100 ]] && name=transect-first100
+    walls[$n]+=" $(seconds "$bin/benthic-sfm" --project "$out/$name-stereo" --force "${quiet[@]}")"
+  done
 done
+for n in 100 500; do
+  name=transect-500; [[ $n == 100 ]] && name=transect-first100
+  images=$(sed -n 's/.*"images": \([0-9]*\).*/\1/p' "$out/$name-stereo/sparse/statistics.json")
+  fastest=$(printf '%s\n' ${walls[$n]} | sort -g | head -n 1)
+  per_frame[$n]=$(divide "$fastest" "$n" 4)
+  echo "| $n | $images of $((2 * n)) | $(echo ${walls[$n]} | sed 's/ /, /') | ${per_frame[$n]} |"
+done
+echo
+echo "Time per frame at 500 frames / at 100: $(divide "${per_frame[500]}" "${per_frame[100]}" 2)"
