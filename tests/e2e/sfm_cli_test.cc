@@ -262,6 +262,9 @@ TEST_F(SfmCli, BadInputIsRefusedAndNothingWritten) {
   r = RunCommand(Stage("benthic-sfm", none, "--global-growth 0.5"));
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("--global-growth"), std::string::npos) << r.err;
+  r = RunCommand(Stage("benthic-sfm", none, "--ba-scale-sigma -1"));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--ba-scale-sigma"), std::string::npos) << r.err;
   // A missing COLMAP model.
   r = RunCommand(Stage("benthic-sfm", none, "--import-colmap " + Quote(scratch_ / "nowhere")));
   EXPECT_EQ(r.exit_code, 2);
