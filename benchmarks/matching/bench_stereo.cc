@@ -298,8 +298,7 @@ int MatchBias(const std::string& project_dir, const std::string& survey, int cel
       if (!(r.norm() <= 3)) continue;  // a wrong match (or no projection), not a bias
       bias.Add(r, predicted - xa);
       if (cells > 0 && (gap == 0 || (gap == 1 && is_left(pb)))) {
-        const double scale = std::hypot(ka.data[i * ka.cols + 2], ka.data[i * ka.cols + 4]);
-        (gap == 0 ? stereo_map : gap_one_map).Add(xa, scale, r, predicted - xa);
+        (gap == 0 ? stereo_map : gap_one_map).Add(xa, ka.Scale(i), r, predicted - xa);
       }
     }
   }

@@ -1,7 +1,5 @@
 #include "benthic/sfm/correspondences.h"
 
-#include <cmath>
-
 #include "benthic/camera/rig.h"
 #include "benthic/core/error.h"
 
@@ -16,18 +14,9 @@ std::vector<Eigen::Vector2d> KeypointPositions(const Keypoints& keypoints) {
   return points;
 }
 
-// A keypoint's scale as COLMAP reads it: the mean length of its affine shape's two columns
-// (6 columns), the scale column (4), or 1 when the database holds positions only.
 std::vector<float> KeypointScales(const Keypoints& keypoints) {
-  std::vector<float> scales(keypoints.rows, 1.0f);
-  for (int i = 0; i < keypoints.rows; ++i) {
-    const float* k = &keypoints.data[i * keypoints.cols];
-    if (keypoints.cols == 6) {
-      scales[i] = 0.5f * (std::hypot(k[2], k[4]) + std::hypot(k[3], k[5]));
-    } else if (keypoints.cols == 4) {
-      scales[i] = k[2];
-    }
-  }
+  std::vector<float> scales(keypoints.rows);
+  for (int i = 0; i < keypoints.rows; ++i) scales[i] = keypoints.Scale(i);
   return scales;
 }
 

@@ -101,6 +101,30 @@ CameraRow SampleCamera() {
   return c;
 }
 
+// COLMAP's reading of a keypoint's scale: the affine shape's mean column length, the scale
+// column, or 1 for positions only.
+TEST(Keypoints, ScaleFollowsTheLayout) {
+  Keypoints affine;
+  affine.rows = 2;
+  affine.cols = 6;
+  // scale 2 at 30 degrees (as benthic-features writes it), then a sheared shape: columns of
+  // length 5 and 1.
+  const float c = 2 * std::cos(M_PI / 6), s = 2 * std::sin(M_PI / 6);
+  affine.data = {10, 20, c, -s, s, c, 1, 2, 3, 0, 4, 1};
+  EXPECT_NEAR(affine.Scale(0), 2.0f, 1e-6);
+  EXPECT_NEAR(affine.Scale(1), 3.0f, 1e-6);
+  Keypoints four;
+  four.rows = 1;
+  four.cols = 4;
+  four.data = {10, 20, 3.5f, 0.2f};
+  EXPECT_EQ(four.Scale(0), 3.5f);
+  Keypoints two;
+  two.rows = 1;
+  two.cols = 2;
+  two.data = {10, 20};
+  EXPECT_EQ(two.Scale(0), 1.0f);
+}
+
 TEST(PairId, ColmapFormula) {
   const std::int64_t expected = 3 * std::int64_t{2147483647} + 7;
   EXPECT_EQ(PairIdFromImageIds(ImageId(3), ImageId(7)), expected);

@@ -36,6 +36,7 @@
 // Database::Open migrates older versions through MigrateToCurrentVersion() and refuses a newer
 // version with BadInput.
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -125,6 +126,15 @@ struct FeatureMatrix {  // rows x cols, row-major
 };
 struct Keypoints : FeatureMatrix {
   std::vector<float> data;
+  // Keypoint i's scale in pixels as COLMAP reads it: the mean length of its affine shape's two
+  // columns (6 columns: x y a11 a12 a21 a22), the scale column (4: x y scale orientation), or 1
+  // when only positions are held.
+  float Scale(int i) const {
+    const float* k = &data[static_cast<std::size_t>(i) * cols];
+    if (cols == 6) return 0.5f * (std::hypot(k[2], k[4]) + std::hypot(k[3], k[5]));
+    if (cols == 4) return k[2];
+    return 1.0f;
+  }
 };
 struct Descriptors : FeatureMatrix {
   std::vector<std::uint8_t> data;
