@@ -198,15 +198,14 @@ prepare transect-first100 transect-500-first100 calibration.yaml 0 --pairs retri
   --retrieval-k 10 --
 # The machine's speed drifts from one minute to the next, so each size runs twice, the two sizes
 # alternating, and the faster run of each counts.
-declare -A walls per_frame
+declare -A project=([100]=transect-first100 [500]=transect-500) walls per_frame
 for round in 1 2; do
   for n in 100 500; do
-    name=transect-500; [[ $n == 100 ]] && name=transect-first100
-    walls[$n]+=" $(seconds "$bin/benthic-sfm" --project "$out/$name-stereo" --force "${quiet[@]}")"
+    walls[$n]+=" $(seconds "$bin/benthic-sfm" --project "$out/${project[$n]}-stereo" --force "${quiet[@]}")"
   done
 done
 for n in 100 500; do
-  name=transect-500; [[ $n == 100 ]] && name=transect-first100
+  name=${project[$n]}
   images=$(sed -n 's/.*"images": \([0-9]*\).*/\1/p' "$out/$name-stereo/sparse/statistics.json")
   fastest=$(printf '%s\n' ${walls[$n]} | sort -g | head -n 1)
   per_frame[$n]=$(divide "$fastest" "$n" 4)
