@@ -25,8 +25,8 @@
 # error against the true depth and poses, and bench_stereo ideal, the same databases with ideal
 # keypoints, the mappers' own error (ONLY=transect-highend-ideal, after a transect run).
 # Scaling: benthic-sfm's wall time per frame on 100 and 500 frames of one transect survey (the
-# first 100 of its 500 frames, and all of them): each alone, and matched (the two at once, one
-# per core).
+# first 100 of its 500 frames, and all of them), with the time per frame in local and in global
+# bundle adjustments.
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
 "$root/tools/setup.sh" >/dev/null
@@ -178,8 +178,8 @@ fi
 echo
 echo "## Scaling: benthic-sfm stereo on the first 100 and all 500 frames of a transect at 340 x 256 (--scale 0.25), retrieval --retrieval-k 10"
 echo
-echo "| frames | registered images | wall (s), two runs | s per frame (the faster run) |"
-echo "|---|---|---|---|"
+echo "| frames | registered images | wall (s), two runs | s per frame (the faster run) | local adjustments (s per frame, that run) | global adjustments (s per frame) |"
+echo "|---|---|---|---|---|---|"
 # benthic-synth's transect has a fixed length, so --frames sets the frame spacing: 100 frames of
 # their own would be five times sparser than 500, with five times shorter tracks. The 100-frame
 # run takes the first 100 frames of the 500-frame survey instead: the same spacing and image
@@ -200,69 +200,29 @@ prepare transect-first100 transect-500-first100 calibration.yaml 0 --pairs retri
 # The machine's speed drifts from one minute to the next, so each size runs twice, the two sizes
 # alternating, and the faster run of each counts.
 declare -A project=([100]=transect-first100 [500]=transect-500) walls per_frame
+# The step times (seconds in local and in global adjustments, summed over the models) come from
+# the debug log of the faster run.
+steps() {  # LOG
+  sed -n 's/.*local adjustments \([0-9.]*\) s, global adjustments \([0-9.]*\) s.*/\1 \2/p' "$1" |
+    awk '{ l += $1; g += $2 } END { printf "%.1f %.1f", l, g }'
+}
 for round in 1 2; do
   for n in 100 500; do
-    walls[$n]+=" $(seconds "$bin/benthic-sfm" --project "$out/${project[$n]}-stereo" --force "${quiet[@]}")"
+    /usr/bin/time -f %e -o "$out/time.txt" "$bin/benthic-sfm" --project "$out/${project[$n]}-stereo" \
+      --force --progress none --log-level debug >"$out/scaling-$n-$round.log" 2>&1 || true
+    walls[$n]+=" $(tail -n 1 "$out/time.txt")"
   done
 done
 for n in 100 500; do
   name=${project[$n]}
   images=$(sed -n 's/.*"images": \([0-9]*\).*/\1/p' "$out/$name-stereo/sparse/statistics.json")
-  fastest=$(printf '%s\n' ${walls[$n]} | sort -g | head -n 1)
-  per_frame[$n]=$(divide "$fastest" "$n" 4)
-  echo "| $n | $images of $((2 * n)) | $(echo ${walls[$n]} | sed 's/ /, /') | ${per_frame[$n]} |"
+  read -r wall1 wall2 <<<"${walls[$n]}"
+  fastest=1
+  if awk -v a="$wall1" -v b="$wall2" 'BEGIN { exit !(b < a) }'; then fastest=2; fi
+  fastest_wall=$([[ $fastest == 1 ]] && echo "$wall1" || echo "$wall2")
+  per_frame[$n]=$(divide "$fastest_wall" "$n" 4)
+  read -r local_s global_s <<<"$(steps "$out/scaling-$n-$fastest.log")"
+  echo "| $n | $images of $((2 * n)) | $wall1, $wall2 | ${per_frame[$n]} | $(divide "$local_s" "$n" 4) | $(divide "$global_s" "$n" 4) |"
 done
 echo
 echo "Time per frame at 500 frames / at 100: $(divide "${per_frame[500]}" "${per_frame[100]}" 2)"
-
-# The machine's speed also drifts within a run, and a short run can fall into a fast spell that
-# a long one averages out. Matched: the 500-frame run on one core while the 100-frame run
-# repeats on the other, so that both sizes see the same spell; a 100-frame run still going when
-# the 500-frame one ends is not counted. Two rounds, the cores swapped. The debug log's step
-# times give where the time per frame goes.
-steps() {  # LOG: seconds in local and in global adjustments, summed over the log's models
-  sed -n 's/.*local adjustments \([0-9.]*\) s, global adjustments \([0-9.]*\) s.*/\1 \2/p' "$1" |
-    awk '{ l += $1; g += $2 } END { printf "%.1f %.1f", l, g }'
-}
-if (( $(nproc) < 2 )); then
-  echo
-  echo "(The matched measurement needs two cores; this machine has $(nproc).)"
-else
-  echo
-  echo "Matched: the 500-frame run on one core while the 100-frame run repeats on the other"
-  echo
-  echo "| round (cores 500, 100) | 500 frames: wall (s) | 100 frames: walls (s) | s per frame, 500 / 100 | local adjustments per frame (s), 500 / 100 | global adjustments per frame (s), 500 / 100 |"
-  echo "|---|---|---|---|---|---|"
-  ratios=()
-  for cores in "0 1" "1 0"; do
-    read -r c500 c100 <<<"$cores"
-    /usr/bin/time -f %e -o "$out/time-500.txt" taskset -c "$c500" "$bin/benthic-sfm" \
-      --project "$out/transect-500-stereo" --force --progress none --log-level debug \
-      >"$out/matched-500.log" 2>&1 &
-    big=$!
-    small=()
-    while kill -0 "$big" 2>/dev/null; do
-      /usr/bin/time -f %e -o "$out/time-100.txt" taskset -c "$c100" "$bin/benthic-sfm" \
-        --project "$out/transect-first100-stereo" --force --progress none --log-level debug \
-        >"$out/matched-100.log" 2>&1 || true
-      if kill -0 "$big" 2>/dev/null; then
-        small+=("$(tail -n 1 "$out/time-100.txt")")
-        cp "$out/matched-100.log" "$out/matched-100-counted.log"
-      fi
-    done
-    wait "$big" || true
-    t500=$(tail -n 1 "$out/time-500.txt")
-    if (( ${#small[@]} == 0 )); then
-      echo "| $c500, $c100 | $t500 | (none ended in time) | | | |"
-      continue
-    fi
-    mean100=$(printf '%s\n' "${small[@]}" | awk '{ s += $1 } END { print s / NR }')
-    ratio=$(divide "$(divide "$t500" 500 6)" "$(divide "$mean100" 100 6)" 2)
-    ratios+=("$ratio")
-    read -r l500 g500 <<<"$(steps "$out/matched-500.log")"
-    read -r l100 g100 <<<"$(steps "$out/matched-100-counted.log")"
-    echo "| $c500, $c100 | $t500 | $(echo "${small[@]}" | sed 's/ /, /g') | $(divide "$t500" 500 4) / $(divide "$mean100" 100 4) = **$ratio** | $(divide "$l500" 500 3) / $(divide "$l100" 100 3) | $(divide "$g500" 500 3) / $(divide "$g100" 100 3) |"
-  done
-  echo
-  echo "Matched time per frame at 500 frames / at 100, each round: ${ratios[*]:-none}"
-fi
