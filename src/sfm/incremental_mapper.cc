@@ -251,8 +251,9 @@ class Mapper {
         last_global = state.rig_from_world.size();
       }
     }
-    GlobalAdjust(state);
-    GlobalAdjust(state);  // once more with the points the first one let re-triangulate
+    // Once more when the first one's filtering or re-triangulation changed the points: otherwise
+    // it would start where the first one stopped.
+    if (GlobalAdjust(state) > 0) GlobalAdjust(state);
     progress.Finish();
     spdlog::debug("sfm: a model of {} frames: registration {:.1f} s, triangulation {:.1f} s, "
                   "local adjustments {:.1f} s, global adjustments {:.1f} s (each with its "
@@ -295,7 +296,8 @@ class Mapper {
     FilterPoints(state, o_.triangulation, variable);
   }
 
-  void GlobalAdjust(MapState& state) {
+  // Returns the observations its filtering removed plus the points it re-triangulated.
+  int GlobalAdjust(MapState& state) {
     StepTimer timer(times_.global);
     std::set<FrameId> all;
     for (const auto& [f, pose] : state.rig_from_world) all.insert(f);
@@ -306,6 +308,7 @@ class Mapper {
                   "iterations{}; {} observations filtered, {} points re-triangulated",
                   r.frames, r.points, r.initial_cost, r.final_cost, r.iterations,
                   r.converged ? "" : " (not converged)", removed, added);
+    return removed + added;
   }
 
   const SfmInput& input_;
