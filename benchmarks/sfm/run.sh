@@ -39,8 +39,13 @@ quiet=(--progress none --log-level warn)
 mkdir -p "$out"
 echo "benthic sfm benchmark, commit $(git -C "$root" rev-parse --short HEAD), $(nproc) cores, $threads threads"
 
-# Wall seconds of a command (its output in last.log); a failing command still reports its time.
-seconds() { /usr/bin/time -f %e -o "$out/time.txt" "$@" >"$out/last.log" 2>&1 || true; tail -n 1 "$out/time.txt"; }
+# Wall seconds of a command (its output in LOG, or in last.log); a failing command still reports
+# its time.
+seconds_to() {  # LOG COMMAND...
+  local log=$1; shift
+  /usr/bin/time -f %e -o "$out/time.txt" "$@" >"$log" 2>&1 || true; tail -n 1 "$out/time.txt"
+}
+seconds() { seconds_to "$out/last.log" "$@"; }
 divide() { awk -v a="$1" -v b="$2" -v d="$3" 'BEGIN { printf "%.*f", d, a / b }'; }
 
 # prepare NAME SURVEY CALIBRATION MONO PAIRS-ARGS -- SYNTH-ARGS...: renders SURVEY once; a stereo
@@ -199,7 +204,7 @@ prepare transect-first100 transect-500-first100 calibration.yaml 0 --pairs retri
   --retrieval-k 10 --
 # The machine's speed drifts from one minute to the next, so each size runs twice, the two sizes
 # alternating, and the faster run of each counts.
-declare -A project=([100]=transect-first100 [500]=transect-500) walls per_frame
+declare -A project=([100]=transect-first100 [500]=transect-500) wall per_frame
 # The step times (seconds in local and in global adjustments, summed over the models) come from
 # the debug log of the faster run.
 steps() {  # LOG
@@ -208,21 +213,17 @@ steps() {  # LOG
 }
 for round in 1 2; do
   for n in 100 500; do
-    /usr/bin/time -f %e -o "$out/time.txt" "$bin/benthic-sfm" --project "$out/${project[$n]}-stereo" \
-      --force --progress none --log-level debug >"$out/scaling-$n-$round.log" 2>&1 || true
-    walls[$n]+=" $(tail -n 1 "$out/time.txt")"
+    wall[$n,$round]=$(seconds_to "$out/scaling-$n-$round.log" "$bin/benthic-sfm" \
+      --project "$out/${project[$n]}-stereo" --force --progress none --log-level debug)
   done
 done
 for n in 100 500; do
   name=${project[$n]}
   images=$(sed -n 's/.*"images": \([0-9]*\).*/\1/p' "$out/$name-stereo/sparse/statistics.json")
-  read -r wall1 wall2 <<<"${walls[$n]}"
-  fastest=1
-  if awk -v a="$wall1" -v b="$wall2" 'BEGIN { exit !(b < a) }'; then fastest=2; fi
-  fastest_wall=$([[ $fastest == 1 ]] && echo "$wall1" || echo "$wall2")
-  per_frame[$n]=$(divide "$fastest_wall" "$n" 4)
-  read -r local_s global_s <<<"$(steps "$out/scaling-$n-$fastest.log")"
-  echo "| $n | $images of $((2 * n)) | $wall1, $wall2 | ${per_frame[$n]} | $(divide "$local_s" "$n" 4) | $(divide "$global_s" "$n" 4) |"
+  faster=$(awk -v a="${wall[$n,1]}" -v b="${wall[$n,2]}" 'BEGIN { print (b < a) ? 2 : 1 }')
+  per_frame[$n]=$(divide "${wall[$n,$faster]}" "$n" 4)
+  read -r local_s global_s <<<"$(steps "$out/scaling-$n-$faster.log")"
+  echo "| $n | $images of $((2 * n)) | ${wall[$n,1]}, ${wall[$n,2]} | ${per_frame[$n]} | $(divide "$local_s" "$n" 4) | $(divide "$global_s" "$n" 4) |"
 done
 echo
 echo "Time per frame at 500 frames / at 100: $(divide "${per_frame[500]}" "${per_frame[100]}" 2)"
