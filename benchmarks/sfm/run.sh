@@ -183,7 +183,7 @@ fi
 echo
 echo "## Scaling: benthic-sfm stereo on the first 100 and all 500 frames of a transect at 340 x 256 (--scale 0.25), retrieval --retrieval-k 10"
 echo
-echo "| frames | registered images | wall (s), two runs | s per frame (the faster run) | local adjustments (s per frame, that run) | global adjustments (s per frame) |"
+echo "| frames | registered images | wall (s), three runs | s per frame (the fastest run) | local adjustments (s per frame, that run) | global adjustments (s per frame) |"
 echo "|---|---|---|---|---|---|"
 # benthic-synth's transect has a fixed length, so --frames sets the frame spacing: 100 frames of
 # their own would be five times sparser than 500, with five times shorter tracks. The 100-frame
@@ -202,16 +202,18 @@ if [[ ! -d "$first" ]]; then
 fi
 prepare transect-first100 transect-500-first100 calibration.yaml 0 --pairs retrieval \
   --retrieval-k 10 --
-# The machine's speed drifts from one minute to the next, so each size runs twice, the two sizes
-# alternating, and the faster run of each counts.
+# The machine's speed drifts from one minute to the next, so each size runs three times, the two
+# sizes alternating, and the fastest run of each counts.
 declare -A project=([100]=transect-first100 [500]=transect-500) wall per_frame
-# The step times (seconds in local and in global adjustments, summed over the models) come from
-# the debug log of the faster run.
+# The step times (seconds in local and in global adjustments, summed over the models, and the
+# iterations of a local adjustment, averaged over the models by their frames) come from the debug
+# log of the fastest run.
 steps() {  # LOG
-  sed -n 's/.*local adjustments \([0-9.]*\) s, global adjustments \([0-9.]*\) s.*/\1 \2/p' "$1" |
-    awk '{ l += $1; g += $2 } END { printf "%.1f %.1f", l, g }'
+  sed -n 's/.*a model of \([0-9]*\) frames:.*local adjustments \([0-9.]*\) s (\([0-9.]*\) iterations each), global adjustments \([0-9.]*\) s.*/\1 \2 \3 \4/p' "$1" |
+    awk '{ f += $1; l += $2; i += $1 * $3; g += $4 } END { printf "%.1f %.2f %.1f", l, i / f, g }'
 }
-for round in 1 2; do
+rounds=(1 2 3)
+for round in "${rounds[@]}"; do
   for n in 100 500; do
     wall[$n,$round]=$(seconds_to "$out/scaling-$n-$round.log" "$bin/benthic-sfm" \
       --project "$out/${project[$n]}-stereo" --force --progress none --log-level debug)
@@ -220,10 +222,16 @@ done
 for n in 100 500; do
   name=${project[$n]}
   images=$(sed -n 's/.*"images": \([0-9]*\).*/\1/p' "$out/$name-stereo/sparse/statistics.json")
-  faster=$(awk -v a="${wall[$n,1]}" -v b="${wall[$n,2]}" 'BEGIN { print (b < a) ? 2 : 1 }')
-  per_frame[$n]=$(divide "${wall[$n,$faster]}" "$n" 4)
-  read -r local_s global_s <<<"$(steps "$out/scaling-$n-$faster.log")"
-  echo "| $n | $images of $((2 * n)) | ${wall[$n,1]}, ${wall[$n,2]} | ${per_frame[$n]} | $(divide "$local_s" "$n" 4) | $(divide "$global_s" "$n" 4) |"
+  fastest=1 walls=${wall[$n,1]}
+  for round in "${rounds[@]:1}"; do
+    walls+=", ${wall[$n,$round]}"
+    if awk -v a="${wall[$n,$round]}" -v b="${wall[$n,$fastest]}" 'BEGIN { exit !(a < b) }'; then
+      fastest=$round
+    fi
+  done
+  per_frame[$n]=$(divide "${wall[$n,$fastest]}" "$n" 4)
+  read -r local_s local_iterations global_s <<<"$(steps "$out/scaling-$n-$fastest.log")"
+  echo "| $n | $images of $((2 * n)) | $walls | ${per_frame[$n]} | $(divide "$local_s" "$n" 4) ($local_iterations iterations each) | $(divide "$global_s" "$n" 4) |"
 done
 echo
 echo "Time per frame at 500 frames / at 100: $(divide "${per_frame[500]}" "${per_frame[100]}" 2)"

@@ -26,6 +26,8 @@ void MapperOptions::Check() const {
   require(init_min_points >= 5, "--init-min-points", init_min_points, "at least 5");
   require(init_min_angle_deg > 0, "--init-min-angle", init_min_angle_deg, "positive (degrees)");
   require(local_frames >= 0, "--local-frames", local_frames, "0 or more");
+  require(local_tolerance > 0 && local_tolerance < 1, "--local-tolerance", local_tolerance,
+          "between 0 and 1");
   require(global_growth > 1, "--global-growth", global_growth, "above 1");
   require(max_attempts >= 1, "--max-attempts", max_attempts, "at least 1");
   require(max_models >= 1, "--max-models", max_models, "at least 1");
@@ -199,6 +201,7 @@ Reconstruction ToReconstruction(const MapState& state) {
 // Wall seconds spent in each step of growing one model, for the debug log.
 struct StepTimes {
   double registration = 0, triangulation = 0, local = 0, global = 0;
+  int local_count = 0, local_iterations = 0;  // local adjustments, and their iterations
 };
 
 // Adds the seconds from its making to its end to `sum`.
@@ -256,9 +259,12 @@ class Mapper {
     if (GlobalAdjust(state) > 0) GlobalAdjust(state);
     progress.Finish();
     spdlog::debug("sfm: a model of {} frames: registration {:.1f} s, triangulation {:.1f} s, "
-                  "local adjustments {:.1f} s, global adjustments {:.1f} s (each with its "
-                  "filtering)", state.rig_from_world.size(), times_.registration,
-                  times_.triangulation, times_.local, times_.global);
+                  "local adjustments {:.1f} s ({:.2f} iterations each), global adjustments "
+                  "{:.1f} s (each with its filtering)", state.rig_from_world.size(),
+                  times_.registration, times_.triangulation, times_.local,
+                  times_.local_count ? static_cast<double>(times_.local_iterations) / times_.local_count
+                                      : 0.0,
+                  times_.global);
     for (const auto& [f, pose] : state.rig_from_world) free.erase(f);
     return ToReconstruction(state);
   }
@@ -292,7 +298,11 @@ class Mapper {
     for (std::size_t i = 0; i < ranked.size() && static_cast<int>(i) < o_.local_frames; ++i) {
       variable.insert(ranked[i].second);
     }
-    BundleAdjust(state, variable, o_.bundle);
+    BundleOptions bundle = o_.bundle;
+    bundle.function_tolerance = o_.local_tolerance;
+    const BundleReport r = BundleAdjust(state, variable, bundle);
+    times_.local_iterations += r.iterations;
+    ++times_.local_count;
     FilterPoints(state, o_.triangulation, variable);
   }
 

@@ -2,6 +2,7 @@
 // ground-truth poses, the real colmap reading the model, import of colmap's own model, bad input.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 
 #include "benthic/camera/calibration.h"
@@ -128,6 +129,36 @@ TEST_F(SfmCli, StereoModelIsMetricAndNearTheTruth) {
   Database db = Database::Open(DatabasePathOf(p));
   EXPECT_EQ(db.ReadStageRuns().back().stage, "sfm");
   EXPECT_EQ(db.ReadStageRuns().back().outcome, "success");
+}
+
+// The local adjustments end at --local-tolerance (1e-5), the global ones at 1e-6: the local
+// ones' last iterations change the cost by less than that and a global adjustment follows.
+// Against local adjustments run to 1e-8, they take fewer iterations (the debug log's mean) and
+// the cameras are as good. Measured: 4.45 against 7.45 iterations; 2.37 against 2.29 mm after a
+// rigid fit (1e-6 gives 2.35: where Levenberg-Marquardt stops moves it by that much), scale
+// 1.00194 against 1.00185.
+TEST_F(SfmCli, LocalAdjustmentsEndAtTheirToleranceAndKeepTheCameras) {
+  const auto run = [&](const std::string& name, const std::string& options) {
+    const std::string p = Copy(stereo_, name);
+    const CommandResult r = RunCommand(Stage("benthic-sfm", p, "--log-level debug " + options));
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    const std::string key = "local adjustments ";
+    const std::size_t at = r.err.find(key);
+    EXPECT_NE(at, std::string::npos) << r.err;
+    if (at == std::string::npos) return std::make_pair(0.0, Accuracy{});
+    // "local adjustments 1.2 s (5.40 iterations each)"
+    const std::size_t open = r.err.find('(', at);
+    const double iterations = std::stod(r.err.substr(open + 1));
+    return std::make_pair(iterations, Compare(p + "/sparse", survey_));
+  };
+  const auto [tight_iterations, tight] = run("tight", "--local-tolerance 1e-8");
+  const auto [iterations, a] = run("default", "");
+  EXPECT_LT(iterations, 0.9 * tight_iterations) << iterations << " against " << tight_iterations;
+  EXPECT_EQ(a.cameras, tight.cameras);
+  EXPECT_LT(a.rigid_rmse, 1.1 * tight.rigid_rmse)
+      << a.rigid_rmse << " m against " << tight.rigid_rmse << " m";
+  EXPECT_LT(std::abs(a.sim_scale - 1), std::abs(tight.sim_scale - 1) + 3e-4)
+      << a.sim_scale << " against " << tight.sim_scale;
 }
 
 TEST_F(SfmCli, ColmapReadsTheModel) {
@@ -262,6 +293,12 @@ TEST_F(SfmCli, BadInputIsRefusedAndNothingWritten) {
   r = RunCommand(Stage("benthic-sfm", none, "--global-growth 0.5"));
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("--global-growth"), std::string::npos) << r.err;
+  r = RunCommand(Stage("benthic-sfm", none, "--local-tolerance 0"));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--local-tolerance"), std::string::npos) << r.err;
+  r = RunCommand(Stage("benthic-sfm", none, "--local-tolerance nan"));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--local-tolerance"), std::string::npos) << r.err;
   r = RunCommand(Stage("benthic-sfm", none, "--ba-scale-sigma -1"));
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("--ba-scale-sigma"), std::string::npos) << r.err;
