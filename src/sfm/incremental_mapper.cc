@@ -26,8 +26,8 @@ void MapperOptions::Check() const {
   require(init_min_points >= 5, "--init-min-points", init_min_points, "at least 5");
   require(init_min_angle_deg > 0, "--init-min-angle", init_min_angle_deg, "positive (degrees)");
   require(local_frames >= 0, "--local-frames", local_frames, "0 or more");
-  require(local_tolerance > 0 && local_tolerance < 1, "--local-tolerance", local_tolerance,
-          "between 0 and 1");
+  require(interim_tolerance > 0 && interim_tolerance < 1, "--interim-tolerance",
+          interim_tolerance, "between 0 and 1");
   require(global_growth > 1, "--global-growth", global_growth, "above 1");
   require(max_attempts >= 1, "--max-attempts", max_attempts, "at least 1");
   require(max_models >= 1, "--max-models", max_models, "at least 1");
@@ -201,7 +201,8 @@ Reconstruction ToReconstruction(const MapState& state) {
 // Wall seconds spent in each step of growing one model, for the debug log.
 struct StepTimes {
   double registration = 0, triangulation = 0, local = 0, global = 0;
-  int local_count = 0, local_iterations = 0;  // local adjustments, and their iterations
+  int local_count = 0, local_iterations = 0;    // local adjustments, and their iterations
+  int global_count = 0, global_iterations = 0;  // global adjustments, and their iterations
 };
 
 // Adds the seconds from its making to its end to `sum`.
@@ -231,7 +232,7 @@ class Mapper {
     const bool started = input_.stereo ? StartStereo(state, free, o_)
                                        : StartMono(state, free, o_, best_angle_deg);
     if (!started) return std::nullopt;
-    if (!input_.stereo) GlobalAdjust(state);  // the two-view start
+    if (!input_.stereo) GlobalAdjust(state, o_.bundle.function_tolerance);  // the two-view start
     Progress progress(sink_, "sfm", "register frames", free.size());
     progress.Advance(state.rig_from_world.size());
     std::map<FrameId, int> attempts;
@@ -250,21 +251,24 @@ class Mapper {
       }
       LocalAdjust(state, *next);
       if (state.rig_from_world.size() >= o_.global_growth * last_global) {
-        GlobalAdjust(state);
+        GlobalAdjust(state, o_.interim_tolerance);
         last_global = state.rig_from_world.size();
       }
     }
     // Once more when the first one's filtering or re-triangulation changed the points: otherwise
     // it would start where the first one stopped.
-    if (GlobalAdjust(state) > 0) GlobalAdjust(state);
+    const double final_tolerance = o_.bundle.function_tolerance;
+    if (GlobalAdjust(state, final_tolerance) > 0) GlobalAdjust(state, final_tolerance);
     progress.Finish();
+    const auto mean = [](int sum, int count) {
+      return count ? static_cast<double>(sum) / count : 0.0;
+    };
     spdlog::debug("sfm: a model of {} frames: registration {:.1f} s, triangulation {:.1f} s, "
                   "local adjustments {:.1f} s ({:.2f} iterations each), global adjustments "
-                  "{:.1f} s (each with its filtering)", state.rig_from_world.size(),
-                  times_.registration, times_.triangulation, times_.local,
-                  times_.local_count ? static_cast<double>(times_.local_iterations) / times_.local_count
-                                      : 0.0,
-                  times_.global);
+                  "{:.1f} s ({} of {:.2f} iterations; each adjustment with its filtering)",
+                  state.rig_from_world.size(), times_.registration, times_.triangulation,
+                  times_.local, mean(times_.local_iterations, times_.local_count), times_.global,
+                  times_.global_count, mean(times_.global_iterations, times_.global_count));
     for (const auto& [f, pose] : state.rig_from_world) free.erase(f);
     return ToReconstruction(state);
   }
@@ -299,19 +303,24 @@ class Mapper {
       variable.insert(ranked[i].second);
     }
     BundleOptions bundle = o_.bundle;
-    bundle.function_tolerance = o_.local_tolerance;
+    bundle.function_tolerance = o_.interim_tolerance;
     const BundleReport r = BundleAdjust(state, variable, bundle);
     times_.local_iterations += r.iterations;
     ++times_.local_count;
     FilterPoints(state, o_.triangulation, variable);
   }
 
-  // Returns the observations its filtering removed plus the points it re-triangulated.
-  int GlobalAdjust(MapState& state) {
+  // Adjusts every frame until an iteration changes the cost by less than `tolerance` (relative);
+  // returns the observations its filtering removed plus the points it re-triangulated.
+  int GlobalAdjust(MapState& state, double tolerance) {
     StepTimer timer(times_.global);
     std::set<FrameId> all;
     for (const auto& [f, pose] : state.rig_from_world) all.insert(f);
-    const BundleReport r = BundleAdjust(state, all, o_.bundle);
+    BundleOptions bundle = o_.bundle;
+    bundle.function_tolerance = tolerance;
+    const BundleReport r = BundleAdjust(state, all, bundle);
+    times_.global_iterations += r.iterations;
+    ++times_.global_count;
     const int removed = FilterPoints(state, o_.triangulation);
     const int added = RetriangulateAll(state, o_.triangulation);
     spdlog::debug("sfm: global adjustment of {} frames, {} points: cost {:.6g} -> {:.6g} in {} "

@@ -29,8 +29,9 @@ void SfmOptions::Register(OptionRegistry& r) {
         "mono: least median triangulation angle (degrees) of a two-view start");
   r.Add("local-frames", &mapper.local_frames,
         "neighbouring frames adjusted with each newly registered frame");
-  r.Add("local-tolerance", &mapper.local_tolerance,
-        "relative cost change that ends a local bundle adjustment (the global ones: 1e-6)");
+  r.Add("interim-tolerance", &mapper.interim_tolerance,
+        "relative cost change that ends the bundle adjustments while a model grows (local, and "
+        "the periodic global ones); the model's last global adjustment ends at 1e-6");
   r.Add("global-growth", &mapper.global_growth,
         "a global bundle adjustment each time the model grows by this factor");
   r.Add("max-attempts", &mapper.max_attempts, "registration attempts of a frame");

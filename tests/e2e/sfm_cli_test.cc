@@ -131,13 +131,12 @@ TEST_F(SfmCli, StereoModelIsMetricAndNearTheTruth) {
   EXPECT_EQ(db.ReadStageRuns().back().outcome, "success");
 }
 
-// The local adjustments end at --local-tolerance (1e-5), the global ones at 1e-6: the local
-// ones' last iterations change the cost by less than that and a global adjustment follows.
-// Against local adjustments run to 1e-8, they take fewer iterations (the debug log's mean) and
-// the cameras are as good. Measured: 4.45 against 7.45 iterations; 2.37 against 2.29 mm after a
-// rigid fit (1e-6 gives 2.35: where Levenberg-Marquardt stops moves it by that much), scale
-// 1.00194 against 1.00185.
-TEST_F(SfmCli, LocalAdjustmentsEndAtTheirToleranceAndKeepTheCameras) {
+// While the model grows, bundle adjustments end at --interim-tolerance (1e-5); the model's last
+// global adjustment ends at 1e-6. Against interim adjustments run to 1e-8, the local ones take
+// fewer iterations (the debug log's mean) and the cameras are as good. Measured: 4.55 against
+// 7.45 iterations; 2.37 against 2.29 mm after a rigid fit (1e-6 gives 2.35: where
+// Levenberg-Marquardt stops moves it by that much), scale 1.00194 against 1.00185.
+TEST_F(SfmCli, InterimAdjustmentsEndAtTheirToleranceAndKeepTheCameras) {
   const auto run = [&](const std::string& name, const std::string& options) {
     const std::string p = Copy(stereo_, name);
     const CommandResult r = RunCommand(Stage("benthic-sfm", p, "--log-level debug " + options));
@@ -151,7 +150,7 @@ TEST_F(SfmCli, LocalAdjustmentsEndAtTheirToleranceAndKeepTheCameras) {
     const double iterations = std::stod(r.err.substr(open + 1));
     return std::make_pair(iterations, Compare(p + "/sparse", survey_));
   };
-  const auto [tight_iterations, tight] = run("tight", "--local-tolerance 1e-8");
+  const auto [tight_iterations, tight] = run("tight", "--interim-tolerance 1e-8");
   const auto [iterations, a] = run("default", "");
   EXPECT_LT(iterations, 0.9 * tight_iterations) << iterations << " against " << tight_iterations;
   EXPECT_EQ(a.cameras, tight.cameras);
@@ -293,12 +292,12 @@ TEST_F(SfmCli, BadInputIsRefusedAndNothingWritten) {
   r = RunCommand(Stage("benthic-sfm", none, "--global-growth 0.5"));
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("--global-growth"), std::string::npos) << r.err;
-  r = RunCommand(Stage("benthic-sfm", none, "--local-tolerance 0"));
+  r = RunCommand(Stage("benthic-sfm", none, "--interim-tolerance 0"));
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("--local-tolerance"), std::string::npos) << r.err;
-  r = RunCommand(Stage("benthic-sfm", none, "--local-tolerance nan"));
+  EXPECT_NE(r.err.find("--interim-tolerance"), std::string::npos) << r.err;
+  r = RunCommand(Stage("benthic-sfm", none, "--interim-tolerance nan"));
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("--local-tolerance"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("--interim-tolerance"), std::string::npos) << r.err;
   r = RunCommand(Stage("benthic-sfm", none, "--ba-scale-sigma -1"));
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("--ba-scale-sigma"), std::string::npos) << r.err;

@@ -43,9 +43,10 @@ struct MapperOptions {
   int init_min_points = 50;          // fewest points of a start
   double init_min_angle_deg = 4;     // mono: least median angle of a two-view start
   int local_frames = 6;              // neighbours adjusted with each new frame
-  // Relative cost change that ends a local bundle adjustment (the global ones end at
-  // bundle.function_tolerance): docs/sfm.md says why it is looser.
-  double local_tolerance = 1e-5;
+  // Relative cost change that ends the bundle adjustments while the model grows (the local ones
+  // and the periodic global ones); a model's last global adjustment ends at
+  // bundle.function_tolerance. docs/sfm.md says why it is looser.
+  double interim_tolerance = 1e-5;
   double global_growth = 1.25;       // global bundle adjustment when the model grows this much
   int max_attempts = 3;              // registration attempts of a frame
   int max_models = 20;               // models started before giving up on the rest
