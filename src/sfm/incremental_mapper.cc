@@ -302,12 +302,17 @@ class Mapper {
     for (std::size_t i = 0; i < ranked.size() && static_cast<int>(i) < o_.local_frames; ++i) {
       variable.insert(ranked[i].second);
     }
-    BundleOptions bundle = o_.bundle;
-    bundle.function_tolerance = o_.interim_tolerance;
-    const BundleReport r = BundleAdjust(state, variable, bundle);
+    const BundleReport r = BundleAdjust(state, variable, Bundle(o_.interim_tolerance));
     times_.local_iterations += r.iterations;
     ++times_.local_count;
     FilterPoints(state, o_.triangulation, variable);
+  }
+
+  // The bundle adjustment options, ending at `tolerance`.
+  BundleOptions Bundle(double tolerance) const {
+    BundleOptions bundle = o_.bundle;
+    bundle.function_tolerance = tolerance;
+    return bundle;
   }
 
   // Adjusts every frame until an iteration changes the cost by less than `tolerance` (relative);
@@ -316,9 +321,7 @@ class Mapper {
     StepTimer timer(times_.global);
     std::set<FrameId> all;
     for (const auto& [f, pose] : state.rig_from_world) all.insert(f);
-    BundleOptions bundle = o_.bundle;
-    bundle.function_tolerance = tolerance;
-    const BundleReport r = BundleAdjust(state, all, bundle);
+    const BundleReport r = BundleAdjust(state, all, Bundle(tolerance));
     times_.global_iterations += r.iterations;
     ++times_.global_count;
     const int removed = FilterPoints(state, o_.triangulation);
