@@ -4,6 +4,9 @@
 
 #include <cmath>
 #include <filesystem>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "benthic/camera/calibration.h"
 #include "benthic/core/database.h"
@@ -288,19 +291,16 @@ TEST_F(SfmCli, BadInputIsRefusedAndNothingWritten) {
   r = RunCommand(Stage("benthic-sfm", mono, "--mode stereo"));
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("needs a stereo project"), std::string::npos) << r.err;
-  // A bad option value.
-  r = RunCommand(Stage("benthic-sfm", none, "--global-growth 0.5"));
-  EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("--global-growth"), std::string::npos) << r.err;
-  r = RunCommand(Stage("benthic-sfm", none, "--interim-tolerance 0"));
-  EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("--interim-tolerance"), std::string::npos) << r.err;
-  r = RunCommand(Stage("benthic-sfm", none, "--interim-tolerance nan"));
-  EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("--interim-tolerance"), std::string::npos) << r.err;
-  r = RunCommand(Stage("benthic-sfm", none, "--ba-scale-sigma -1"));
-  EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("--ba-scale-sigma"), std::string::npos) << r.err;
+  // Bad option values: each refused, naming its option.
+  for (const auto& [option, value] : std::vector<std::pair<std::string, std::string>>{
+           {"--global-growth", "0.5"},
+           {"--interim-tolerance", "0"},
+           {"--interim-tolerance", "nan"},
+           {"--ba-scale-sigma", "-1"}}) {
+    r = RunCommand(Stage("benthic-sfm", none, option + " " + value));
+    EXPECT_EQ(r.exit_code, 2) << option << " " << value;
+    EXPECT_NE(r.err.find(option), std::string::npos) << r.err;
+  }
   // A missing COLMAP model.
   r = RunCommand(Stage("benthic-sfm", none, "--import-colmap " + Quote(scratch_ / "nowhere")));
   EXPECT_EQ(r.exit_code, 2);
