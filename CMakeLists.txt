@@ -22,6 +22,7 @@ configure_file(include/benthic/core/version.h.in
 
 # Modules, from the bottom up. A module may link only modules above it in this list.
 add_subdirectory(src/core)
+add_subdirectory(src/geometry)
 add_subdirectory(src/camera)
 add_subdirectory(src/water)
 add_subdirectory(src/image)

@@ -20,6 +20,7 @@ function(benthic_test module unit)
 endfunction()
 
 include(core/tests.cmake OPTIONAL)
+include(geometry/tests.cmake OPTIONAL)
 include(camera/tests.cmake OPTIONAL)
 include(water/tests.cmake OPTIONAL)
 include(image/tests.cmake OPTIONAL)

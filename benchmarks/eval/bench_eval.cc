@@ -74,7 +74,7 @@ int main(int argc, char** argv) {
   std::printf("sample %zu model points: %.2f s\n", s.points.size(), Seconds(start));
 
   const std::string ply = scratch + "/bench_eval_gt.ply";
-  benthic::WritePly(ply, gt);
+  benthic::WriteMeshPly(ply, gt);
   start = Clock::now();
   const Model read = benthic::ReadModel(ply);
   std::printf("read the %.0f MB ground-truth PLY: %.2f s\n",

@@ -9,7 +9,7 @@ namespace benthic {
 
 void WriteErrorsPly(const std::string& path, const Model& aligned_model,
                     const std::vector<double>& vertex_errors, double clip) {
-  Model coloured;
+  TriangleMesh coloured;
   coloured.vertices = aligned_model.vertices;
   coloured.faces = aligned_model.faces;
   coloured.colours.resize(coloured.vertices.size());
@@ -21,7 +21,7 @@ void WriteErrorsPly(const std::string& path, const Model& aligned_model,
   scale << "benthic-eval errors: vertex colour = distance to the ground truth, blue 0 m, cyan "
         << clip / 4 << " m, green " << clip / 2 << " m, yellow " << 3 * clip / 4 << " m, red >= "
         << clip << " m; grey = cropped out; coordinates in the ground truth's frame";
-  WritePly(path, coloured, {scale.str()});
+  WriteMeshPly(path, coloured, {scale.str()});
 }
 
 }  // namespace benthic

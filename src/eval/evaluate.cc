@@ -103,6 +103,8 @@ std::vector<Eigen::Vector3d> EvenSubset(const std::vector<Eigen::Vector3d>& poin
 Model Transformed(const Model& model, const Sim3d& gt_from_model) {
   Model moved = model;
   for (auto& v : moved.vertices) v = gt_from_model * v;
+  const Eigen::Matrix3f rotation = gt_from_model.rotation.cast<float>();
+  for (auto& n : moved.normals) n = rotation * n;
   return moved;
 }
 

@@ -1,10 +1,10 @@
 // Reading a model by its kind, and the checks every model passes.
-#include <cmath>
 #include <filesystem>
-#include <fstream>
 
 #include "benthic/core/error.h"
 #include "benthic/eval/model.h"
+#include "benthic/geometry/obj.h"
+#include "benthic/geometry/ply.h"
 
 namespace fs = std::filesystem;
 
@@ -16,32 +16,10 @@ std::string Lower(std::string s) {
   return s;
 }
 
-std::string FirstBytes(const std::string& path, std::size_t n) {
-  std::ifstream in(path, std::ios::binary);
-  std::string bytes(n, '\0');
-  in.read(bytes.data(), static_cast<std::streamsize>(n));
-  bytes.resize(static_cast<std::size_t>(in.gcount()));
-  return bytes;
-}
-
-void CheckModel(const Model& model) {
+// What every model must be beyond what its reader checks.
+void CheckNotEmpty(const Model& model) {
   if (model.vertices.empty()) {
     throw BadInput(model.path + ": the model is empty (no vertices)");
-  }
-  for (std::size_t i = 0; i < model.vertices.size(); ++i) {
-    if (!model.vertices[i].allFinite()) {
-      throw BadInput(model.path + ": vertex " + std::to_string(i) +
-                     " has a non-finite coordinate (NaN or infinity); remove it first");
-    }
-  }
-  const int n = static_cast<int>(model.vertices.size());
-  for (std::size_t i = 0; i < model.faces.size(); ++i) {
-    const Eigen::Vector3i& f = model.faces[i];
-    if (f.minCoeff() < 0 || f.maxCoeff() >= n) {
-      throw BadInput(model.path + ": triangle " + std::to_string(i) +
-                     " refers to a vertex that does not exist (the file has " +
-                     std::to_string(n) + " vertices)");
-    }
   }
 }
 
@@ -55,19 +33,20 @@ Model ReadModel(const std::string& path) {
   const std::string name = Lower(fs::path(path).filename().string());
   const std::string extension = Lower(fs::path(path).extension().string());
   Model model;
-  if (FirstBytes(path, 3) == "ply") {
-    model = ReadPly(path);
+  if (LooksLikePly(path)) {
+    static_cast<TriangleMesh&>(model) = ReadMeshPly(path);
   } else if (extension == ".ply") {
     throw BadInput(path + ": not a PLY file (it does not start with 'ply')");
   } else if (extension == ".obj") {
-    model = ReadObj(path);
+    static_cast<TriangleMesh&>(model) = ReadObj(path);
   } else if (name == "points3d.txt") {
     model = ReadColmapPoints(path);
   } else {
     throw BadInput(path + ": not a PLY or OBJ file (nor a COLMAP points3D.txt); benthic-eval "
                    "reads meshes and point clouds as .ply or .obj");
   }
-  CheckModel(model);
+  model.path = path;
+  CheckNotEmpty(model);
   return model;
 }
 

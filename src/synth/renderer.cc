@@ -46,9 +46,9 @@ Renderer::Renderer(const TriangleMesh& mesh, const AlbedoMap& albedo)
   }
   auto* indices = static_cast<unsigned*>(rtcSetNewGeometryBuffer(
       geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned),
-      mesh.triangles.size()));
-  for (std::size_t i = 0; i < mesh.triangles.size(); ++i) {
-    for (int k = 0; k < 3; ++k) indices[3 * i + k] = static_cast<unsigned>(mesh.triangles[i][k]);
+      mesh.faces.size()));
+  for (std::size_t i = 0; i < mesh.faces.size(); ++i) {
+    for (int k = 0; k < 3; ++k) indices[3 * i + k] = static_cast<unsigned>(mesh.faces[i][k]);
   }
   rtcCommitGeometry(geometry);
   rtcAttachGeometry(scene_, geometry);
@@ -145,7 +145,7 @@ void Renderer::OccludedPacket(const Eigen::Vector3d* origins, const Eigen::Vecto
 
 SurfaceHit Renderer::WithNormal(const SurfaceHit& hit) const {
   SurfaceHit out = hit;
-  const Eigen::Vector3i tri = mesh_.triangles[hit.triangle];
+  const Eigen::Vector3i tri = mesh_.faces[hit.triangle];
   const Eigen::Vector3d a = mesh_.vertices[tri[0]].cast<double>();
   const Eigen::Vector3d b = mesh_.vertices[tri[1]].cast<double>();
   const Eigen::Vector3d c = mesh_.vertices[tri[2]].cast<double>();
@@ -166,7 +166,7 @@ SurfaceHit Renderer::WithNormal(const SurfaceHit& hit) const {
 SurfaceHit Renderer::Refine(const Eigen::Vector3d& origin, const Eigen::Vector3d& d,
                             unsigned triangle, double embree_distance, bool with_normal) const {
   // Intersect the ray with the hit triangle's plane exactly, in double precision.
-  const Eigen::Vector3i tri = mesh_.triangles[triangle];
+  const Eigen::Vector3i tri = mesh_.faces[triangle];
   const Eigen::Vector3d a = mesh_.vertices[tri[0]].cast<double>();
   const Eigen::Vector3d b = mesh_.vertices[tri[1]].cast<double>();
   const Eigen::Vector3d c = mesh_.vertices[tri[2]].cast<double>();

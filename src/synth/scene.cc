@@ -294,22 +294,22 @@ TriangleMesh MeshHeightField(const HeightField& field, const Box& box, const Alb
     for (int i = 0; i < nx; ++i) {
       const double x = box.x0 + i * s, y = box.y0 + j * s;
       const double h = field.height(x, y);
-      mesh.vertices.emplace_back(x, y, h);
+      mesh.vertices.push_back(Eigen::Vector3f(float(x), float(y), float(h)).cast<double>());
       // Normal from central differences of the height.
       const double e = 0.5 * s;
       const double dx = (field.height(x + e, y) - field.height(x - e, y)) / (2 * e);
       const double dy = (field.height(x, y + e) - field.height(x, y - e)) / (2 * e);
       mesh.normals.push_back(Eigen::Vector3f(-dx, -dy, 1).normalized());
       const Rgb a = albedo.At(x, y);
-      mesh.albedo.emplace_back(a[0], a[1], a[2]);
+      mesh.colours.emplace_back(a[0], a[1], a[2]);
     }
   }
   for (int j = 0; j + 1 < ny; ++j) {
     for (int i = 0; i + 1 < nx; ++i) {
       const int v00 = j * nx + i, v10 = v00 + 1, v01 = v00 + nx, v11 = v01 + 1;
       // Counter-clockwise seen from above: normals point up (+z).
-      mesh.triangles.emplace_back(v00, v10, v11);
-      mesh.triangles.emplace_back(v00, v11, v01);
+      mesh.faces.emplace_back(v00, v10, v11);
+      mesh.faces.emplace_back(v00, v11, v01);
     }
   }
   return mesh;

@@ -139,7 +139,7 @@ std::string SceneYaml(const SynthOptions& o, const RigPreset& preset, const Scen
   y << YAML::Key << "nominal_altitude_m" << YAML::Value << NominalAltitudeM(spec.name);
   y << YAML::Key << "albedo_texel_m" << YAML::Value << spec.texel_m;
   y << YAML::Key << "mesh_vertices" << YAML::Value << scene.mesh.vertices.size();
-  y << YAML::Key << "mesh_triangles" << YAML::Value << scene.mesh.triangles.size();
+  y << YAML::Key << "mesh_triangles" << YAML::Value << scene.mesh.faces.size();
   y << YAML::EndMap;
   y << YAML::EndMap;
   return std::string(y.c_str()) + "\n";
@@ -198,7 +198,7 @@ SynthSummary GenerateSurvey(const SynthOptions& o, const ToolContext& context) {
                left.height);
   const Scene scene = MakeScene(spec);
   spdlog::debug("synth: scene built in {:.2f} s ({} triangles, albedo {}x{})", Seconds(start),
-                scene.mesh.triangles.size(), scene.albedo.Nx(), scene.albedo.Ny());
+                scene.mesh.faces.size(), scene.albedo.Nx(), scene.albedo.Ny());
 
   // 3. Renderer.
   RenderSettings rs;
@@ -266,7 +266,7 @@ SynthSummary GenerateSurvey(const SynthOptions& o, const ToolContext& context) {
   spdlog::debug("synth: rendered at {:.2f} s", Seconds(start));
   WriteStereoCalibration(preset.calibration, (staging / "calibration.yaml").string());
   WriteStereoCalibration(preset.truth, (staging / "gt/true_calibration.yaml").string());
-  WriteGroundTruthMesh(scene.mesh, (staging / "gt/mesh.ply").string());
+  WriteMeshPly((staging / "gt/mesh.ply").string(), scene.mesh);
   WritePoses(scene.rig_from_world, (staging / "gt/poses.txt").string());
   WriteFileAtomic((staging / "scene.yaml").string(),
                   SceneYaml(o, preset, spec, scene, rs, frames));

@@ -85,7 +85,7 @@ TEST_F(EvalCli, GroundTruthAgainstItselfAfterARandomSimilarity) {
   const Sim3d model_from_gt = MakeSim(1 + 0.3 * u(rng), {u(rng), u(rng), u(rng)}, 20 * u(rng),
                                       {0.5 * u(rng), 0.5 * u(rng), 0.5 * u(rng)});
   const std::string model = scratch_ / "model.ply";
-  WritePly(model, Moved(gt_, model_from_gt));
+  WriteMeshPly(model, Moved(gt_, model_from_gt));
   WriteModelImages(scratch_ / "images.txt", survey_, model_from_gt);
   const CommandResult r = RunCommand(Eval(
       "--model " + Quote(model) + " --gt " + Quote(Gt()) + " --init poses --scale free "
@@ -123,7 +123,7 @@ TEST_F(EvalCli, GroundTruthAgainstItselfAfterARandomSimilarity) {
 TEST_F(EvalCli, GlobalRegistrationFindsARigidMotion) {
   const Sim3d model_from_gt = MakeSim(1, {0.1, -0.2, 1}, 35, {0.4, -0.25, 0.1});
   const std::string model = scratch_ / "moved.ply";
-  WritePly(model, Moved(gt_, model_from_gt));
+  WriteMeshPly(model, Moved(gt_, model_from_gt));
   const CommandResult r = RunCommand(Eval("--model " + Quote(model) + " --gt " + Quote(Gt()) +
                                           " --init global --samples 20000 --out " +
                                           Quote(scratch_ / "eval")));
@@ -163,8 +163,8 @@ TEST_F(EvalCli, SparsePointsAgainstTheGroundTruth) {
 
 TEST_F(EvalCli, TableOfSeveralRuns) {
   const Model small = MakeTerrain(40);
-  WritePly(scratch_ / "gt.ply", small);
-  WritePly(scratch_ / "up.ply", Moved(small, MakeSim(1, {0, 0, 1}, 0, {0, 0, 0.01})));
+  WriteMeshPly(scratch_ / "gt.ply", small);
+  WriteMeshPly(scratch_ / "up.ply", Moved(small, MakeSim(1, {0, 0, 1}, 0, {0, 0, 0.01})));
   const std::string common = " --gt " + Quote(scratch_ / "gt.ply") + " --samples 2000 --icp=false";
   ASSERT_EQ(RunCommand(Eval("--model " + Quote(scratch_ / "gt.ply") + common + " --label 'High-end "
                             "stereo' --out " + Quote(scratch_ / "a"))).exit_code, 0);
@@ -197,7 +197,7 @@ TEST_F(EvalCli, TransformFileCropAndPhotometricDistance) {
   // by 0.2, moved by a known similarity, plus a flap 0.5 m beyond the footprint and 0.3 m up.
   Model gt = MakeTerrain(40);
   gt.colours.assign(gt.vertices.size(), Eigen::Vector3f(0.4f, 0.4f, 0.4f));
-  WritePly(scratch_ / "gt.ply", gt);
+  WriteMeshPly(scratch_ / "gt.ply", gt);
   Model model = gt;
   for (auto& c : model.colours) c.x() = 0.6f;
   const int base = static_cast<int>(model.vertices.size());
@@ -209,7 +209,7 @@ TEST_F(EvalCli, TransformFileCropAndPhotometricDistance) {
   model.faces.emplace_back(base, base + 1, base + 2);
   model.faces.emplace_back(base, base + 2, base + 3);
   const Sim3d model_from_gt = MakeSim(2.5, {1, 1, 0}, 40, {3, -1, 2});
-  WritePly(scratch_ / "model.ply", Moved(model, model_from_gt));
+  WriteMeshPly(scratch_ / "model.ply", Moved(model, model_from_gt));
   std::ostringstream matrix;
   matrix.precision(17);
   matrix << "# gt_from_model\n" << model_from_gt.Inverse().Matrix() << "\n";
@@ -233,8 +233,8 @@ TEST_F(EvalCli, TransformFileCropAndPhotometricDistance) {
 
 TEST_F(EvalCli, BadInputExitsTwoNamingTheFileAndWritesNothing) {
   const Model small = MakeTerrain(20);
-  WritePly(scratch_ / "gt.ply", small);
-  WritePly(scratch_ / "far.ply", Moved(small, MakeSim(1, {0, 0, 1}, 0, {0, 0, 50})));
+  WriteMeshPly(scratch_ / "gt.ply", small);
+  WriteMeshPly(scratch_ / "far.ply", Moved(small, MakeSim(1, {0, 0, 1}, 0, {0, 0, 50})));
   WriteTextFile(scratch_ / "empty.ply", "ply\nformat ascii 1.0\nelement vertex 0\nproperty float "
                                         "x\nproperty float y\nproperty float z\nend_header\n");
   WriteTextFile(scratch_ / "fin.ply", "ply\nformat ascii 1.0\nelement vertex 5\nproperty float x\n"

@@ -25,7 +25,7 @@ TEST(ModelIo, BinaryPlyRoundTrip) {
   ScratchDir dir;
   Model m = MakeTerrain(6);
   for (std::size_t i = 0; i < m.vertices.size(); ++i) m.colours.emplace_back(i % 256 / 255.f, 0.5f, 1.f);
-  WritePly(dir / "m.ply", m, {"a comment"});
+  WriteMeshPly(dir / "m.ply", m, {"a comment"});
   const Model r = ReadModel(dir / "m.ply");
   ASSERT_EQ(r.vertices.size(), m.vertices.size());
   ASSERT_EQ(r.faces, m.faces);

@@ -118,7 +118,7 @@ TEST(Report, ErrorsPlyIsTheModelColouredByError) {
   ScratchDir dir;
   Model m = MakeGrid(1, 1.0, [](double, double) { return 0.0; });
   WriteErrorsPly(dir / "e.ply", m, {0, 0.06, 0.2, std::nan("")}, 0.12);
-  const Model e = ReadPly(dir / "e.ply");
+  const TriangleMesh e = ReadMeshPly(dir / "e.ply");
   ASSERT_TRUE(e.HasColour());
   EXPECT_EQ(e.faces, m.faces);
   EXPECT_EQ(e.colours[0], Eigen::Vector3f(0, 0, 1));

@@ -24,8 +24,8 @@ struct Plane {
     mesh.vertices = {{-1, -1, float(height)}, {1, -1, float(height)}, {1, 1, float(height)},
                      {-1, 1, float(height)}};
     mesh.normals.assign(4, Eigen::Vector3f(0, 0, 1));
-    mesh.triangles = {{0, 1, 2}, {0, 2, 3}};
-    mesh.albedo.assign(4, Eigen::Vector3f::Constant(float(reflectance)));
+    mesh.faces = {{0, 1, 2}, {0, 2, 3}};
+    mesh.colours.assign(4, Eigen::Vector3f::Constant(float(reflectance)));
     for (int j = 0; j < 25; ++j)
       for (int i = 0; i < 25; ++i) albedo.Set(i, j, {reflectance, reflectance, reflectance});
   }
@@ -61,12 +61,12 @@ TEST(Renderer, PacketsAgreeWithSingleRays) {
   const auto base = static_cast<int>(scene.mesh.vertices.size());
   for (const auto& v : {Eigen::Vector3f(-0.2f, -0.2f, 0.5f), Eigen::Vector3f(0.2f, -0.2f, 0.5f),
                         Eigen::Vector3f(0.2f, 0.2f, 0.5f), Eigen::Vector3f(-0.2f, 0.2f, 0.5f)}) {
-    scene.mesh.vertices.push_back(v);
+    scene.mesh.vertices.push_back(v.cast<double>());
     scene.mesh.normals.emplace_back(0, 0, 1);
-    scene.mesh.albedo.emplace_back(0.5f, 0.5f, 0.5f);
+    scene.mesh.colours.emplace_back(0.5f, 0.5f, 0.5f);
   }
-  scene.mesh.triangles.emplace_back(base, base + 1, base + 2);
-  scene.mesh.triangles.emplace_back(base, base + 2, base + 3);
+  scene.mesh.faces.emplace_back(base, base + 1, base + 2);
+  scene.mesh.faces.emplace_back(base, base + 2, base + 3);
   const Renderer renderer(scene.mesh, scene.albedo);
   // 16 rays from above, fanned out so that some hit the square, some the plane, some nothing.
   Eigen::Vector3d origins[16], directions[16];

@@ -121,7 +121,7 @@ TEST_F(Survey, MeshPointsProjectWhereTheRenderersRaysHitThem) {
     Eigen::Vector3i t;
     int k = 0;
     for (const auto& v : ply.fv_range(f)) t[k++] = v.idx();
-    mesh.triangles.push_back(t);
+    mesh.faces.push_back(t);
   }
   const AlbedoMap albedo(0, 0, 1, 2, 2);
   const Renderer renderer(mesh, albedo);
@@ -132,8 +132,8 @@ TEST_F(Survey, MeshPointsProjectWhereTheRenderersRaysHitThem) {
   // slip between the triangles that share it in Embree's single-precision test, so the exact
   // vertices themselves are not used.)
   std::vector<Eigen::Vector3d> vertices;
-  for (std::size_t i = 0; i < mesh.triangles.size(); i += 197) {
-    const Eigen::Vector3i& t = mesh.triangles[i];
+  for (std::size_t i = 0; i < mesh.faces.size(); i += 197) {
+    const Eigen::Vector3i& t = mesh.faces[i];
     vertices.push_back(0.3 * mesh.vertices[t[0]].cast<double>() +
                        0.3 * mesh.vertices[t[1]].cast<double>() +
                        0.4 * mesh.vertices[t[2]].cast<double>());

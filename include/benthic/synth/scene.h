@@ -17,16 +17,10 @@
 #include <vector>
 
 #include "benthic/camera/rigid3d.h"
+#include "benthic/geometry/triangle_mesh.h"
 #include "benthic/water/water.h"
 
 namespace benthic {
-
-struct TriangleMesh {
-  std::vector<Eigen::Vector3f> vertices;
-  std::vector<Eigen::Vector3f> normals;  // unit, per vertex
-  std::vector<Eigen::Vector3i> triangles;
-  std::vector<Eigen::Vector3f> albedo;   // per vertex, linear reflectance in [0, 1]
-};
 
 // Linear reflectance per channel on a regular grid over (x, y); bilinear between texels.
 class AlbedoMap {
@@ -47,6 +41,8 @@ class AlbedoMap {
 
 struct Scene {
   std::string name;
+  // The surface: vertices at single precision (what Embree intersects, so that the renderer's
+  // hits and its shading see one surface), unit normals, colours the linear reflectance.
   TriangleMesh mesh;
   AlbedoMap albedo;
   std::vector<Rigid3d> rig_from_world;  // one pose per frame (the rig frame is the left camera)

@@ -1,0 +1,4 @@
+benthic_module(geometry
+  SOURCES obj.cc ply_data.cc ply_read.cc ply_write.cc point_cloud.cc triangle_mesh.cc
+          vertex_columns.cc
+  PUBLIC_DEPS benthic::core Eigen3::Eigen)
