@@ -10,6 +10,7 @@
 #include "benthic/core/logging.h"
 #include "benthic/core/progress.h"
 #include "benthic/core/project.h"
+#include "benthic/core/stage_run.h"
 #include "benthic/image/image.h"
 
 namespace fs = std::filesystem;
@@ -82,6 +83,69 @@ std::string ColourImagePath(const std::string& image_name) {
   return "images/colour/" + image_name;
 }
 
+std::string ColourInputsDigest(const Project& project) {
+  Digest digest;
+  for (const auto& image : project.Db().ReadImages()) digest.UpdateFileStamp(project.ImagePath(image));
+  return digest.Hex();
+}
+
+namespace {
+
+// The images still to correct: all with --force, else those not recorded and present (a killed
+// run leaves these). Counts the others in summary.skipped.
+std::vector<ImageRow> ImagesToDo(const Project& project, const std::vector<ImageRow>& images,
+                                 const std::map<ImageId, std::string>& done, bool force,
+                                 ColourSummary& summary) {
+  std::vector<ImageRow> todo;
+  for (const auto& image : images) {
+    const auto it = done.find(image.image_id);
+    if (!force && it != done.end() && fs::exists(fs::path(project.Dir()) / it->second)) {
+      ++summary.skipped;
+    } else {
+      todo.push_back(image);
+    }
+  }
+  if (summary.skipped > 0) {
+    spdlog::info("colour: {} image(s) already corrected (--force redoes them)", summary.skipped);
+  }
+  return todo;
+}
+
+// Reads, corrects and writes one image; returns its copy's path relative to the project.
+// `survey` is the image's camera's statistics with --stats per-survey, else unused.
+std::string CorrectOne(const Project& project, const ImageRow& row, const ColourOptions& o,
+                       const ChannelStats* survey) {
+  Image image = ReadColourImage(project.ImagePath(row));
+  ChannelStats own;
+  if (o.stats == "per-image") own.Add(image, o.statistics);
+  ApplyTransform(TransformFor(o.stats == "per-image" ? own : *survey, o), image);
+  if (o.clahe) EqualiseLightness(image, o.clahe_clip, o.clahe_tiles);
+  const std::string relative = ColourImagePath(row.name);
+  const fs::path out = fs::path(project.Dir()) / relative;
+  fs::create_directories(out.parent_path());
+  WriteImage(out.string(), image);
+  return relative;
+}
+
+// The images that could not be corrected: recorded with --skip-bad (then warnings), else one
+// BadInput listing them all.
+void ReportProblems(const Problems& problems, const ColourOptions& o, Database& db,
+                    StageRunId run_id) {
+  if (problems.List().empty()) return;
+  if (!o.skip_bad) {
+    std::string list;
+    for (const auto& [image, message] : problems.List()) list += "\n  " + message;
+    throw BadInput(std::to_string(problems.List().size()) + " image(s) cannot be corrected:" +
+                   list + "\nthe others were corrected; pass --skip-bad to record these and go on");
+  }
+  for (const auto& [image, message] : problems.List()) {
+    db.SetImageProblem({image.image_id, kStage, message, run_id});
+    spdlog::warn("skipped: {}", message);
+  }
+}
+
+}  // namespace
+
 ColourSummary CorrectColours(const ColourOptions& o, const ToolContext& context) {
   Project project = Project::Open(context.common.project);
   Database& db = project.Db();
@@ -89,26 +153,11 @@ ColourSummary CorrectColours(const ColourOptions& o, const ToolContext& context)
   if (images.empty()) {
     throw BadInput(context.common.project + ": the project has no images (was benthic-init run?)");
   }
-  Digest digest;
-  for (const auto& image : images) digest.UpdateFileStamp(project.ImagePath(image));
-  StageRunRecord record(db, context.run, digest.Hex());
-  try {
-    // What is already done: recorded and present (a killed run leaves these).
+  ColourSummary summary;
+  RecordStageRun(db, context.run, ColourInputsDigest(project), [&](StageRunId run_id) {
     std::map<ImageId, std::string> done;
     for (const auto& v : db.ReadImageVariants(kVariant)) done[v.image_id] = v.path;
-    std::vector<ImageRow> todo;
-    ColourSummary summary;
-    for (const auto& image : images) {
-      const auto it = done.find(image.image_id);
-      if (!context.common.force && it != done.end() && fs::exists(fs::path(project.Dir()) / it->second)) {
-        ++summary.skipped;
-      } else {
-        todo.push_back(image);
-      }
-    }
-    if (summary.skipped > 0) {
-      spdlog::info("colour: {} image(s) already corrected (--force redoes them)", summary.skipped);
-    }
+    const std::vector<ImageRow> todo = ImagesToDo(project, images, done, context.common.force, summary);
     db.ClearImageProblems(kStage);
 
     // Per-survey statistics read every image; one already corrected that no longer reads is
@@ -122,7 +171,6 @@ ColourSummary CorrectColours(const ColourOptions& o, const ToolContext& context)
       }
     }
     Problems problems;
-
     std::mutex db_mutex;
     Progress progress(context.progress, kStage, "correct", todo.size());
     tbb::parallel_for(std::size_t{0}, todo.size(), [&](std::size_t i) {
@@ -131,45 +179,24 @@ ColourSummary CorrectColours(const ColourOptions& o, const ToolContext& context)
         if (const auto bad = unreadable.find(row.image_id); bad != unreadable.end()) {
           throw BadInput(bad->second);
         }
-        Image image = ReadColourImage(project.ImagePath(row));
-        ChannelStats own;
-        if (o.stats == "per-image") own.Add(image, o.statistics);
-        ApplyTransform(TransformFor(o.stats == "per-image" ? own : survey.at(row.camera_id), o),
-                       image);
-        if (o.clahe) EqualiseLightness(image, o.clahe_clip, o.clahe_tiles);
-        const std::string relative = ColourImagePath(row.name);
-        const fs::path out = fs::path(project.Dir()) / relative;
-        fs::create_directories(out.parent_path());
-        WriteImage(out.string(), image);
+        const auto stats = survey.find(row.camera_id);
+        const std::string relative =
+            CorrectOne(project, row, o, stats != survey.end() ? &stats->second : nullptr);
         std::lock_guard<std::mutex> lock(db_mutex);
-        db.SetImageVariant({row.image_id, kVariant, relative, record.Id()});
+        db.SetImageVariant({row.image_id, kVariant, relative, run_id});
       } catch (const BadInput& e) {
         problems.Add(row, e.what());
       }
       progress.Advance();
     });
     progress.Finish();
-
-    for (const auto& [image, message] : problems.List()) {
-      if (o.skip_bad) db.SetImageProblem({image.image_id, kStage, message, record.Id()});
-    }
     summary.bad = static_cast<int>(problems.List().size());
     summary.corrected = static_cast<int>(todo.size()) - summary.bad;
-    if (summary.bad > 0 && !o.skip_bad) {
-      std::string list;
-      for (const auto& [image, message] : problems.List()) list += "\n  " + message;
-      throw BadInput(std::to_string(summary.bad) + " image(s) cannot be corrected:" + list +
-                     "\nthe others were corrected; pass --skip-bad to record these and go on");
-    }
-    for (const auto& [image, message] : problems.List()) spdlog::warn("skipped: {}", message);
-    record.Finish("success", std::to_string(summary.corrected) + " corrected, " +
-                                 std::to_string(summary.skipped) + " already done, " +
-                                 std::to_string(summary.bad) + " bad");
-    return summary;
-  } catch (const BadInput& e) {
-    record.Finish("bad-input", e.what());
-    throw;
-  }
+    ReportProblems(problems, o, db, run_id);
+    return std::to_string(summary.corrected) + " corrected, " + std::to_string(summary.skipped) +
+           " already done, " + std::to_string(summary.bad) + " bad";
+  });
+  return summary;
 }
 
 }  // namespace benthic

@@ -35,6 +35,15 @@ void CommonOptions::Check() const {
   ResolveThreadCount(threads);
 }
 
+std::vector<std::string> CommonOptionNames() {
+  OptionRegistry registry;
+  CommonOptions common;
+  common.Register(registry);
+  std::vector<std::string> names;
+  for (const OptionSpec& spec : registry.Options()) names.push_back(spec.name);
+  return names;
+}
+
 namespace {
 
 void AddToCli(CLI::App& app, OptionSpec& spec) {
@@ -117,31 +126,6 @@ int RunToolWithRegistry(int argc, char** argv, const ToolInfo& info, OptionRegis
   } catch (const std::exception& e) {
     return Fail(info, kExitFailure, e.what());
   }
-}
-
-StageRunRecord::StageRunRecord(Database& db, const RunInfo& run, const std::string& inputs_digest)
-    : db_(db) {
-  StageRunRow row;
-  row.stage = run.stage;
-  row.started_at = run.started_at;
-  row.outcome = "running";
-  row.options_json = run.options_json;
-  row.inputs_digest = inputs_digest;
-  row.benthic_version = kVersion;
-  id_ = db_.BeginStageRun(row);
-}
-
-StageRunRecord::~StageRunRecord() {
-  if (finished_) return;
-  try {
-    db_.EndStageRun(id_, "failed", "ended by an error");
-  } catch (...) {
-  }
-}
-
-void StageRunRecord::Finish(const std::string& outcome, const std::string& message) {
-  db_.EndStageRun(id_, outcome, message);
-  finished_ = true;
 }
 
 StageRunRow CompletedStageRun(const RunInfo& run, const std::string& inputs_digest,

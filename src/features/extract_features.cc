@@ -10,6 +10,7 @@
 #include "benthic/core/logging.h"
 #include "benthic/core/progress.h"
 #include "benthic/core/project.h"
+#include "benthic/core/stage_run.h"
 #include "benthic/features/features.h"
 
 namespace fs = std::filesystem;
@@ -40,6 +41,13 @@ std::map<ImageId, std::string> SourcePaths(const Project& project,
   return paths;
 }
 
+// The images the features are found in: their paths, sizes and modification times.
+std::string DigestOf(const std::map<ImageId, std::string>& paths) {
+  Digest digest;
+  for (const auto& [id, path] : paths) digest.UpdateFileStamp(path);
+  return digest.Hex();
+}
+
 }  // namespace
 
 FeaturesSummary ExtractFeatures(const FeaturesOptions& o, const ToolContext& context) {
@@ -50,11 +58,8 @@ FeaturesSummary ExtractFeatures(const FeaturesOptions& o, const ToolContext& con
     throw BadInput(context.common.project + ": the project has no images (was benthic-init run?)");
   }
   const std::map<ImageId, std::string> paths = SourcePaths(project, images, o.images);
-  Digest digest;
-  for (const auto& [id, path] : paths) digest.UpdateFileStamp(path);
-  StageRunRecord record(db, context.run, digest.Hex());
-  try {
-    FeaturesSummary summary;
+  FeaturesSummary summary;
+  RecordStageRun(db, context.run, DigestOf(paths), [&](StageRunId) {
     std::vector<ImageRow> todo;
     const std::vector<ImageId> done_ids = db.ReadKeypointImageIds();
     const std::set<ImageId> done(done_ids.begin(), done_ids.end());
@@ -101,14 +106,14 @@ FeaturesSummary ExtractFeatures(const FeaturesOptions& o, const ToolContext& con
       throw BadInput(std::to_string(problems.size()) + " image(s) cannot be read:" + list +
                      "\nthe others have their features; a rerun does only the missing ones");
     }
-    record.Finish("success", std::to_string(summary.extracted) + " images, " +
-                                 std::to_string(summary.features) + " features, " +
-                                 std::to_string(summary.skipped) + " already done");
-    return summary;
-  } catch (const BadInput& e) {
-    record.Finish("bad-input", e.what());
-    throw;
-  }
+    return std::to_string(summary.extracted) + " images, " + std::to_string(summary.features) +
+           " features, " + std::to_string(summary.skipped) + " already done";
+  });
+  return summary;
+}
+
+std::string FeaturesInputsDigest(const FeaturesOptions& o, const Project& project) {
+  return DigestOf(SourcePaths(project, project.Db().ReadImages(), o.images));
 }
 
 }  // namespace benthic

@@ -130,77 +130,67 @@ std::string InputsDigest(const std::vector<std::string>& calibration,
   return digest.Hex();
 }
 
-}  // namespace
+// The images of a survey in their frames.
+struct Survey {
+  std::vector<InputImage> images;  // stereo: left and right of each frame in turn
+  std::vector<ImagePair> pairs;    // one per frame
+  std::vector<std::string> dropped;  // unpaired images left out (--drop-unpaired)
+};
 
-InitSummary CreateProject(const InitOptions& options, const ToolContext& context) {
-  const std::string& dir = context.common.project;
-  CheckExistingProject(dir, context.common.force);
-  CheckDirectoryCanBeWritten(dir);
-  const bool stereo = options.images.empty();
-  const VerifyLevel level = options.verify == "full" ? VerifyLevel::kFull : VerifyLevel::kHeader;
-  InitSummary summary;
-  summary.mode = stereo ? "stereo" : "mono";
-
-  // 1-2. List and pair.
-  std::vector<InputImage> images;
-  std::vector<ImagePair> pairs;
-  if (stereo) {
+// Steps 1-2: list and pair.
+Survey ListAndPair(const InitOptions& options) {
+  Survey survey;
+  if (options.images.empty()) {
     Pairing pairing = PairImages(ListImages(options.left, "--left"),
                                  ListImages(options.right, "--right"), options.pair_regex);
-    if (!pairing.unpaired.empty()) {
-      if (!options.drop_unpaired) {
-        throw BadInput(std::to_string(pairing.unpaired.size()) +
-                       " image(s) have no partner (pairing key: group 1 of --pair-regex '" +
-                       options.pair_regex + "'):" + ListForMessage(pairing.unpaired) +
-                       "\npass --drop-unpaired to continue without them");
-      }
-      spdlog::warn("leaving out {} unpaired image(s):{}", pairing.unpaired.size(),
-                   ListForMessage(pairing.unpaired));
-      summary.dropped = pairing.unpaired;
+    if (!pairing.unpaired.empty() && !options.drop_unpaired) {
+      throw BadInput(std::to_string(pairing.unpaired.size()) +
+                     " image(s) have no partner (pairing key: group 1 of --pair-regex '" +
+                     options.pair_regex + "'):" + ListForMessage(pairing.unpaired) +
+                     "\npass --drop-unpaired to continue without them");
     }
+    survey.dropped = pairing.unpaired;
     if (pairing.pairs.empty()) throw BadInput("no left/right pairs: nothing to put in a project");
-    pairs = std::move(pairing.pairs);
-    for (const auto& p : pairs) {
-      images.push_back({p.left, 0, {}});
-      images.push_back({p.right, 1, {}});
+    survey.pairs = std::move(pairing.pairs);
+    for (const auto& p : survey.pairs) {
+      survey.images.push_back({p.left, 0, {}});
+      survey.images.push_back({p.right, 1, {}});
     }
-  } else {
-    for (const auto& path : ListImages(options.images, "--images")) {
-      std::string key = PairKey(path, options.pair_regex);
-      if (key.empty()) key = fs::path(path).stem().string();
-      pairs.push_back({key, path, ""});
-      images.push_back({path, 0, {}});
-    }
+    return survey;
   }
+  for (const auto& path : ListImages(options.images, "--images")) {
+    std::string key = PairKey(path, options.pair_regex);
+    if (key.empty()) key = fs::path(path).stem().string();
+    survey.pairs.push_back({key, path, ""});
+    survey.images.push_back({path, 0, {}});
+  }
+  return survey;
+}
 
-  // 3. Calibration.
+// Step 3: the cameras of the calibration (none for a mono survey without one) and the rig.
+struct Cameras {
   std::vector<Camera> cameras;
   std::optional<StereoRig> rig;
-  const std::string calibration_text =
-      options.calibration.empty() ? "" : options.calibration.front();
-  if (stereo) {
-    rig = ReadStereoCalibration(options.calibration, options.translation_unit);
-    cameras = {rig->left, rig->right};
-    summary.baseline_m = rig->BaselineM();
+};
+
+Cameras ReadCameras(const InitOptions& options) {
+  Cameras result;
+  if (options.images.empty()) {
+    result.rig = ReadStereoCalibration(options.calibration, options.translation_unit);
+    result.cameras = {result.rig->left, result.rig->right};
   } else if (!options.calibration.empty()) {
-    cameras = {ReadCameraCalibration(options.calibration)};
+    result.cameras = {ReadCameraCalibration(options.calibration)};
   }
+  return result;
+}
 
-  // 4. Probe.
-  ProbeImages(images, level, context.progress);
-  if (cameras.empty()) {
-    cameras = GuessMonoCameras(images);
-  } else {
-    CheckSizes(images, cameras, calibration_text);
-  }
-
-  // 5. Write.
-  std::vector<std::string> paths;
-  for (const auto& image : images) paths.push_back(image.path);
-  summary.image_root = CommonRoot(paths);
-  summary.frames = static_cast<int>(pairs.size());
-  summary.images = static_cast<int>(images.size());
-
+// Step 5: the new database, put in place when complete.
+void WriteProject(const InitOptions& options, const ToolContext& context, const Survey& survey,
+                  const Cameras& calibration, const InitSummary& summary) {
+  const std::string& dir = context.common.project;
+  const std::vector<InputImage>& images = survey.images;
+  const std::vector<ImagePair>& pairs = survey.pairs;
+  const bool stereo = calibration.rig.has_value();
   fs::create_directories(dir);
   PendingDatabase pending(dir);
   Database& db = pending.Db();
@@ -208,13 +198,13 @@ InitSummary CreateProject(const InitOptions& options, const ToolContext& context
   db.SetMeta("mode", summary.mode);
   db.SetMeta("image_root", summary.image_root);
   std::vector<CameraId> camera_ids;
-  for (auto& camera : cameras) {
+  for (const auto& camera : calibration.cameras) {
     CameraRow row = ToCameraRow(camera);
     row.prior_focal_length = stereo || !options.calibration.empty();
     camera_ids.push_back(db.AddCamera(row));
   }
   RigId rig_id;
-  if (rig) {
+  if (const auto& rig = calibration.rig) {
     rig_id = db.AddRig({RigId(), "stereo", rig->BaselineM()});
     db.AddRigCamera(ToRigCameraRow(rig_id, camera_ids[0], "left", Rigid3d()));
     db.AddRigCamera(ToRigCameraRow(rig_id, camera_ids[1], "right", rig->right_from_left));
@@ -242,6 +232,43 @@ InitSummary CreateProject(const InitOptions& options, const ToolContext& context
                                      message));
   transaction.Commit();
   pending.Commit();
+}
+
+}  // namespace
+
+std::string InitInputsDigest(const InitOptions& options) {
+  return InputsDigest(options.calibration, ListAndPair(options).images);
+}
+
+InitSummary CreateProject(const InitOptions& options, const ToolContext& context) {
+  const std::string& dir = context.common.project;
+  CheckExistingProject(dir, context.common.force);
+  CheckDirectoryCanBeWritten(dir);
+  InitSummary summary;
+  summary.mode = options.images.empty() ? "stereo" : "mono";
+  Survey survey = ListAndPair(options);
+  if (!survey.dropped.empty()) {
+    spdlog::warn("leaving out {} unpaired image(s):{}", survey.dropped.size(),
+                 ListForMessage(survey.dropped));
+    summary.dropped = survey.dropped;
+  }
+  Cameras calibration = ReadCameras(options);
+  if (calibration.rig) summary.baseline_m = calibration.rig->BaselineM();
+  // Step 4: probe; a mono survey without a calibration gets a camera per image size.
+  ProbeImages(survey.images, options.verify == "full" ? VerifyLevel::kFull : VerifyLevel::kHeader,
+              context.progress);
+  if (calibration.cameras.empty()) {
+    calibration.cameras = GuessMonoCameras(survey.images);
+  } else {
+    CheckSizes(survey.images, calibration.cameras,
+               options.calibration.empty() ? "" : options.calibration.front());
+  }
+  std::vector<std::string> paths;
+  for (const auto& image : survey.images) paths.push_back(image.path);
+  summary.image_root = CommonRoot(paths);
+  summary.frames = static_cast<int>(survey.pairs.size());
+  summary.images = static_cast<int>(survey.images.size());
+  WriteProject(options, context, survey, calibration, summary);
   return summary;
 }
 

@@ -5,6 +5,7 @@
 #include "benthic/core/error.h"
 #include "benthic/core/logging.h"
 #include "benthic/core/project.h"
+#include "benthic/core/stage_run.h"
 #include "benthic/matching/matching.h"
 #include "match_steps.h"
 
@@ -39,8 +40,9 @@ std::vector<std::vector<ImageId>> Units(const std::vector<FrameRow>& frames, boo
   return units;
 }
 
-// The images' features, by their number (a rerun of benthic-features --force changes them).
-std::string InputsDigest(const Database& db) {
+}  // namespace
+
+std::string MatchInputsDigest(const Database& db) {
   Digest digest;
   for (const auto& [id, rows] : db.ReadKeypointCounts()) {
     digest.Update(id.value);
@@ -48,8 +50,6 @@ std::string InputsDigest(const Database& db) {
   }
   return digest.Hex();
 }
-
-}  // namespace
 
 MatchSummary MatchProject(const MatchOptions& o, const ToolContext& tool) {
   Project project = Project::Open(tool.common.project);
@@ -78,8 +78,7 @@ MatchSummary MatchProject(const MatchOptions& o, const ToolContext& tool) {
     const auto copy = colour.find(image.image_id);
     context.image_paths[image.image_id] = copy != colour.end() ? copy->second : project.ImagePath(image);
   }
-  StageRunRecord record(db, tool.run, InputsDigest(db));
-  try {
+  RecordStageRun(db, tool.run, MatchInputsDigest(db), [&](StageRunId) {
     if (stereo) {
       std::map<RigId, StereoGeometry> rigs;
       for (const auto& [id, rig] : ReadStereoRigs(db)) rigs.emplace(id, StereoGeometry(rig));
@@ -100,16 +99,12 @@ MatchSummary MatchProject(const MatchOptions& o, const ToolContext& tool) {
       summary.verified_matches = a.inliers;
       summary.skipped += a.skipped;
     }
-    record.Finish("success", summary.mode + ": " + std::to_string(summary.stereo_frames) +
-                                 " stereo frames, " + std::to_string(summary.pairs_verified) +
-                                 " of " + std::to_string(summary.pairs_matched) +
-                                 " pairs verified, " + std::to_string(summary.skipped) +
-                                 " already done");
-    return summary;
-  } catch (const BadInput& e) {
-    record.Finish("bad-input", e.what());
-    throw;
-  }
+    return summary.mode + ": " + std::to_string(summary.stereo_frames) + " stereo frames, " +
+           std::to_string(summary.pairs_verified) + " of " +
+           std::to_string(summary.pairs_matched) + " pairs verified, " +
+           std::to_string(summary.skipped) + " already done";
+  });
+  return summary;
 }
 
 }  // namespace benthic

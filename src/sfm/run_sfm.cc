@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <optional>
 
 #include <nlohmann/json.hpp>
 
@@ -10,6 +11,7 @@
 #include "benthic/core/error.h"
 #include "benthic/core/logging.h"
 #include "benthic/core/project.h"
+#include "benthic/core/stage_run.h"
 #include "benthic/sfm/colmap_model.h"
 #include "benthic/sfm/import_model.h"
 #include "benthic/sfm/point_colours.h"
@@ -27,18 +29,6 @@ std::string ModeOf(const SfmOptions& o, const Project& project) {
                    project_mode + " (it has no calibrated rig): use --mode mono");
   }
   return o.mode == "auto" ? project_mode : o.mode;
-}
-
-// The verified matches and keypoint counts that the model is made from, and the mode.
-std::string InputsDigest(const Database& db, const std::string& mode) {
-  Digest digest;
-  digest.Update(mode);
-  for (const auto& [id, rows] : db.ReadKeypointCounts()) {
-    digest.Update(id.value);
-    digest.Update(std::int64_t{rows});
-  }
-  for (const std::int64_t pair : db.ReadTwoViewGeometryPairIds()) digest.Update(pair);
-  return digest.Hex();
 }
 
 void CheckInput(const SfmInput& input, const std::string& db_path) {
@@ -111,13 +101,32 @@ std::vector<std::string> UnregisteredNames(const SfmInput& input, const MapperMo
   return names;
 }
 
-}  // namespace
+// The mapper's models, largest first: all of them with --all-models, else the largest.
+std::vector<Reconstruction> Map(const SfmInput& input, const SfmOptions& o,
+                                const ToolContext& tool, SfmSummary& summary) {
+  const Tracks tracks = BuildTracks(input);
+  spdlog::info("sfm ({}): {} frames, {} images, {} verified pairs, {} tracks", summary.mode,
+               input.frames.size(), input.images.size(), input.pairs.size(),
+               tracks.elements.size());
+  std::vector<MapperModel> found = RunMapper(input, tracks, o.mapper, tool.progress);
+  summary.models = static_cast<int>(found.size());
+  summary.unregistered = UnregisteredNames(input, found.front());
+  if (found.size() > 1) {
+    spdlog::warn("sfm: the matches fall into {} separate models; sparse/ holds the largest "
+                 "({} images){}", found.size(), found.front().model.images.size(),
+                 o.all_models ? ", sparse/models/<n>/ the others" : " (--all-models writes all)");
+  }
+  std::vector<Reconstruction> models;
+  for (std::size_t m = 0; m < found.size() && (m == 0 || o.all_models); ++m) {
+    models.push_back(std::move(found[m].model));
+  }
+  return models;
+}
 
-SfmSummary RunSfm(const SfmOptions& o, const ToolContext& tool) {
-  Project project = Project::Open(tool.common.project);
-  Database& db = project.Db();
+// Checks that sparse/ may be written (and replaced with --force); writes nothing.
+std::string CheckSparseFolder(const SfmOptions& o, const Project& project, bool force) {
   const std::string sparse = (fs::path(project.Dir()) / "sparse").string();
-  if (fs::exists(sparse) && !fs::is_empty(sparse) && !tool.common.force) {
+  if (fs::exists(sparse) && !fs::is_empty(sparse) && !force) {
     throw BadInput(sparse + " is not empty (a model is there): use --force to replace it");
   }
   if (!o.import_colmap.empty() && fs::exists(o.import_colmap) && fs::exists(sparse)) {
@@ -128,53 +137,58 @@ SfmSummary RunSfm(const SfmOptions& o, const ToolContext& tool) {
     }
   }
   CheckDirectoryCanBeWritten(sparse);
-  const std::string mode = o.import_colmap.empty() ? ModeOf(o, project) : "imported";
-  StageRunRecord record(db, tool.run, InputsDigest(db, mode));
+  return sparse;
+}
+
+}  // namespace
+
+std::string SfmInputsDigest(const Database& db, const std::string& mode) {
+  Digest digest;
+  digest.Update(mode);
+  for (const auto& [id, rows] : db.ReadKeypointCounts()) {
+    digest.Update(id.value);
+    digest.Update(std::int64_t{rows});
+  }
+  for (const std::int64_t pair : db.ReadTwoViewGeometryPairIds()) digest.Update(pair);
+  return digest.Hex();
+}
+
+SfmSummary RunSfm(const SfmOptions& o, const ToolContext& tool) {
+  Project project = Project::Open(tool.common.project);
+  Database& db = project.Db();
   SfmSummary summary;
-  summary.sparse_dir = sparse;
+  summary.sparse_dir = CheckSparseFolder(o, project, tool.common.force);
+  summary.mode = o.import_colmap.empty() ? ModeOf(o, project) : "imported";
+  // Every input is read and checked before the run is recorded or anything written.
   std::vector<Reconstruction> models;
+  std::optional<SfmInput> input;
   if (!o.import_colmap.empty()) {
-    summary.mode = mode;
     models.push_back(Import(db, o.import_colmap));
     summary.models = 1;
   } else {
-    summary.mode = mode;
-    const SfmInput input = ReadSfmInput(db, summary.mode == "stereo", o.correspondences);
-    CheckInput(input, db.Path());
-    summary.input_frames = static_cast<int>(input.frames.size());
-    const Tracks tracks = BuildTracks(input);
-    spdlog::info("sfm ({}): {} frames, {} images, {} verified pairs, {} tracks", summary.mode,
-                 input.frames.size(), input.images.size(), input.pairs.size(),
-                 tracks.elements.size());
-    std::vector<MapperModel> found = RunMapper(input, tracks, o.mapper, tool.progress);
-    summary.models = static_cast<int>(found.size());
-    summary.unregistered = UnregisteredNames(input, found.front());
-    if (found.size() > 1) {
-      spdlog::warn("sfm: the matches fall into {} separate models; sparse/ holds the largest "
-                   "({} images){}", found.size(), found.front().model.images.size(),
-                   o.all_models ? ", sparse/models/<n>/ the others" : " (--all-models writes all)");
-    }
-    for (std::size_t m = 0; m < found.size() && (m == 0 || o.all_models); ++m) {
-      models.push_back(std::move(found[m].model));
-    }
+    input = ReadSfmInput(db, summary.mode == "stereo", o.correspondences);
+    CheckInput(*input, db.Path());
+    summary.input_frames = static_cast<int>(input->frames.size());
   }
-  if (o.colours) {
-    std::map<ImageId, std::string> paths = project.VariantPaths("colour");
-    for (const ImageRow& image : db.ReadImages()) paths.emplace(image.image_id, project.ImagePath(image));
-    for (Reconstruction& model : models) ColourPoints(model, paths, tool.progress);
-  }
-  summary.statistics = ComputeStatistics(models.front());
-  nlohmann::json statistics = nlohmann::json::parse(StatisticsJson(summary.statistics));
-  statistics["mode"] = summary.mode;
-  statistics["input_frames"] = summary.input_frames;
-  statistics["models"] = summary.models;
-  statistics["unregistered"] = summary.unregistered;
-  WriteModels(project.Dir(), models, statistics.dump(2));
-  const ModelStatistics& s = summary.statistics;
-  record.Finish("success", fmt::format("{} images, {} frames of {}, {} points, mean track length "
-                                       "{:.2f}, mean reprojection error {:.3f} px",
-                                       s.images, s.frames, summary.input_frames, s.points,
-                                       s.mean_track_length, s.mean_reprojection_px));
+  RecordStageRun(db, tool.run, SfmInputsDigest(db, summary.mode), [&](StageRunId) {
+    if (input) models = Map(*input, o, tool, summary);
+    if (o.colours) {
+      std::map<ImageId, std::string> paths = project.VariantPaths("colour");
+      for (const ImageRow& image : db.ReadImages()) paths.emplace(image.image_id, project.ImagePath(image));
+      for (Reconstruction& model : models) ColourPoints(model, paths, tool.progress);
+    }
+    summary.statistics = ComputeStatistics(models.front());
+    nlohmann::json statistics = nlohmann::json::parse(StatisticsJson(summary.statistics));
+    statistics["mode"] = summary.mode;
+    statistics["input_frames"] = summary.input_frames;
+    statistics["models"] = summary.models;
+    statistics["unregistered"] = summary.unregistered;
+    WriteModels(project.Dir(), models, statistics.dump(2));
+    const ModelStatistics& st = summary.statistics;
+    return fmt::format("{} images, {} frames of {}, {} points, mean track length {:.2f}, mean "
+                       "reprojection error {:.3f} px", st.images, st.frames, summary.input_frames,
+                       st.points, st.mean_track_length, st.mean_reprojection_px);
+  });
   return summary;
 }
 

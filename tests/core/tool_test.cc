@@ -319,43 +319,6 @@ TEST(UtcNowIso8601, HasMillisecondsAndZ) {
   EXPECT_EQ(now.back(), 'Z');
 }
 
-TEST(StageRunRecord, FinishRecordsTheOutcome) {
-  ScratchDir dir;
-  Database db = Database::Create(dir / "db.db");
-  const RunInfo run{"test", "2026-01-01T00:00:00.000Z", R"({"count":3})"};
-  {
-    StageRunRecord record(db, run, "fnv1a64:00000000000000ff");
-    const auto running = db.ReadStageRuns();
-    ASSERT_EQ(running.size(), 1u);
-    EXPECT_EQ(running[0].outcome, "running");
-    EXPECT_EQ(running[0].ended_at, "");
-    record.Finish("success", "all done");
-  }
-  const auto runs = db.ReadStageRuns();
-  ASSERT_EQ(runs.size(), 1u);
-  EXPECT_EQ(runs[0].stage, "test");
-  EXPECT_EQ(runs[0].outcome, "success");
-  EXPECT_EQ(runs[0].message, "all done");
-  EXPECT_EQ(runs[0].options_json, run.options_json);
-  EXPECT_EQ(runs[0].inputs_digest, "fnv1a64:00000000000000ff");
-  EXPECT_FALSE(runs[0].ended_at.empty());
-  EXPECT_FALSE(runs[0].benthic_version.empty());
-}
-
-TEST(StageRunRecord, DestroyedWithoutFinishRecordsFailed) {
-  ScratchDir dir;
-  Database db = Database::Create(dir / "db.db");
-  try {
-    StageRunRecord record(db, {"test", "2026-01-01T00:00:00.000Z", "{}"}, "");
-    throw BadInput("something went wrong");
-  } catch (const BadInput&) {
-  }
-  const auto runs = db.ReadStageRuns();
-  ASSERT_EQ(runs.size(), 1u);
-  EXPECT_EQ(runs[0].outcome, "failed");
-  EXPECT_FALSE(runs[0].ended_at.empty());
-}
-
 TEST(CompletedStageRun, IsASuccessWithAnEndTime) {
   const RunInfo run{"init", "2026-01-01T00:00:00.000Z", "{}"};
   const StageRunRow row = CompletedStageRun(run, "fnv1a64:1", "3 images");

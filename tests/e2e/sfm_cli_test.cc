@@ -270,6 +270,10 @@ TEST_F(SfmCli, BadInputIsRefusedAndNothingWritten) {
   EXPECT_NE(r.err.find("no verified matches"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("database.db"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(none + "/sparse"));
+  // Inputs are checked before the run is recorded: no sfm row at all.
+  for (const StageRunRow& run : Database::Open(DatabasePathOf(none)).ReadStageRuns()) {
+    EXPECT_NE(run.stage, "sfm") << run.outcome << ": " << run.message;
+  }
   // A single frame.
   const std::string one = scratch_ / "one";
   for (const std::string side : {"left", "right"}) {
@@ -306,6 +310,9 @@ TEST_F(SfmCli, BadInputIsRefusedAndNothingWritten) {
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("nowhere"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(none + "/sparse"));
+  for (const StageRunRow& run : Database::Open(DatabasePathOf(none)).ReadStageRuns()) {
+    EXPECT_NE(run.stage, "sfm") << run.outcome << ": " << run.message;
+  }
 }
 
 }  // namespace

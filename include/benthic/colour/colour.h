@@ -17,6 +17,7 @@
 
 #include "benthic/colour/greyworld.h"
 #include "benthic/core/options.h"
+#include "benthic/core/project.h"
 #include "benthic/core/tool.h"
 
 namespace benthic {
@@ -43,6 +44,10 @@ struct ColourSummary {
 };
 
 ColourSummary CorrectColours(const ColourOptions& options, const ToolContext& context);
+
+// What a colour run consumes: every original image's path, size and modification time
+// (core/stage_run.h: compared with the last run's to tell whether it is up to date).
+std::string ColourInputsDigest(const Project& project);
 
 // Where benthic-colour writes the corrected copy of an image, relative to the project.
 std::string ColourImagePath(const std::string& image_name);

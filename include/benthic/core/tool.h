@@ -14,6 +14,7 @@
 //   }
 #include <functional>
 #include <string>
+#include <vector>
 
 #include "benthic/core/database.h"
 #include "benthic/core/options.h"
@@ -36,6 +37,10 @@ struct CommonOptions {
 
   bool uses_project = true;
 };
+
+// The names of the options that CommonOptions registers: every tool has them, and none of them
+// changes a stage's result.
+std::vector<std::string> CommonOptionNames();
 
 struct ToolInfo {
   std::string executable;  // "benthic-init"
@@ -73,22 +78,6 @@ int RunTool(int argc, char** argv, const ToolInfo& info, StageOptions& options,
   options.Register(registry);
   return RunToolWithRegistry(argc, argv, info, registry, common, [&] { options.Check(); }, run);
 }
-
-// Records one stage run in the project database: a 'running' row now, its outcome on Finish().
-// A run that is destroyed without Finish() (an exception) is recorded as failed; a killed run
-// stays 'running' with no end time.
-class StageRunRecord {
- public:
-  StageRunRecord(Database& db, const RunInfo& run, const std::string& inputs_digest);
-  ~StageRunRecord();
-  void Finish(const std::string& outcome, const std::string& message = "");
-  StageRunId Id() const { return id_; }
-
- private:
-  Database& db_;
-  StageRunId id_;
-  bool finished_ = false;
-};
 
 // The row that a stage writes when it records itself inside its own transaction (benthic-init
 // writes its record into the new database before it is put in place).

@@ -13,6 +13,7 @@
 #include <string>
 
 #include "benthic/core/options.h"
+#include "benthic/core/project.h"
 #include "benthic/core/tool.h"
 #include "benthic/features/sift.h"
 
@@ -34,5 +35,9 @@ struct FeaturesSummary {
 };
 
 FeaturesSummary ExtractFeatures(const FeaturesOptions& options, const ToolContext& context);
+
+// What a features run consumes: the path, size and modification time of each image it reads
+// (the colour copy or the original, by --images; core/stage_run.h).
+std::string FeaturesInputsDigest(const FeaturesOptions& options, const Project& project);
 
 }  // namespace benthic

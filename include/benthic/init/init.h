@@ -48,4 +48,8 @@ struct InitSummary {
 // Runs the steps above. Throws BadInput for bad input (nothing written).
 InitSummary CreateProject(const InitOptions& options, const ToolContext& context);
 
+// What an init run consumes: the calibration files' bytes and each listed image's path, size
+// and modification time (steps 1-2 only: nothing is decoded; core/stage_run.h).
+std::string InitInputsDigest(const InitOptions& options);
+
 }  // namespace benthic

@@ -71,4 +71,8 @@ struct MatchSummary {
 
 MatchSummary MatchProject(const MatchOptions& options, const ToolContext& context);
 
+// What a match run consumes: each image's keypoint count (a rerun of benthic-features --force
+// changes them; core/stage_run.h).
+std::string MatchInputsDigest(const Database& db);
+
 }  // namespace benthic

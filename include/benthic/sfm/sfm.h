@@ -51,4 +51,8 @@ struct SfmSummary {
 
 SfmSummary RunSfm(const SfmOptions& options, const ToolContext& context);
 
+// What an sfm run in `mode` (stereo, mono or imported) consumes: each image's keypoint count and
+// the verified pairs (core/stage_run.h).
+std::string SfmInputsDigest(const Database& db, const std::string& mode);
+
 }  // namespace benthic

@@ -1,0 +1,42 @@
+#pragma once
+// The life of one stage run, the same for every stage that works in a project:
+//
+//   1. open the project and check every input, writing nothing: bad input found here throws
+//      BadInput and leaves no trace in the project;
+//   2. RecordStageRun: a 'running' row in stage_runs with the effective options and the inputs
+//      digest (the stage's public <Stage>InputsDigest function, so that benthic-run can ask
+//      whether a stage is up to date before running it);
+//   3. the work, which returns the message of its outcome;
+//   4. the outcome: 'success' with that message, 'bad-input' when the work throws BadInput (a
+//      corrupt image found while working), 'failed' for anything else, with the error as the
+//      message; the exception goes on to the tool runner (exit 2 or 1). A killed run stays
+//      'running' with no end time.
+//
+// A stage whose whole output is one transaction (benthic-init writes its database beside the
+// old one) records itself inside it instead (CompletedStageRun, core/tool.h).
+#include <functional>
+#include <optional>
+#include <string>
+
+#include "benthic/core/database.h"
+#include "benthic/core/error.h"
+
+namespace benthic {
+
+struct RunInfo;
+
+// Steps 2 to 4 above. `work` gets the run's id (for rows that name the run that wrote them)
+// and returns the outcome message.
+void RecordStageRun(Database& db, const RunInfo& run, const std::string& inputs_digest,
+                    const std::function<std::string(StageRunId)>& work);
+
+// The latest successful run of `stage` in the project, if any.
+std::optional<StageRunRow> LastSuccessfulRun(const Database& db, const std::string& stage);
+
+// True when `last` succeeded with the same stage options (the options that are not shared by
+// every tool: --threads, --progress and the like do not change a result), the same inputs
+// digest and the same benthic version: running the stage again would redo the same work.
+bool IsUpToDate(const StageRunRow& last, const std::string& options_json,
+                const std::string& inputs_digest);
+
+}  // namespace benthic

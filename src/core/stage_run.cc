@@ -1,0 +1,72 @@
+// One stage run's record and the up-to-date question (stage_run.h).
+#include "benthic/core/stage_run.h"
+
+#include <nlohmann/json.hpp>
+
+#include "benthic/core/tool.h"
+#include "benthic/core/version.h"
+
+namespace benthic {
+namespace {
+
+// Ends the row without letting a second error hide the first one.
+void EndQuietly(Database& db, StageRunId id, const std::string& outcome,
+                const std::string& message) {
+  try {
+    db.EndStageRun(id, outcome, message);
+  } catch (...) {
+  }
+}
+
+// The stage's own options: the JSON of every option less those every tool shares.
+nlohmann::json StageOptions(const std::string& options_json) {
+  nlohmann::json options = nlohmann::json::parse(options_json, nullptr, false);
+  if (!options.is_object()) return nlohmann::json();
+  for (const std::string& shared : CommonOptionNames()) options.erase(shared);
+  return options;
+}
+
+}  // namespace
+
+void RecordStageRun(Database& db, const RunInfo& run, const std::string& inputs_digest,
+                    const std::function<std::string(StageRunId)>& work) {
+  StageRunRow row;
+  row.stage = run.stage;
+  row.started_at = run.started_at;
+  row.outcome = "running";
+  row.options_json = run.options_json;
+  row.inputs_digest = inputs_digest;
+  row.benthic_version = kVersion;
+  const StageRunId id = db.BeginStageRun(row);
+  std::string message;
+  try {
+    message = work(id);
+  } catch (const BadInput& e) {
+    EndQuietly(db, id, "bad-input", e.what());
+    throw;
+  } catch (const std::exception& e) {
+    EndQuietly(db, id, "failed", e.what());
+    throw;
+  } catch (...) {
+    EndQuietly(db, id, "failed", "ended by an unknown error");
+    throw;
+  }
+  db.EndStageRun(id, "success", message);
+}
+
+std::optional<StageRunRow> LastSuccessfulRun(const Database& db, const std::string& stage) {
+  std::optional<StageRunRow> last;
+  for (StageRunRow& row : db.ReadStageRuns()) {
+    if (row.stage == stage && row.outcome == "success") last = std::move(row);
+  }
+  return last;
+}
+
+bool IsUpToDate(const StageRunRow& last, const std::string& options_json,
+                const std::string& inputs_digest) {
+  return last.outcome == "success" && last.inputs_digest == inputs_digest &&
+         last.benthic_version == kVersion &&
+         StageOptions(last.options_json) == StageOptions(options_json);
+}
+
+}  // namespace benthic

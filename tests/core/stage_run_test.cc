@@ -1,0 +1,84 @@
+// One stage run's record: success with the work's message, bad-input and failed with the
+// error, the exception passed on; and the up-to-date question.
+#include "benthic/core/stage_run.h"
+
+#include <gtest/gtest.h>
+
+#include <stdexcept>
+
+#include "benthic/core/tool.h"
+#include "benthic/core/version.h"
+#include "testing/testing.h"
+
+namespace benthic {
+namespace {
+
+using testing::ScratchDir;
+
+RunInfo RunOf(const std::string& options_json) {
+  return {"sfm", "2026-12-17T10:00:00Z", options_json};
+}
+
+TEST(StageRun, RecordsSuccessWithTheWorksMessageAndRunId) {
+  ScratchDir dir;
+  Database db = Database::Create(dir / "database.db");
+  StageRunId seen;
+  RecordStageRun(db, RunOf(R"({"max-error":4})"), "fnv1a64:1", [&](StageRunId id) {
+    seen = id;
+    EXPECT_EQ(db.ReadStageRuns().back().outcome, "running");
+    return std::string("12 images");
+  });
+  const StageRunRow row = db.ReadStageRuns().back();
+  EXPECT_EQ(row.run_id, seen);
+  EXPECT_EQ(row.stage, "sfm");
+  EXPECT_EQ(row.started_at, "2026-12-17T10:00:00Z");
+  EXPECT_EQ(row.options_json, R"({"max-error":4})");
+  EXPECT_EQ(row.outcome, "success");
+  EXPECT_EQ(row.message, "12 images");
+  EXPECT_EQ(row.inputs_digest, "fnv1a64:1");
+  EXPECT_EQ(row.benthic_version, kVersion);
+  EXPECT_FALSE(row.ended_at.empty());
+}
+
+TEST(StageRun, BadInputWhileWorkingIsRecordedAsBadInputAndPassedOn) {
+  ScratchDir dir;
+  Database db = Database::Create(dir / "database.db");
+  EXPECT_THROW(RecordStageRun(db, RunOf("{}"), "d",
+                              [](StageRunId) -> std::string { throw BadInput("x.png: corrupt"); }),
+               BadInput);
+  EXPECT_EQ(db.ReadStageRuns().back().outcome, "bad-input");
+  EXPECT_EQ(db.ReadStageRuns().back().message, "x.png: corrupt");
+  EXPECT_THROW(RecordStageRun(db, RunOf("{}"), "d",
+                              [](StageRunId) -> std::string { throw std::runtime_error("disk"); }),
+               std::runtime_error);
+  EXPECT_EQ(db.ReadStageRuns().back().outcome, "failed");
+  EXPECT_EQ(db.ReadStageRuns().back().message, "disk");
+}
+
+TEST(StageRun, UpToDateOnlyWithTheSameStageOptionsInputsAndVersion) {
+  ScratchDir dir;
+  Database db = Database::Create(dir / "database.db");
+  EXPECT_FALSE(LastSuccessfulRun(db, "sfm").has_value());
+  const std::string options = R"({"max-error":4,"threads":2,"progress":"none","project":"p"})";
+  RecordStageRun(db, RunOf(options), "d1", [](StageRunId) { return std::string("first"); });
+  EXPECT_THROW(RecordStageRun(db, RunOf(options), "d2",
+                              [](StageRunId) -> std::string { throw BadInput("later, bad"); }),
+               BadInput);
+  const auto last = LastSuccessfulRun(db, "sfm");
+  ASSERT_TRUE(last.has_value());
+  EXPECT_EQ(last->message, "first");  // the failed run after it does not count
+  EXPECT_FALSE(LastSuccessfulRun(db, "mvs").has_value());
+
+  EXPECT_TRUE(IsUpToDate(*last, options, "d1"));
+  // The options every tool shares do not change a result...
+  EXPECT_TRUE(IsUpToDate(*last, R"({"max-error":4,"threads":1,"progress":"bar","project":"q"})", "d1"));
+  // ...a stage option, the inputs and the version do.
+  EXPECT_FALSE(IsUpToDate(*last, R"({"max-error":2,"threads":2})", "d1"));
+  EXPECT_FALSE(IsUpToDate(*last, options, "d2"));
+  StageRunRow older = *last;
+  older.benthic_version = "0.0.1";
+  EXPECT_FALSE(IsUpToDate(older, options, "d1"));
+}
+
+}  // namespace
+}  // namespace benthic
