@@ -33,6 +33,7 @@ add_subdirectory(src/init)
 add_subdirectory(src/sfm)
 add_subdirectory(src/eval)
 add_subdirectory(src/synth)
+benthic_write_layers()
 add_subdirectory(tools)
 add_subdirectory(benchmarks)
 

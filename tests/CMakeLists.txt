@@ -32,3 +32,8 @@ include(matching/tests.cmake OPTIONAL)
 include(sfm/tests.cmake OPTIONAL)
 include(eval/tests.cmake OPTIONAL)
 include(e2e/tests.cmake OPTIONAL)
+
+# The module layering of docs/architecture.md, checked on every #include (tests/layering/).
+add_test(NAME build/layering
+         COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/layering/check_includes.sh"
+                 "${PROJECT_SOURCE_DIR}" "${PROJECT_BINARY_DIR}/module_layers.txt")
