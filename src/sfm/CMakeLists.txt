@@ -1,6 +1,6 @@
 benthic_module(sfm
-  SOURCES bundle_adjustment.cc cost_functions.cc colmap_model.cc colmap_text.cc colmap_binary.cc correspondences.cc import_model.cc
-          incremental_mapper.cc map_state.cc registration.cc rig_file.cc run_sfm.cc sfm_options.cc
+  SOURCES bundle_adjustment.cc cost_functions.cc correspondences.cc import_model.cc
+          incremental_mapper.cc map_state.cc registration.cc run_sfm.cc sfm_options.cc
           model_statistics.cc point_colours.cc triangulation.cc tracks.cc
-  PUBLIC_DEPS benthic::core benthic::camera Eigen3::Eigen
+  PUBLIC_DEPS benthic::core benthic::camera benthic::model Eigen3::Eigen
   PRIVATE_DEPS benthic::image Ceres::ceres opencv_core opencv_calib3d TBB::tbb nlohmann_json::nlohmann_json)

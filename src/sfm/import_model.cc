@@ -7,13 +7,16 @@
 #include "benthic/camera/rig.h"
 #include "benthic/core/error.h"
 #include "benthic/core/logging.h"
-#include "benthic/sfm/colmap_model.h"
-#include "colmap_common.h"
+#include "benthic/model/colmap_model.h"
 
 namespace benthic {
 namespace {
 
-using colmap_detail::Str;
+// An id as its number, for messages.
+template <typename Tag>
+std::string Str(Id<Tag> id) {
+  return std::to_string(id.value);
+}
 
 // Up to five names, then how many more.
 std::string FewNames(const std::vector<std::string>& names) {

@@ -10,7 +10,7 @@
 #include "benthic/core/error.h"
 #include "benthic/core/logging.h"
 #include "benthic/core/project.h"
-#include "benthic/sfm/colmap_model.h"
+#include "benthic/model/colmap_model.h"
 #include "benthic/sfm/import_model.h"
 #include "benthic/sfm/point_colours.h"
 #include "benthic/sfm/sfm.h"

@@ -14,7 +14,7 @@
 #include "benthic/eval/coarse_alignment.h"
 #include "benthic/eval/poses.h"
 #include "benthic/image/image.h"
-#include "benthic/sfm/colmap_model.h"
+#include "benthic/model/colmap_model.h"
 #include "testing/testing.h"
 
 namespace fs = std::filesystem;

@@ -14,7 +14,7 @@
 #include <sstream>
 
 #include "benthic/camera/rig.h"
-#include "benthic/sfm/colmap_model.h"
+#include "benthic/model/colmap_model.h"
 #include "testing/testing.h"
 
 namespace benthic {

@@ -1,4 +1,3 @@
-benthic_test(sfm colmap_model DEPS benthic::sfm)
 benthic_test(sfm import_model DEPS benthic::sfm)
 benthic_test(sfm cost_functions DEPS benthic::sfm Ceres::ceres)
 benthic_test(sfm tracks DEPS benthic::sfm)

@@ -18,7 +18,7 @@
 #include <string>
 
 #include "benthic/core/database.h"
-#include "benthic/sfm/reconstruction.h"
+#include "benthic/model/reconstruction.h"
 
 namespace benthic {
 

@@ -21,7 +21,7 @@
 #include "benthic/core/progress.h"
 #include "benthic/sfm/bundle_adjustment.h"
 #include "benthic/sfm/correspondences.h"
-#include "benthic/sfm/reconstruction.h"
+#include "benthic/model/reconstruction.h"
 #include "benthic/sfm/tracks.h"
 #include "benthic/sfm/triangulation.h"
 

@@ -2,7 +2,7 @@
 // The figures benthic-sfm prints and stores for a model.
 #include <string>
 
-#include "benthic/sfm/reconstruction.h"
+#include "benthic/model/reconstruction.h"
 
 namespace benthic {
 

@@ -6,7 +6,7 @@
 #include <string>
 
 #include "benthic/core/progress.h"
-#include "benthic/sfm/reconstruction.h"
+#include "benthic/model/reconstruction.h"
 
 namespace benthic {
 

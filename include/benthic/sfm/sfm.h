@@ -11,7 +11,7 @@
 //      triangulation (sfm/triangulation.h) and bundle adjustment with Ceres
 //      (sfm/bundle_adjustment.h, sfm/cost_functions.h)
 //   4. the largest model goes to <project>/sparse/ in COLMAP's text format with benthic's rig
-//      file (sfm/colmap_model.h, sfm/rig_file.h), with its figures in sparse/statistics.json
+//      file (model/colmap_model.h, model/rig_file.h), with its figures in sparse/statistics.json
 //      (sfm/model_statistics.h); with --all-models the others go to sparse/models/<n>/
 // Or, with --import-colmap DIR: a COLMAP sparse model mapped onto the project's images
 // (sfm/import_model.h) is written to sparse/ the same way.

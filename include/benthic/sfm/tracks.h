@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "benthic/sfm/correspondences.h"
-#include "benthic/sfm/reconstruction.h"
+#include "benthic/model/reconstruction.h"
 
 namespace benthic {
 

@@ -1,5 +1,5 @@
 #pragma once
-// What colmap_model.cc, colmap_text.cc and colmap_binary.cc share (internal to the sfm module).
+// What colmap_model.cc, colmap_text.cc and colmap_binary.cc share (internal to the model module).
 #include <string>
 
 #include "benthic/core/ids.h"

@@ -1,5 +1,5 @@
 // benthic's rig.txt (format in rig_file.h).
-#include "benthic/sfm/rig_file.h"
+#include "benthic/model/rig_file.h"
 
 #include <cmath>
 #include <filesystem>

@@ -31,7 +31,7 @@
 #include <string>
 #include <vector>
 
-#include "benthic/sfm/reconstruction.h"
+#include "benthic/model/reconstruction.h"
 
 namespace benthic {
 

@@ -1,7 +1,7 @@
 // What COLMAP's text (colmap_text.cc) and binary (colmap_binary.cc) models share: COLMAP's
 // camera models, the pose, the checks of the links between the files, and the choice between
 // the two formats.
-#include "benthic/sfm/colmap_model.h"
+#include "benthic/model/colmap_model.h"
 
 #include <cmath>
 #include <filesystem>
@@ -10,7 +10,7 @@
 
 #include "benthic/core/error.h"
 #include "benthic/core/logging.h"
-#include "benthic/sfm/rig_file.h"
+#include "benthic/model/rig_file.h"
 #include "colmap_common.h"
 
 namespace benthic {

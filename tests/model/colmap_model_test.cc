@@ -1,6 +1,6 @@
 // COLMAP's sparse model files and benthic's rig.txt: exact round trips (text and binary), the
 // real colmap reading and converting what we write, camera model conversion, and bad input.
-#include "benthic/sfm/colmap_model.h"
+#include "benthic/model/colmap_model.h"
 
 #include <gtest/gtest.h>
 
@@ -9,7 +9,7 @@
 #include <random>
 #include <sstream>
 
-#include "benthic/sfm/rig_file.h"
+#include "benthic/model/rig_file.h"
 #include "testing/testing.h"
 
 namespace benthic {

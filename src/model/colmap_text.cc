@@ -10,8 +10,8 @@
 
 #include "benthic/core/atomic_file.h"
 #include "benthic/core/error.h"
-#include "benthic/sfm/colmap_model.h"
-#include "benthic/sfm/rig_file.h"
+#include "benthic/model/colmap_model.h"
+#include "benthic/model/rig_file.h"
 #include "colmap_common.h"
 
 namespace benthic {

@@ -14,7 +14,7 @@
 // rig_from_world and the right image's is right_from_left * rig_from_world.
 #include <string>
 
-#include "benthic/sfm/reconstruction.h"
+#include "benthic/model/reconstruction.h"
 
 namespace benthic {
 

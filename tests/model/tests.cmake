@@ -1,0 +1,1 @@
+benthic_test(model colmap_model DEPS benthic::model)
