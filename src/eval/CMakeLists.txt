@@ -4,6 +4,6 @@ benthic_module(eval
           model.cc obj_io.cc ply_io.cc point_index.cc poses.cc sampling.cc similarity.cc
           statistics.cc surface.cc table.cc
   PUBLIC_DEPS benthic::core benthic::camera Eigen3::Eigen
-  PRIVATE_DEPS benthic::image CGAL::CGAL TBB::tbb nlohmann_json::nlohmann_json)
+  PRIVATE_DEPS benthic::image benthic::model CGAL::CGAL TBB::tbb nlohmann_json::nlohmann_json)
 # Open3D is heavy: only the global registration sees its headers.
 target_link_libraries(benthic_eval PRIVATE Open3D::Open3D)

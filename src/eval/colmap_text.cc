@@ -1,67 +1,26 @@
-// COLMAP's text sparse model: points3D.txt (points and colours) and images.txt (poses).
-#include <fstream>
-#include <sstream>
-
-#include "benthic/core/error.h"
+// COLMAP's text sparse model as benthic-eval sees it: the points of points3D.txt (with their
+// colours) and the poses of images.txt, each file read alone by the model module.
 #include "benthic/eval/model.h"
 #include "benthic/eval/poses.h"
+#include "benthic/model/colmap_model.h"
 
 namespace benthic {
 
 Model ReadColmapPoints(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw BadInput(path + ": cannot be read (missing or not readable)");
   Model model;
   model.path = path;
-  std::string line;
-  std::size_t number = 0;
-  while (std::getline(in, line)) {
-    ++number;
-    if (line.empty() || line[0] == '#') continue;
-    std::istringstream words(line);
-    long long id;
-    double x, y, z;
-    int r, g, b;
-    if (!(words >> id >> x >> y >> z >> r >> g >> b)) {
-      throw BadInput(path + " line " + std::to_string(number) +
-                     ": expected POINT3D_ID X Y Z R G B ERROR TRACK[]");
-    }
-    model.vertices.emplace_back(x, y, z);
-    model.colours.emplace_back(r / 255.f, g / 255.f, b / 255.f);
+  for (const ColmapTextPoint& record : ReadColmapPointsText(path)) {
+    const std::array<std::uint8_t, 3>& rgb = record.point.rgb;
+    model.vertices.push_back(record.point.xyz);
+    model.colours.emplace_back(rgb[0] / 255.f, rgb[1] / 255.f, rgb[2] / 255.f);
   }
   return model;
 }
 
-// images.txt: two lines per image, "IMAGE_ID QW QX QY QZ TX TY TZ CAMERA_ID NAME" then the
-// 2D points (skipped).
 std::vector<NamedPose> ReadColmapImages(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw BadInput(path + ": cannot be read (missing or not readable)");
   std::vector<NamedPose> poses;
-  std::string line;
-  std::size_t number = 0;
-  bool points_line = false;
-  while (std::getline(in, line)) {
-    ++number;
-    if (line.empty() || line[0] == '#') {
-      if (points_line && line.empty()) points_line = false;  // an image without 2D points
-      continue;
-    }
-    if (points_line) {
-      points_line = false;
-      continue;
-    }
-    std::istringstream words(line);
-    long long id, camera;
-    double qw, qx, qy, qz, tx, ty, tz;
-    NamedPose pose;
-    if (!(words >> id >> qw >> qx >> qy >> qz >> tx >> ty >> tz >> camera >> pose.name)) {
-      throw BadInput(path + " line " + std::to_string(number) +
-                     ": expected IMAGE_ID QW QX QY QZ TX TY TZ CAMERA_ID NAME");
-    }
-    pose.cam_from_world = Rigid3d(Eigen::Quaterniond(qw, qx, qy, qz).normalized(), {tx, ty, tz});
-    poses.push_back(pose);
-    points_line = true;
+  for (ColmapTextImage& record : ReadColmapImagesText(path, ColmapPoints2D::kSkip)) {
+    poses.push_back({std::move(record.image.name), record.image.cam_from_world});
   }
   return poses;
 }

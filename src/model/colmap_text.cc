@@ -255,8 +255,13 @@ void ReadPoints2D(const TextFile& file, ModelImage& image) {
   }
 }
 
-void ReadImagesText(const std::string& path, Reconstruction& model, ColmapModelSource& source) {
+}  // namespace
+
+std::vector<ColmapTextImage> ReadColmapImagesText(const std::string& path,
+                                                  ColmapPoints2D points2d) {
   TextFile file(path);
+  std::vector<ColmapTextImage> images;
+  std::map<ImageId, std::size_t> lines;
   while (file.NextRecord()) {
     if (file.NumFields() != 10) {
       file.Fail(std::string("expected IMAGE_ID QW QX QY QZ TX TY TZ CAMERA_ID NAME") +
@@ -270,7 +275,7 @@ void ReadImagesText(const std::string& path, Reconstruction& model, ColmapModelS
     image.cam_from_world = PoseFromColmap(qt, file.Where());
     image.camera_id = CameraId(file.Integer(8, "CAMERA_ID", 0, kMaxColmapId));
     image.name = file.Field(9);
-    const auto [first, added] = source.image_lines.emplace(image.image_id, file.Line());
+    const auto [first, added] = lines.emplace(image.image_id, file.Line());
     if (!added) {
       file.Fail("image " + Str(image.image_id) + " appears twice (also line " +
                 std::to_string(first->second) + ")");
@@ -278,13 +283,16 @@ void ReadImagesText(const std::string& path, Reconstruction& model, ColmapModelS
     if (!file.NextLine()) {
       file.Fail("the file ends before the line of 2D points of image " + Str(image.image_id));
     }
-    ReadPoints2D(file, image);
-    model.images.emplace(image.image_id, std::move(image));
+    if (points2d == ColmapPoints2D::kRead) ReadPoints2D(file, image);
+    images.push_back({std::move(image), first->second});
   }
+  return images;
 }
 
-void ReadPointsText(const std::string& path, Reconstruction& model, ColmapModelSource& source) {
+std::vector<ColmapTextPoint> ReadColmapPointsText(const std::string& path) {
   TextFile file(path);
+  std::vector<ColmapTextPoint> points;
+  std::map<Point3DId, std::size_t> lines;
   while (file.NextRecord()) {
     if (file.NumFields() < 8 || (file.NumFields() - 8) % 2 != 0) {
       file.Fail("expected POINT3D_ID X Y Z R G B ERROR TRACK[] as (IMAGE_ID POINT2D_IDX)");
@@ -302,16 +310,15 @@ void ReadPointsText(const std::string& path, Reconstruction& model, ColmapModelS
           {ImageId(file.Integer(i, "IMAGE_ID", 0, kMaxColmapId)),
            static_cast<std::uint32_t>(file.Integer(i + 1, "POINT2D_IDX", 0, kMaxColmapId))});
     }
-    const auto [first, added] = source.point_lines.emplace(id, file.Line());
+    const auto [first, added] = lines.emplace(id, file.Line());
     if (!added) {
       file.Fail("point " + Str(id) + " appears twice (also line " + std::to_string(first->second) +
                 ")");
     }
-    model.points.emplace(id, std::move(point));
+    points.push_back({id, std::move(point), first->second});
   }
+  return points;
 }
-
-}  // namespace
 
 void WriteColmapTextModel(const std::string& dir, const Reconstruction& model) {
   CheckDirectoryCanBeWritten(dir);
@@ -327,8 +334,14 @@ Reconstruction ReadColmapTextModel(const std::string& dir) {
       dir + "/cameras.txt", dir + "/images.txt", dir + "/points3D.txt", {}, {}};
   Reconstruction model;
   ReadCamerasText(source.cameras_path, model);
-  ReadImagesText(source.images_path, model, source);
-  ReadPointsText(source.points_path, model, source);
+  for (ColmapTextImage& record : ReadColmapImagesText(source.images_path)) {
+    source.image_lines.emplace(record.image.image_id, record.line);
+    model.images.emplace(record.image.image_id, std::move(record.image));
+  }
+  for (ColmapTextPoint& record : ReadColmapPointsText(source.points_path)) {
+    source.point_lines.emplace(record.id, record.line);
+    model.points.emplace(record.id, std::move(record.point));
+  }
   CheckColmapModelLinks(model, source);
   return model;
 }

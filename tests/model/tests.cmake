@@ -1,1 +1,2 @@
 benthic_test(model colmap_model DEPS benthic::model)
+benthic_test(model colmap_text DEPS benthic::model)

@@ -20,6 +20,8 @@ struct NamedPose {
   Rigid3d cam_from_world;
 };
 
+// The images of a COLMAP images.txt in file order, read alone (model/colmap_model.h's
+// ReadColmapImagesText; the lines of 2D points are passed over).
 std::vector<NamedPose> ReadColmapImages(const std::string& path);
 std::map<int, Rigid3d> ReadGroundTruthPoses(const std::string& path);
 

@@ -50,6 +50,29 @@ Reconstruction ReadColmapModel(const std::string& dir);
 Reconstruction ReadColmapTextModel(const std::string& dir);
 Reconstruction ReadColmapBinaryModel(const std::string& dir);
 
+// --- One text file on its own ---
+// For a reader that needs one file of a model (benthic-eval reads points3D.txt without the
+// rest, and the poses of images.txt), and what ReadColmapTextModel reads each file with.
+// Records come in file order with the line each starts on. A file is checked on its own (its
+// fields, numbers, an id given twice), not its links to the other files (CheckColmapModelLinks).
+
+struct ColmapTextImage {
+  ModelImage image;
+  std::size_t line = 0;
+};
+struct ColmapTextPoint {
+  Point3DId id;
+  Point3D point;
+  std::size_t line = 0;
+};
+
+// kSkip passes over each image's line of 2D points unread (points2d, point3d_ids stay empty).
+enum class ColmapPoints2D { kRead, kSkip };
+
+std::vector<ColmapTextImage> ReadColmapImagesText(const std::string& path,
+                                                  ColmapPoints2D points2d = ColmapPoints2D::kRead);
+std::vector<ColmapTextPoint> ReadColmapPointsText(const std::string& path);
+
 // --- Shared by the text and the binary readers ---
 
 // COLMAP 3.8's camera models: id <-> name, and the number of parameters (0 for an unknown id).
