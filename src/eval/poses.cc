@@ -2,37 +2,18 @@
 #include "benthic/eval/poses.h"
 
 #include <algorithm>
-#include <fstream>
 #include <regex>
-#include <sstream>
 
-#include "benthic/core/error.h"
 #include "benthic/eval/statistics.h"
+#include "benthic/model/poses_file.h"
 
 namespace benthic {
 
 std::map<int, Rigid3d> ReadGroundTruthPoses(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw BadInput(path + ": cannot be read (missing or not readable)");
-  std::string line;
-  std::getline(in, line);
-  if (line.rfind("# benthic-synth poses", 0) != 0) {
-    throw BadInput(path + ": not a benthic-synth poses file (its first line must be "
-                   "'# benthic-synth poses 1')");
-  }
+  const std::vector<Rigid3d> rig_from_world = ReadSynthPoses(path);
   std::map<int, Rigid3d> poses;
-  std::size_t number = 1;
-  while (std::getline(in, line)) {
-    ++number;
-    if (line.empty() || line[0] == '#') continue;
-    std::istringstream words(line);
-    int frame;
-    double qw, qx, qy, qz, tx, ty, tz;
-    if (!(words >> frame >> qw >> qx >> qy >> qz >> tx >> ty >> tz)) {
-      throw BadInput(path + " line " + std::to_string(number) +
-                     ": expected FRAME QW QX QY QZ TX TY TZ");
-    }
-    poses[frame] = Rigid3d(Eigen::Quaterniond(qw, qx, qy, qz).normalized(), {tx, ty, tz});
+  for (std::size_t frame = 0; frame < rig_from_world.size(); ++frame) {
+    poses.emplace(static_cast<int>(frame), rig_from_world[frame]);
   }
   return poses;
 }

@@ -17,6 +17,7 @@
 #include "benthic/core/progress.h"
 #include "benthic/core/version.h"
 #include "benthic/image/image_io.h"
+#include "benthic/model/poses_file.h"
 #include "benthic/synth/renderer.h"
 #include "benthic/synth/rig_preset.h"
 #include "benthic/synth/scene.h"
@@ -267,7 +268,7 @@ SynthSummary GenerateSurvey(const SynthOptions& o, const ToolContext& context) {
   WriteStereoCalibration(preset.calibration, (staging / "calibration.yaml").string());
   WriteStereoCalibration(preset.truth, (staging / "gt/true_calibration.yaml").string());
   WriteGroundTruthMesh(scene.mesh, (staging / "gt/mesh.ply").string());
-  WritePoses(scene.rig_from_world, (staging / "gt/poses.txt").string());
+  WriteSynthPoses(scene.rig_from_world, (staging / "gt/poses.txt").string());
   WriteFileAtomic((staging / "scene.yaml").string(),
                   SceneYaml(o, preset, spec, scene, rs, frames));
   if (port) WriteFileAtomic((staging / "gt/port.yaml").string(), PortYaml(*port));

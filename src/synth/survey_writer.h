@@ -12,8 +12,4 @@ namespace benthic {
 // albedo x 255).
 void WriteGroundTruthMesh(const TriangleMesh& mesh, const std::string& path);
 
-// "# benthic-synth poses 1" and one line per frame: FRAME QW QX QY QZ TX TY TZ (rig_from_world).
-void WritePoses(const std::vector<Rigid3d>& rig_from_world, const std::string& path);
-std::vector<Rigid3d> ReadPoses(const std::string& path);
-
 }  // namespace benthic

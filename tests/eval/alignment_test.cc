@@ -120,6 +120,14 @@ TEST(Poses, ReadBothSidesAndMatchLeftImagesByFrameNumber) {
             std::string::npos);
 }
 
+TEST(Poses, GroundTruthOfANewerVersionIsRefused) {
+  ScratchDir dir;
+  WriteTextFile(dir / "poses.txt", "# benthic-synth poses 2\n0 1 0 0 0 0 0 1\n");
+  const std::string message = BadInputMessage([&] { ReadGroundTruthPoses(dir / "poses.txt"); });
+  EXPECT_NE(message.find(dir / "poses.txt"), std::string::npos) << message;
+  EXPECT_NE(message.find("is newer than this benthic reads"), std::string::npos) << message;
+}
+
 TEST(GlobalRegistration, FpfhRansacThenIcpFindsALargeRigidMotion) {
   const Model gt = MakeTerrain(150, 2.0);
   const Sim3d truth = MakeSim(1, {0.2, 0.1, 1}, 60, {0.4, -0.3, 0.1});

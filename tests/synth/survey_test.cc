@@ -9,10 +9,10 @@
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgcodecs.hpp>
 
-#include "../../src/synth/survey_writer.h"
 #include "benthic/camera/calibration.h"
 #include "benthic/camera/flat_port.h"
 #include "benthic/core/error.h"
+#include "benthic/model/poses_file.h"
 #include "benthic/synth/renderer.h"
 #include "benthic/synth/synth.h"
 #include "testing/testing.h"
@@ -104,7 +104,7 @@ TEST_F(Survey, WritesEveryFile) {
 
 TEST_F(Survey, MeshPointsProjectWhereTheRenderersRaysHitThem) {
   const StereoRig truth = ReadStereoCalibration({Path("gt/true_calibration.yaml")}, "m");
-  const std::vector<Rigid3d> poses = ReadPoses(Path("gt/poses.txt"));
+  const std::vector<Rigid3d> poses = ReadSynthPoses(Path("gt/poses.txt"));
   ASSERT_EQ(poses.size(), 3u);
   PlyMesh ply;
   ply.request_vertex_colors();
@@ -162,7 +162,7 @@ TEST_F(Survey, MeshPointsProjectWhereTheRenderersRaysHitThem) {
 
 TEST_F(Survey, DepthMapsAreTheRayHitDistanceAlongTheAxis) {
   const StereoRig truth = ReadStereoCalibration({Path("gt/true_calibration.yaml")}, "m");
-  const std::vector<Rigid3d> poses = ReadPoses(Path("gt/poses.txt"));
+  const std::vector<Rigid3d> poses = ReadSynthPoses(Path("gt/poses.txt"));
   const cv::Mat depth = cv::imread(Path("gt/depth/0001.tif"), cv::IMREAD_UNCHANGED);
   ASSERT_EQ(depth.type(), CV_32FC1);
   ASSERT_EQ(depth.cols, truth.left.width);
@@ -191,7 +191,7 @@ TEST_F(Survey, DepthMapsAreTheRayHitDistanceAlongTheAxis) {
 
 TEST_F(Survey, StereoTriangulationRecoversSurfacePoints) {
   const StereoRig truth = ReadStereoCalibration({Path("gt/true_calibration.yaml")}, "m");
-  const std::vector<Rigid3d> poses = ReadPoses(Path("gt/poses.txt"));
+  const std::vector<Rigid3d> poses = ReadSynthPoses(Path("gt/poses.txt"));
   const Rigid3d left_from_world = poses[1];
   const Rigid3d right_from_world = truth.right_from_left * left_from_world;
   const cv::Mat depth = cv::imread(Path("gt/depth/0001.tif"), cv::IMREAD_UNCHANGED);
@@ -299,7 +299,7 @@ TEST(SurveyGeneration, FlatPortBendsTheRaysByTheTrueGeometry) {
   const FlatPort port;  // the defaults benthic-synth uses, as gt/port.yaml states
   EXPECT_NE(ReadTextFile(dir / "port/gt/port.yaml").find("n_water: 1.34"), std::string::npos);
   EXPECT_NEAR(truth.left.Fx() * port.n_water, given.left.Fx(), 1e-9);  // in air vs in water
-  const std::vector<Rigid3d> poses = ReadPoses(dir / "port/gt/poses.txt");
+  const std::vector<Rigid3d> poses = ReadSynthPoses(dir / "port/gt/poses.txt");
   const cv::Mat depth = cv::imread(dir / "port/gt/depth/0000.tif", cv::IMREAD_UNCHANGED);
   const Rigid3d world_from_cam = poses[0].Inverse();
   int checked = 0;

@@ -23,6 +23,7 @@ struct NamedPose {
 // The images of a COLMAP images.txt in file order, read alone (model/colmap_model.h's
 // ReadColmapImagesText; the lines of 2D points are passed over).
 std::vector<NamedPose> ReadColmapImages(const std::string& path);
+// gt/poses.txt (model/poses_file.h) as frame number -> rig_from_world.
 std::map<int, Rigid3d> ReadGroundTruthPoses(const std::string& path);
 
 struct PosePair {
