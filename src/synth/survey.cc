@@ -17,11 +17,11 @@
 #include "benthic/core/progress.h"
 #include "benthic/core/version.h"
 #include "benthic/image/image_io.h"
+#include "benthic/model/poses_file.h"
 #include "benthic/synth/renderer.h"
 #include "benthic/synth/rig_preset.h"
 #include "benthic/synth/scene.h"
 #include "benthic/synth/synth.h"
-#include "survey_writer.h"
 
 namespace fs = std::filesystem;
 
@@ -267,7 +267,7 @@ SynthSummary GenerateSurvey(const SynthOptions& o, const ToolContext& context) {
   WriteStereoCalibration(preset.calibration, (staging / "calibration.yaml").string());
   WriteStereoCalibration(preset.truth, (staging / "gt/true_calibration.yaml").string());
   WriteMeshPly((staging / "gt/mesh.ply").string(), scene.mesh);
-  WritePoses(scene.rig_from_world, (staging / "gt/poses.txt").string());
+  WriteSynthPoses(scene.rig_from_world, (staging / "gt/poses.txt").string());
   WriteFileAtomic((staging / "scene.yaml").string(),
                   SceneYaml(o, preset, spec, scene, rs, frames));
   if (port) WriteFileAtomic((staging / "gt/port.yaml").string(), PortYaml(*port));
