@@ -1,26 +1,13 @@
 #include "benthic/matching/photometric_check.h"
 
 #include <cmath>
-#include <limits>
+
+#include "benthic/image/sampling.h"
 
 namespace benthic {
 namespace {
 
 constexpr double kStep = 0.25;  // disparity step of the search (px)
-
-// Bilinear sample at a COLMAP pixel (pixel centres at +0.5); NaN outside the image.
-double Sample(const GreyImage8& image, const Eigen::Vector2d& p) {
-  const double x = p.x() - 0.5, y = p.y() - 0.5;
-  const int x0 = static_cast<int>(std::floor(x)), y0 = static_cast<int>(std::floor(y));
-  if (x0 < 0 || y0 < 0 || x0 + 1 >= image.width || y0 + 1 >= image.height) {
-    return std::numeric_limits<double>::quiet_NaN();
-  }
-  const double fx = x - x0, fy = y - y0;
-  const unsigned char* row = &image.pixels[static_cast<std::size_t>(y0) * image.width + x0];
-  const double top = (1 - fx) * row[0] + fx * row[1];
-  const double bottom = (1 - fx) * row[image.width] + fx * row[image.width + 1];
-  return (1 - fy) * top + fy * bottom;
-}
 
 // Normalised cross correlation of two equally long sample lists; -1 when flat or incomplete.
 double Ncc(const std::vector<double>& a, const std::vector<double>& b) {
@@ -46,6 +33,7 @@ FeatureMatches CheckPhotometric(const StereoGeometry& g, const GreyImage8& left,
                                 const std::vector<RectifiedPoint>& rp, const RowOffset& offset,
                                 const FeatureMatches& matches, const PhotometricCheck& c) {
   if (!c.enabled) return matches;
+  const PixelGrid<unsigned char> lg = GridOf(left), rg = GridOf(right);
   const int r = c.radius_px;
   const int steps = static_cast<int>(std::round(c.search_px / kStep));
   FeatureMatches kept;
@@ -57,7 +45,7 @@ FeatureMatches CheckPhotometric(const StereoGeometry& g, const GreyImage8& left,
     const double right_row = p.row - offset.At(p);
     a.clear();
     for (int dy = -r; dy <= r; ++dy) {
-      for (int dx = -r; dx <= r; ++dx) a.push_back(Sample(left, g.LeftPixel(p.row + dy, p.column + dx)));
+      for (int dx = -r; dx <= r; ++dx) a.push_back(SampleOrNan(lg, g.LeftPixel(p.row + dy, p.column + dx)));
     }
     int best = -1;
     for (int k = -steps; k <= steps; ++k) {
@@ -65,7 +53,7 @@ FeatureMatches CheckPhotometric(const StereoGeometry& g, const GreyImage8& left,
       b.clear();
       for (int dy = -r; dy <= r; ++dy) {
         for (int dx = -r; dx <= r; ++dx) {
-          b.push_back(Sample(right, g.RightPixel(right_row + dy, p.column - d + dx)));
+          b.push_back(SampleOrNan(rg, g.RightPixel(right_row + dy, p.column - d + dx)));
         }
       }
       score[k + steps] = Ncc(a, b);

@@ -4,48 +4,30 @@
 #include <cmath>
 #include <limits>
 
+#include "benthic/image/sampling.h"
+
 namespace benthic {
 namespace {
 
-float DepthAt(const DepthMap& map, int x, int y) {
-  x = std::clamp(x, 0, map.width - 1);
-  y = std::clamp(y, 0, map.height - 1);
-  return map.depth[static_cast<std::size_t>(y) * map.width + x];
-}
+PixelGrid<float> GridOf(const DepthMap& map) { return {map.depth.data(), map.width, map.height, 1}; }
 
-// The four pixels around COLMAP pixel (u, v) (centres at integer + 0.5) and the bilinear
-// weights of (u, v) between them.
-struct Neighbours {
-  float d[4];  // (x0, y0), (x0 + 1, y0), (x0, y0 + 1), (x0 + 1, y0 + 1)
-  double fx, fy;
-};
-
-Neighbours Around(const DepthMap& map, double u, double v) {
-  const double x = u - 0.5, y = v - 0.5;
-  const int x0 = static_cast<int>(std::floor(x)), y0 = static_cast<int>(std::floor(y));
-  return {{DepthAt(map, x0, y0), DepthAt(map, x0 + 1, y0), DepthAt(map, x0, y0 + 1),
-           DepthAt(map, x0 + 1, y0 + 1)},
-          x - x0,
-          y - y0};
-}
-
-double Bilinear(const Neighbours& n, double tolerance) {
-  const auto [lo, hi] = std::minmax({n.d[0], n.d[1], n.d[2], n.d[3]});
+// Bilinear between the four when they are all finite and within `tolerance` of each other.
+double BilinearIfAgreeing(const Neighbours<float>& n, double tolerance) {
+  const auto [lo, hi] = std::minmax({n.value[0], n.value[1], n.value[2], n.value[3]});
   if (!std::isfinite(lo) || !std::isfinite(hi) || hi - lo > tolerance) {
     return std::numeric_limits<double>::quiet_NaN();
   }
-  return (1 - n.fy) * ((1 - n.fx) * n.d[0] + n.fx * n.d[1]) +
-         n.fy * ((1 - n.fx) * n.d[2] + n.fx * n.d[3]);
+  return Bilinear(n);
 }
 
 // The ground truth seen at COLMAP pixel (u, v), judged against depth z with tolerance `tol`:
 // bilinear where the four agree, else the one nearest to z (the pixel straddles an edge).
 double TruthNear(const DepthMap& map, double u, double v, double z, double tol) {
-  const Neighbours n = Around(map, u, v);
-  const double bilinear = Bilinear(n, tol);
+  const Neighbours<float> n = NeighboursAt(GridOf(map), {u, v});
+  const double bilinear = BilinearIfAgreeing(n, tol);
   if (std::isfinite(bilinear)) return bilinear;
   double best = std::numeric_limits<double>::quiet_NaN();
-  for (float c : n.d) {
+  for (float c : n.value) {
     if (std::isfinite(c) && (!std::isfinite(best) || std::abs(c - z) < std::abs(best - z))) best = c;
   }
   return best;
@@ -54,7 +36,7 @@ double TruthNear(const DepthMap& map, double u, double v, double z, double tol) 
 }  // namespace
 
 double BilinearDepth(const DepthMap& map, double u, double v, double tolerance) {
-  return Bilinear(Around(map, u, v), tolerance);
+  return BilinearIfAgreeing(NeighboursAt(GridOf(map), {u, v}), tolerance);
 }
 
 StereoCheck CheckStereoMatches(const StereoGeometry& g, const Keypoints& left,

@@ -9,25 +9,17 @@
 #include "benthic/core/error.h"
 #include "benthic/core/logging.h"
 #include "benthic/image/image.h"
+#include "benthic/image/sampling.h"
 
 namespace benthic {
 namespace {
 
-// Bilinear RGB at a pixel (COLMAP convention: the top-left pixel's centre is (0.5, 0.5)).
+// Bilinear RGB at a pixel (COLMAP convention), clamped to the image; grey images give their one
+// channel three times.
 Eigen::Vector3d Sample(const Image& image, const Eigen::Vector2d& pixel) {
-  const int w = image.Width(), h = image.Height(), c = image.Channels();
-  const double x = std::clamp(pixel.x() - 0.5, 0.0, w - 1.0), y = std::clamp(pixel.y() - 0.5, 0.0, h - 1.0);
-  const int x0 = std::min(static_cast<int>(x), w - 2 < 0 ? 0 : w - 2);
-  const int y0 = std::min(static_cast<int>(y), h - 2 < 0 ? 0 : h - 2);
-  const int x1 = std::min(x0 + 1, w - 1), y1 = std::min(y0 + 1, h - 1);
-  const double fx = x - x0, fy = y - y0;
+  const PixelGrid<float> grid = GridOf(image);
   Eigen::Vector3d rgb;
-  for (int k = 0; k < 3; ++k) {
-    const int ch = std::min(k, c - 1);  // grey images: the one channel three times
-    const auto at = [&](int xx, int yy) { return image.Pixels()[(std::size_t(yy) * w + xx) * c + ch]; };
-    rgb[k] = (1 - fy) * ((1 - fx) * at(x0, y0) + fx * at(x1, y0)) +
-             fy * ((1 - fx) * at(x0, y1) + fx * at(x1, y1));
-  }
+  for (int k = 0; k < 3; ++k) rgb[k] = SampleClamped(grid, pixel, std::min(k, grid.channels - 1));
   return rgb;
 }
 

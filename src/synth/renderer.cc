@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "benthic/core/error.h"
+#include "benthic/image/sampling.h"
 #include "benthic/synth/noise.h"
 
 namespace benthic {
@@ -206,7 +207,7 @@ RayGrid::RayGrid(const Camera& camera) : width_(camera.width), height_(camera.he
       xy_[static_cast<std::size_t>(v) * (width_ + 1) + u] = ray.head<2>().cast<float>();
       if (u < width_ && v < height_) {
         centres_[static_cast<std::size_t>(v) * width_ + u] =
-            CameraRayFromImage(camera, {u + 0.5, v + 0.5}).head<2>();
+            CameraRayFromImage(camera, ColmapFromOpenCvPixel({double(u), double(v)})).head<2>();
       }
     }
   });
@@ -226,8 +227,8 @@ Eigen::Vector3d RayGrid::Ray(double u, double v) const {
   const Eigen::Vector2f& b = xy_[j * row + i + 1];
   const Eigen::Vector2f& c = xy_[(j + 1) * row + i];
   const Eigen::Vector2f& d = xy_[(j + 1) * row + i + 1];
-  const Eigen::Vector2d xy = ((1 - fv) * ((1 - fu) * a.cast<double>() + fu * b.cast<double>()) +
-                              fv * ((1 - fu) * c.cast<double>() + fu * d.cast<double>()));
+  const Eigen::Vector2d xy = BilinearBlend<Eigen::Vector2d>(a.cast<double>(), b.cast<double>(),
+                                                             c.cast<double>(), d.cast<double>(), fu, fv);
   return {xy.x(), xy.y(), 1.0};
 }
 

@@ -1,1 +1,2 @@
 benthic_test(image image_probe DEPS benthic::image opencv_core opencv_imgcodecs)
+benthic_test(image sampling DEPS benthic::image)
