@@ -37,6 +37,7 @@
 #include "benthic/camera/rig.h"
 #include "benthic/core/project.h"
 #include "benthic/eval/poses.h"
+#include "benthic/image/depth_map.h"
 #include "benthic/image/image.h"
 #include "benthic/matching/descriptor_matcher.h"
 #include "benthic/matching/stereo_check.h"
@@ -94,8 +95,7 @@ int Synth(const std::string& project_dir, const std::string& survey) {
     const auto geometry = db.ReadTwoViewGeometry(frame.left_image_id, frame.right_image_id);
     if (!geometry) continue;
     const std::string stem = fs::path(names.at(frame.left_image_id)).stem().string();
-    const Image depth = ReadImage(survey + "/gt/depth/" + stem + ".tif");
-    const DepthMap map{depth.Width(), depth.Height(), depth.Pixels()};
+    const DepthMap map = ReadDepthImage(survey + "/gt/depth/" + stem + ".tif");
     std::vector<float> finite;
     for (float d : map.depth) {
       if (std::isfinite(d)) finite.push_back(d);
@@ -168,8 +168,8 @@ struct SurveyTruth {
   const DepthMap& DepthOf(const PosePair& p) {
     auto found = depths.find(p.frame);
     if (found == depths.end()) {
-      const Image depth = ReadImage(survey + "/gt/depth/" + fs::path(p.name).stem().string() + ".tif");
-      found = depths.emplace(p.frame, DepthMap{depth.Width(), depth.Height(), depth.Pixels()}).first;
+      const std::string path = survey + "/gt/depth/" + fs::path(p.name).stem().string() + ".tif";
+      found = depths.emplace(p.frame, ReadDepthImage(path)).first;
     }
     return found->second;
   }

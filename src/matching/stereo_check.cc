@@ -9,8 +9,6 @@
 namespace benthic {
 namespace {
 
-PixelGrid<float> GridOf(const DepthMap& map) { return {map.depth.data(), map.width, map.height, 1}; }
-
 // Bilinear between the four when they are all finite and within `tolerance` of each other.
 double BilinearIfAgreeing(const Neighbours<float>& n, double tolerance) {
   const auto [lo, hi] = std::minmax({n.value[0], n.value[1], n.value[2], n.value[3]});

@@ -9,6 +9,7 @@
 #include "benthic/camera/rig.h"
 #include "benthic/core/database.h"
 #include "benthic/core/project.h"
+#include "benthic/image/depth_map.h"
 #include "benthic/image/image.h"
 #include "benthic/image/image_io.h"
 #include "benthic/matching/stereo_check.h"
@@ -97,8 +98,7 @@ TEST_F(MatchCli, StereoMatchesLieOnTheGroundTruthSurface) {
     ASSERT_TRUE(matches.has_value());
     EXPECT_EQ(matches->config, TwoViewConfig::kCalibrated);
     const std::string stem = fs::path(names.at(frame.left_image_id)).stem().string();
-    const Image depth = ReadImage(survey_ + "/gt/depth/" + stem + ".tif");
-    const DepthMap truth{depth.Width(), depth.Height(), depth.Pixels()};
+    const DepthMap truth = ReadDepthImage(survey_ + "/gt/depth/" + stem + ".tif");
     const StereoCheck c = CheckStereoMatches(geometry, *db.ReadKeypoints(frame.left_image_id),
                                              *db.ReadKeypoints(frame.right_image_id),
                                              matches->inliers, truth);

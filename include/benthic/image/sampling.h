@@ -15,6 +15,7 @@
 #include <Eigen/Core>
 #include <cstddef>
 
+#include "benthic/image/depth_map.h"
 #include "benthic/image/image.h"
 
 namespace benthic {
@@ -39,6 +40,7 @@ inline PixelGrid<float> GridOf(const Image& image) {
 inline PixelGrid<unsigned char> GridOf(const GreyImage8& image) {
   return {image.pixels.data(), image.width, image.height, 1};
 }
+inline PixelGrid<float> GridOf(const DepthMap& map) { return {map.depth.data(), map.width, map.height, 1}; }
 
 // The formula above, for numbers or for Eigen vectors (e.g. a grid of rays).
 template <typename V>

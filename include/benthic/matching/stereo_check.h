@@ -10,15 +10,10 @@
 #include <vector>
 
 #include "benthic/core/database.h"
+#include "benthic/image/depth_map.h"
 #include "benthic/matching/stereo_geometry.h"
 
 namespace benthic {
-
-struct DepthMap {
-  int width = 0;
-  int height = 0;
-  std::vector<float> depth;  // metres along the optical axis; NaN where nothing is seen
-};
 
 struct StereoCheck {
   int matches = 0;
