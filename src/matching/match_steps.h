@@ -4,10 +4,10 @@
 #include <vector>
 
 #include "benthic/camera/camera.h"
+#include "benthic/camera/stereo_geometry.h"
 #include "benthic/core/database.h"
 #include "benthic/core/progress.h"
 #include "benthic/matching/matching.h"
-#include "benthic/matching/stereo_geometry.h"
 
 namespace benthic {
 

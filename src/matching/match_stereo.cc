@@ -8,6 +8,7 @@
 #include "benthic/core/logging.h"
 #include "benthic/matching/band_estimate.h"
 #include "benthic/matching/descriptor_distance.h"
+#include "benthic/matching/rectified_keypoints.h"
 #include "match_steps.h"
 
 namespace benthic {
@@ -44,8 +45,8 @@ FrameFeatures ReadFrameFeatures(const Database& db, const FrameRow& f) {
 
 FeatureMatches MatchFrame(const MatchContext& c, const FrameRow& frame, const FrameFeatures& f,
                           const StereoGeometry& g, const StereoBand& band) {
-  const auto left = g.RectifyLeft(f.left_keypoints);
-  const auto right = g.RectifyRight(f.right_keypoints);
+  const auto left = RectifyLeftKeypoints(g, f.left_keypoints);
+  const auto right = RectifyRightKeypoints(g, f.right_keypoints);
   const FeatureMatches matches = MatchStereo(left, f.left_descriptors, right, f.right_descriptors, band);
   const PhotometricCheck& check = c.options.photometric;
   if (!check.enabled || matches.empty()) return matches;  // reads no image
@@ -82,8 +83,8 @@ BandEstimate FirstPass(const Database& db, const std::vector<FrameRow>& frames,
     wide.max_disparity = 1e9;
     wide.gradient.enabled = false;  // the fit below is robust; sparse frames keep their samples
     const FrameFeatures& f = features[k];
-    const auto left = g.RectifyLeft(f.left_keypoints);
-    const auto right = g.RectifyRight(f.right_keypoints);
+    const auto left = RectifyLeftKeypoints(g, f.left_keypoints);
+    const auto right = RectifyRightKeypoints(g, f.right_keypoints);
     for (const auto& [i, j] : MatchStereo(left, f.left_descriptors, right, f.right_descriptors, wide)) {
       found[k].push_back({left[i], left[i].row - right[j].row,
                           g.DepthFromDisparity(left[i].column - right[j].column)});
@@ -159,7 +160,7 @@ StereoStepResult MatchStereoFrames(MatchContext& c, const std::vector<FrameRow>&
       const FrameRow& f = todo[i];
       const FeatureMatches& m = matches[i - begin];
       c.db.WriteMatches(f.left_image_id, f.right_image_id, m);
-      c.db.WriteTwoViewGeometry(f.left_image_id, f.right_image_id, rigs.at(f.rig_id).PairGeometry(m));
+      c.db.WriteTwoViewGeometry(f.left_image_id, f.right_image_id, StereoPairGeometry(rigs.at(f.rig_id), m));
       result.matches += static_cast<long long>(m.size());
       if (m.empty()) spdlog::warn("match: frame {}: no stereo matches", f.name);
     }

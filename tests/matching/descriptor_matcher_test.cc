@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <numeric>
 
-#include "synthetic_rig.h"
+#include "testing/synthetic_rig.h"
 
 namespace benthic {
 namespace {

@@ -3,7 +3,7 @@
 #include "benthic/matching/pair_selection.h"
 #include "benthic/core/error.h"
 #include "benthic/matching/vocabulary.h"
-#include "synthetic_rig.h"
+#include "testing/synthetic_rig.h"
 
 namespace benthic {
 namespace {

@@ -5,7 +5,8 @@
 #include <map>
 #include <set>
 
-#include "synthetic_rig.h"
+#include "benthic/matching/rectified_keypoints.h"
+#include "testing/synthetic_rig.h"
 
 namespace benthic {
 namespace {
@@ -47,7 +48,8 @@ Frame MakeFrame(const StereoRig& rig, double band_px, bool vertical = false) {
 
 FeatureMatches Match(const Frame& f, const StereoRig& rig, const StereoBand& band) {
   const StereoGeometry g(rig);
-  return MatchStereo(g.RectifyLeft(f.left_k), f.left_d, g.RectifyRight(f.right_k), f.right_d, band);
+  return MatchStereo(RectifyLeftKeypoints(g, f.left_k), f.left_d, RectifyRightKeypoints(g, f.right_k),
+                     f.right_d, band);
 }
 
 StereoBand BandForDepths(const StereoRig& rig, double z0, double z1) {

@@ -1,4 +1,4 @@
-benthic_test(matching stereo_geometry DEPS benthic::matching)
+benthic_test(matching rectified_keypoints DEPS benthic::matching)
 benthic_test(matching stereo_matcher DEPS benthic::matching)
 benthic_test(matching descriptor_matcher DEPS benthic::matching)
 benthic_test(matching two_view DEPS benthic::matching)

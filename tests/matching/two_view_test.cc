@@ -4,7 +4,7 @@
 
 #include <set>
 
-#include "synthetic_rig.h"
+#include "testing/synthetic_rig.h"
 
 namespace benthic {
 namespace {

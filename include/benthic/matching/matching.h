@@ -4,14 +4,15 @@
 // The steps, in order:
 //   1. the mode: stereo in a stereo project (unless --mono), mono otherwise; every image used
 //      must have features (benthic-features)
-//   2. stereo frames (stereo mode): each frame's left and right features matched inside the
-//      band around the epipolar line and the disparity range of the depth range
+//   2. stereo frames (stereo mode): each frame's left and right features, on the rig's
+//      rectified grid (camera/stereo_geometry.h, matching/rectified_keypoints.h), matched inside
+//      the band around the epipolar line and the disparity range of the depth range
 //      (matching/stereo_matcher.h); a first pass over a sample of frames with a wide band
 //      measures the calibration's row error and, unless --min-depth/--max-depth give it, the
 //      depth range (matching/band_estimate.h); the matches' patches must then correlate at
 //      their disparity in the images (the colour-corrected copies where they exist;
 //      matching/photometric_check.h); stored with the rig's calibrated geometry
-//      (matching/stereo_geometry.h)
+//      (matching/rectified_keypoints.h)
 //   3. frame pairs across the survey: exhaustive, sequential or by retrieval
 //      (matching/pair_selection.h, matching/vocabulary.h); left images only in stereo mode,
 //      both with --all-images; every image as its own camera in mono mode (including the two

@@ -5,7 +5,7 @@
 // correspondence; both give a disparity that is off by a pixel or more.
 //
 // For each match, a (2 radius + 1)^2 patch is sampled around the left keypoint on the
-// rectified grid (bilinear, through the exact lens model: matching/stereo_geometry.h), and the
+// rectified grid (bilinear, through the exact lens model: camera/stereo_geometry.h), and the
 // right image along the match's rectified row (less the calibration's row error) at
 // disparities within +/- search_px of the keypoints' one, every 0.25 px. The normalised cross
 // correlation peaks at the disparity the pixels agree on, refined to sub-pixel by a parabola
@@ -13,9 +13,9 @@
 // keypoints' disparity and reaches min_ncc.
 #include <vector>
 
+#include "benthic/camera/stereo_geometry.h"
 #include "benthic/core/database.h"
 #include "benthic/image/image.h"
-#include "benthic/matching/stereo_geometry.h"
 #include "benthic/matching/stereo_matcher.h"
 
 namespace benthic {

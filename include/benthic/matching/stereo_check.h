@@ -2,16 +2,16 @@
 // Checks stereo matches against a ground-truth depth map of the left image (benthic-synth's
 // gt/depth), for tests and benchmarks.
 //
-// Each match is triangulated with the rig it is given (matching/stereo_geometry.h) and its depth
+// Each match is triangulated with the rig it is given (camera/stereo_geometry.h) and its depth
 // z (left camera coordinates) compared with the ground truth at the left keypoint: bilinear
 // between the four nearest pixel centres when they agree within the tolerance, else the one
 // nearest to z (the keypoint straddles a depth edge). The tolerance is k sigma with
 // sigma = z^2 * disparity_sigma_px / (f * b), the rig's depth precision at z.
 #include <vector>
 
+#include "benthic/camera/stereo_geometry.h"
 #include "benthic/core/database.h"
 #include "benthic/image/depth_map.h"
-#include "benthic/matching/stereo_geometry.h"
 
 namespace benthic {
 

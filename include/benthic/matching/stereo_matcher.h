@@ -3,7 +3,7 @@
 // geometry is known).
 //
 // A right keypoint is a candidate for a left keypoint when, in rectified coordinates
-// (matching/stereo_geometry.h), its row is within +/- band_px of the left one's less the
+// (camera/stereo_geometry.h), its row is within +/- band_px of the left one's less the
 // calibration's measured row error (RowOffset, below) and its disparity lies in
 // [min_disparity, max_disparity] (the depth range). The two cameras of a rig look the same way
 // from nearly the same place, so a feature keeps its size and orientation from left to right:
@@ -17,8 +17,8 @@
 // keypoint (mutual best). A lone candidate passes the ratio test.
 #include <vector>
 
+#include "benthic/camera/stereo_geometry.h"
 #include "benthic/core/database.h"
-#include "benthic/matching/stereo_geometry.h"
 
 namespace benthic {
 

@@ -1,4 +1,4 @@
-#include "benthic/matching/stereo_geometry.h"
+#include "benthic/camera/stereo_geometry.h"
 
 #include <opencv2/calib3d.hpp>
 #include <opencv2/core/eigen.hpp>
@@ -7,7 +7,6 @@
 #include <limits>
 
 #include "benthic/core/error.h"
-#include "benthic/matching/two_view.h"
 
 namespace benthic {
 
@@ -75,41 +74,6 @@ RectifiedPoint StereoGeometry::RectifyRight(const Eigen::Vector2d& pixel) const 
   return Rectify(rig_.right, right_rect_from_camera_, pixel);
 }
 
-namespace {
-
-// Scale and orientation from COLMAP's keypoint columns.
-void SetShape(const float* row, int cols, RectifiedPoint& p) {
-  if (cols == 4) {
-    p.scale = row[2];
-    p.angle = row[3];
-  } else if (cols >= 6) {
-    p.scale = std::hypot(row[2], row[4]);
-    p.angle = std::atan2(row[4], row[2]);
-  }
-}
-
-}  // namespace
-
-std::vector<RectifiedPoint> StereoGeometry::RectifyLeft(const Keypoints& k) const {
-  std::vector<RectifiedPoint> out(k.rows);
-  for (int i = 0; i < k.rows; ++i) {
-    const float* row = &k.data[std::size_t(i) * k.cols];
-    out[i] = RectifyLeft(Eigen::Vector2d(row[0], row[1]));
-    SetShape(row, k.cols, out[i]);
-  }
-  return out;
-}
-
-std::vector<RectifiedPoint> StereoGeometry::RectifyRight(const Keypoints& k) const {
-  std::vector<RectifiedPoint> out(k.rows);
-  for (int i = 0; i < k.rows; ++i) {
-    const float* row = &k.data[std::size_t(i) * k.cols];
-    out[i] = RectifyRight(Eigen::Vector2d(row[0], row[1]));
-    SetShape(row, k.cols, out[i]);
-  }
-  return out;
-}
-
 Eigen::Vector3d StereoGeometry::Triangulate(const Eigen::Vector2d& left_pixel,
                                             const Eigen::Vector2d& right_pixel) const {
   const Rigid3d left_from_right = rig_.right_from_left.Inverse();
@@ -124,11 +88,6 @@ Eigen::Vector3d StereoGeometry::Triangulate(const Eigen::Vector2d& left_pixel,
   const double s = (ac - ab * bc) / denominator;
   const double u = (ab * ac - bc) / denominator;
   return 0.5 * (s * a + c + u * b);
-}
-
-TwoViewGeometryRow StereoGeometry::PairGeometry(const FeatureMatches& inliers) const {
-  return CalibratedGeometry(rig_.left, rig_.right, rig_.right_from_left.rotation.toRotationMatrix(),
-                            rig_.right_from_left.translation, inliers);
 }
 
 }  // namespace benthic

@@ -1,10 +1,10 @@
 #pragma once
-// The calibrated geometry of a stereo rig as stereo matching uses it: OpenCV's rectification
-// (cv::stereoRectify) of the two cameras, so that corresponding points have equal rectified
-// rows and a disparity that gives their depth, and the rig's essential and fundamental
-// matrices.
+// The calibrated geometry of a stereo rig: OpenCV's rectification (cv::stereoRectify) of the
+// two cameras, so that corresponding points have equal rectified rows and a disparity that gives
+// their depth, and the triangulation of a pair of pixels. Stereo matching rectifies keypoints
+// with it (matching/rectified_keypoints.h); dense stereo will rectify images with it.
 //
-// A keypoint's rectified position is its undistorted ray (camera/camera.h, exact) turned by the
+// A pixel's rectified position is its undistorted ray (camera/camera.h, exact) turned by the
 // camera's rectifying rotation and projected with the common rectified focal length f:
 //   u = f x/z + cx,  v = f y/z + cy     (OpenCV pixels)
 // For a rig whose baseline is mostly vertical, rows and columns swap roles, so "row" below is
@@ -12,16 +12,15 @@
 // Depth (metres, along the rectified optical axis) from disparity d = column_left - column_right:
 //   z = f * b / d, with b the baseline; d is positive for points in front of the rig.
 #include <Eigen/Core>
-#include <vector>
 
 #include "benthic/camera/rig.h"
-#include "benthic/core/database.h"
 
 namespace benthic {
 
 struct RectifiedPoint {
   float row = 0;     // across the baseline: equal for corresponding points
   float column = 0;  // along the baseline: the disparity direction
+  // For a keypoint (matching/rectified_keypoints.h); 0 for a plain pixel:
   float scale = 0;   // the keypoint's scale (pixels; 0 when the table has no shape columns)
   float angle = 0;   // the keypoint's orientation (radians)
 };
@@ -36,12 +35,6 @@ class StereoGeometry {
   // The rectified position of a pixel (COLMAP convention) of the left or right image.
   RectifiedPoint RectifyLeft(const Eigen::Vector2d& pixel) const;
   RectifiedPoint RectifyRight(const Eigen::Vector2d& pixel) const;
-  // Rectified positions of a keypoint table (COLMAP's rows x 2, 4 or 6, COLMAP pixels), with
-  // each keypoint's scale and orientation (4 columns: x y scale orientation; 6: x y and the
-  // affine shape a11 a12 a21 a22).
-  std::vector<RectifiedPoint> RectifyLeft(const Keypoints& keypoints) const;
-  std::vector<RectifiedPoint> RectifyRight(const Keypoints& keypoints) const;
-
   // The pixel (COLMAP convention) of the left or right image at a rectified position.
   Eigen::Vector2d LeftPixel(double row, double column) const;
   Eigen::Vector2d RightPixel(double row, double column) const;
@@ -53,11 +46,6 @@ class StereoGeometry {
 
   double DisparityFromDepth(double depth_m) const { return focal_px_ * baseline_m_ / depth_m; }
   double DepthFromDisparity(double disparity) const { return focal_px_ * baseline_m_ / disparity; }
-
-  // The geometry of the pair (left image, right image) for two_view_geometries: calibrated,
-  // x_right^T F x_left = 0 in COLMAP pixels, E = [t]x R with R, t = right_from_left, and that
-  // pose (metric translation: the scale is known).
-  TwoViewGeometryRow PairGeometry(const FeatureMatches& inliers) const;
 
  private:
   RectifiedPoint Rectify(const Camera& camera, const Eigen::Matrix3d& rectify_from_camera,

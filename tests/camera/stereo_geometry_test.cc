@@ -1,8 +1,8 @@
-#include "benthic/matching/stereo_geometry.h"
+#include "benthic/camera/stereo_geometry.h"
 
 #include <gtest/gtest.h>
 
-#include "synthetic_rig.h"
+#include "testing/synthetic_rig.h"
 
 namespace benthic {
 namespace {
@@ -40,24 +40,6 @@ TEST(StereoGeometry, DepthIsExactForAParallelRig) {
     const RectifiedPoint b = g.RectifyRight(ImageFromCamera(rig.right, rig.right_from_left * p));
     EXPECT_NEAR(g.DepthFromDisparity(a.column - b.column), p.z(), 1e-4 * p.z());
   }
-}
-
-TEST(StereoGeometry, PairGeometryHoldsForCorrespondences) {
-  StereoRig rig = TestRig();
-  for (Camera* c : {&rig.left, &rig.right}) {
-    for (int i = 4; i < 8; ++i) c->params[i] = 0;  // F is exact for undistorted pixels
-  }
-  const StereoGeometry g(rig);
-  const TwoViewGeometryRow geometry = g.PairGeometry({});
-  EXPECT_EQ(geometry.config, TwoViewConfig::kCalibrated);
-  const Eigen::Matrix<double, 3, 3, Eigen::RowMajor> F(geometry.F.data()), E(geometry.E.data());
-  for (const auto& p : PointsInView(rig, 50, 0.5, 3.0, 3)) {
-    const Eigen::Vector3d q = rig.right_from_left * p;
-    const Eigen::Vector2d l = ImageFromCamera(rig.left, p), r = ImageFromCamera(rig.right, q);
-    EXPECT_NEAR(r.homogeneous().dot(F * l.homogeneous()), 0, 1e-9);
-    EXPECT_NEAR((q / q.z()).dot(E * (p / p.z())), 0, 1e-12);
-  }
-  EXPECT_NEAR(Eigen::Vector3d(geometry.tvec[0], geometry.tvec[1], geometry.tvec[2]).norm(), 0.12004, 1e-4);
 }
 
 }  // namespace

@@ -1,6 +1,6 @@
 #pragma once
-// A calibrated stereo rig with distortion and a cloud of points in front of it, for the
-// matching tests' exact answers.
+// A calibrated stereo rig with distortion and a cloud of points in front of it, and keypoint
+// and descriptor tables, for the camera and matching tests' exact answers.
 #include <Eigen/Geometry>
 #include <random>
 #include <vector>
