@@ -27,7 +27,7 @@ int CheckFormatLine(std::string_view line, const FileFormat& format, const std::
     throw BadInput(path + " line 1: expected '" + expected + "', got '" + got + "'");
   }
   if (version > format.version) {
-    throw BadInput(path + ": written by a newer benthic (" + std::string(format.what) +
+    throw BadInput(path + ": written by a newer benthic (" + std::string(format.noun) +
                    " version " + std::to_string(version) + "; this benthic reads version " +
                    std::to_string(format.version) + " and older): update benthic");
   }

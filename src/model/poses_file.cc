@@ -1,47 +1,32 @@
 // benthic-synth's gt/poses.txt (format in poses_file.h).
 #include "benthic/model/poses_file.h"
 
-#include <charconv>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
 
 #include "benthic/core/atomic_file.h"
 #include "benthic/core/error.h"
+#include "benthic/core/format_header.h"
 
 namespace benthic {
 namespace {
 
-constexpr std::string_view kPrefix = "# benthic-synth poses ";
-
-std::string Magic() { return std::string(kPrefix) + std::to_string(kSynthPosesVersion); }
+constexpr FileFormat kFormat{"# benthic-synth poses", kSynthPosesVersion,
+                             "benthic-synth poses file", "poses file"};
 
 // The first line: the magic and a version this benthic reads.
 void ReadMagic(std::istream& in, const std::string& path) {
   std::string line;
-  if (!std::getline(in, line) || line.rfind(kPrefix, 0) != 0) {
-    throw BadInput(path + ": not a benthic-synth poses file (its first line must be '" + Magic() +
-                   "')");
-  }
-  const std::string_view version = std::string_view(line).substr(kPrefix.size());
-  int number = 0;
-  const auto [end, error] = std::from_chars(version.data(), version.data() + version.size(), number);
-  if (error != std::errc() || end != version.data() + version.size() || number < 1) {
-    throw BadInput(path + ": '" + line + "' gives no valid format version (expected '" + Magic() +
-                   "')");
-  }
-  if (number > kSynthPosesVersion) {
-    throw BadInput(path + ": poses format version " + std::string(version) +
-                   " is newer than this benthic reads (" + std::to_string(kSynthPosesVersion) +
-                   "); update benthic");
-  }
+  std::getline(in, line);
+  CheckFormatLine(line, kFormat, path);
 }
 
 }  // namespace
 
 void WriteSynthPoses(const std::vector<Rigid3d>& rig_from_world, const std::string& path) {
   std::ostringstream s;
-  s << Magic() << "\n"
+  s << FormatLine(kFormat) << "\n"
     << "# One line per frame: FRAME QW QX QY QZ TX TY TZ\n"
     << "# rig_from_world: X_rig = R(q) * X_world + t, metres; the rig frame is the left camera.\n"
     << "# The right camera: right_from_left * rig_from_world (gt/true_calibration.yaml R, T).\n"

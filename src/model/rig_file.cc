@@ -9,12 +9,13 @@
 
 #include "benthic/core/atomic_file.h"
 #include "benthic/core/error.h"
+#include "benthic/core/format_header.h"
 #include "colmap_common.h"
 
 namespace benthic {
 namespace {
 
-constexpr const char* kMagic = "benthic-rig";
+constexpr FileFormat kFormat{"benthic-rig", kRigFileVersion, "benthic rig file", "rig file"};
 // How far a frame's image poses may be from the rig's: radians, and metres (relative beyond
 // 1 m, so that a survey kilometres from its origin is held to the same number of digits).
 constexpr double kPoseTolerance = 1e-6;
@@ -64,22 +65,7 @@ struct Line {
 void ReadMagic(std::istream& in, const std::string& path) {
   std::string line;
   std::getline(in, line);
-  std::istringstream words(line);
-  std::string magic, extra;
-  int version = 0;
-  const std::string expected = std::string(kMagic) + " " + std::to_string(kRigFileVersion);
-  if (!(words >> magic) || magic != kMagic) {
-    throw BadInput(path + ": not a benthic rig file: its first line is '" + line + "', expected '" +
-                   expected + "'");
-  }
-  if (!(words >> version) || version < 1 || (words >> extra)) {
-    throw BadInput(path + " line 1: expected '" + expected + "', got '" + line + "'");
-  }
-  if (version > kRigFileVersion) {
-    throw BadInput(path + ": written by a newer benthic (rig file version " +
-                   std::to_string(version) + "; this benthic reads version " +
-                   std::to_string(kRigFileVersion) + " and older): update benthic");
-  }
+  CheckFormatLine(line, kFormat, path);
 }
 
 ModelRig ReadRig(Line& line) {
@@ -157,7 +143,7 @@ void CheckFrame(const std::string& where, const ModelFrame& frame,
 void WriteRigFile(const std::string& path, const Reconstruction& model) {
   std::ostringstream out;
   out.precision(17);
-  out << kMagic << ' ' << kRigFileVersion << '\n'
+  out << FormatLine(kFormat) << '\n'
       << "# RIG RIG_ID LEFT_CAMERA_ID RIGHT_CAMERA_ID QW QX QY QZ TX TY TZ   (right_from_left)\n"
       << "# FRAME FRAME_ID RIG_ID LEFT_IMAGE_ID RIGHT_IMAGE_ID QW QX QY QZ TX TY TZ   "
          "(rig_from_world)\n";

@@ -13,7 +13,7 @@ namespace {
 using ::testing::AllOf;
 using ::testing::HasSubstr;
 
-constexpr FileFormat kFormat{"benthic-thing", 3, "benthic thing file"};
+constexpr FileFormat kFormat{"benthic-thing", 3, "benthic thing file", "thing file"};
 
 std::string MessageOf(std::string_view line) {
   try {
@@ -37,7 +37,8 @@ TEST(FormatHeader, RefusesAnotherMagicAMalformedVersionAndANewerOne) {
   EXPECT_THAT(MessageOf("benthic-thing 0"), HasSubstr("expected"));
   EXPECT_THAT(MessageOf("benthic-thing 2 extra"), HasSubstr("expected"));
   EXPECT_THAT(MessageOf("benthic-thing 4"),
-              AllOf(HasSubstr("/p/thing.txt"), HasSubstr("newer benthic"), HasSubstr("version 4")));
+              AllOf(HasSubstr("/p/thing.txt"), HasSubstr("newer benthic (thing file version 4;"),
+                    HasSubstr("reads version 3 and older")));
 }
 
 }  // namespace

@@ -125,7 +125,7 @@ TEST(Poses, GroundTruthOfANewerVersionIsRefused) {
   WriteTextFile(dir / "poses.txt", "# benthic-synth poses 2\n0 1 0 0 0 0 0 1\n");
   const std::string message = BadInputMessage([&] { ReadGroundTruthPoses(dir / "poses.txt"); });
   EXPECT_NE(message.find(dir / "poses.txt"), std::string::npos) << message;
-  EXPECT_NE(message.find("is newer than this benthic reads"), std::string::npos) << message;
+  EXPECT_NE(message.find("written by a newer benthic"), std::string::npos) << message;
 }
 
 TEST(GlobalRegistration, FpfhRansacThenIcpFindsALargeRigidMotion) {

@@ -52,14 +52,16 @@ TEST(PosesFile, BadInputNamesTheFile) {
   EXPECT_CONTAINS(BadInputMessage([&] { ReadSynthPoses(dir / "missing.txt"); }),
                   dir / "missing.txt: cannot be read");
   EXPECT_CONTAINS(message("0 1 0 0 0 0 0 1\n"),
-                  dir / "poses.txt: not a benthic-synth poses file (its first line must be "
-                        "'# benthic-synth poses 1')");
+                  dir / "poses.txt: not a benthic-synth poses file: its first line is "
+                        "'0 1 0 0 0 0 0 1', expected '# benthic-synth poses 1'");
   EXPECT_CONTAINS(message(""), dir / "poses.txt: not a benthic-synth poses file");
   EXPECT_CONTAINS(message("# benthic-synth poses 2\n0 1 0 0 0 0 0 1\n"),
-                  dir / "poses.txt: poses format version 2 is newer than this benthic reads (1)");
+                  dir / "poses.txt: written by a newer benthic (poses file version 2; this benthic "
+                        "reads version 1 and older)");
   EXPECT_CONTAINS(message("# benthic-synth poses x\n"),
-                  dir / "poses.txt: '# benthic-synth poses x' gives no valid format version");
-  EXPECT_CONTAINS(message("# benthic-synth poses 0\n"), "gives no valid format version");
+                  dir / "poses.txt line 1: expected '# benthic-synth poses 1', got "
+                        "'# benthic-synth poses x'");
+  EXPECT_CONTAINS(message("# benthic-synth poses 0\n"), "line 1: expected");
   EXPECT_CONTAINS(message("# benthic-synth poses 1\n# c\n0 1 0 0 0 0 0\n"),
                   dir / "poses.txt line 3: expected FRAME QW QX QY QZ TX TY TZ");
   EXPECT_CONTAINS(message("# benthic-synth poses 1\n0 1 0 0 0 0 0 1\n2 1 0 0 0 0 0 1\n"),

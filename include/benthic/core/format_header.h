@@ -9,9 +9,10 @@
 namespace benthic {
 
 struct FileFormat {
-  std::string_view magic;  // one word, e.g. "benthic-rig" (or "# benthic-synth poses")
+  std::string_view magic;  // what comes before the version: "benthic-rig", "# benthic-synth poses"
   int version = 1;         // the newest version this benthic writes and reads
-  std::string_view what;   // for messages: "benthic rig file"
+  std::string_view what;   // for messages: "not a <what>" ("benthic rig file")
+  std::string_view noun;   // for messages: "(<noun> version 2; ...)" ("rig file")
 };
 
 // "<magic> <version>" without a newline.
@@ -20,7 +21,8 @@ std::string FormatLine(const FileFormat& format);
 // Checks `line` (the file's first line, without its newline) and returns its version, 1 to
 // format.version. BadInput naming `path` when the magic is not there ("not a <what>"), the
 // version is not a positive integer followed by nothing, or it is newer than format.version
-// ("written by a newer benthic ... update benthic").
+// ("written by a newer benthic (<noun> version N; this benthic reads version M and older):
+// update benthic").
 int CheckFormatLine(std::string_view line, const FileFormat& format, const std::string& path);
 
 }  // namespace benthic
