@@ -2,6 +2,9 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
+#include <charconv>
+#include <cmath>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -17,16 +20,14 @@ struct Overloaded : Ts... {
 template <class... Ts>
 Overloaded(Ts...) -> Overloaded<Ts...>;
 
-const char* TypeName(const OptionTarget& target) {
-  return std::visit(Overloaded{[](bool*) { return "true or false"; },
-                               [](int*) { return "an integer"; },
-                               [](double*) { return "a number"; },
-                               [](std::string*) { return "a string"; },
-                               [](std::vector<std::string>*) { return "a list of strings"; }},
-                    target);
+// The shortest text that reads back as `v`: 1, 0.5, 1e-05, nan.
+std::string NumberText(double v) {
+  if (std::isnan(v)) return "nan";
+  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
+  char text[32];
+  const auto end = std::to_chars(text, text + sizeof text, v).ptr;
+  return std::string(text, end);
 }
-
-std::string Quote(const std::string& s) { return "'" + s + "'"; }
 
 std::string JoinChoices(const std::vector<std::string>& choices) {
   std::string out;
@@ -34,40 +35,69 @@ std::string JoinChoices(const std::vector<std::string>& choices) {
   return out;
 }
 
-// Sets the field behind `spec` from a YAML node; throws BadInput naming file and key.
-void SetFromYaml(const OptionSpec& spec, const YAML::Node& node, const std::string& file) {
-  const auto fail = [&] {
-    std::ostringstream value;
-    value << node;
-    throw BadInput(file + ": key '" + spec.name + "' must be " + TypeName(spec.target) +
-                   ", got '" + value.str() + "'");
-  };
-  try {
-    std::visit(Overloaded{[&](bool* v) { *v = node.as<bool>(); },
-                          [&](int* v) { *v = node.as<int>(); },
-                          [&](double* v) { *v = node.as<double>(); },
-                          [&](std::string* v) {
-                            if (!node.IsScalar()) fail();
-                            *v = node.as<std::string>();
-                          },
-                          [&](std::vector<std::string>* v) {
-                            if (node.IsScalar()) {
-                              *v = {node.as<std::string>()};
-                            } else {
-                              *v = node.as<std::vector<std::string>>();
-                            }
-                          }},
-               spec.target);
-  } catch (const YAML::Exception&) {
-    fail();
+bool IsInteger(const OptionTarget& target) { return std::holds_alternative<int*>(target); }
+
+// Sets one end of the bounds of `spec`; an open end of an int option becomes a closed one.
+OptionSpec& SetBound(OptionSpec& spec, bool is_low, double value, bool open) {
+  Ensure(IsInteger(spec.target) || std::holds_alternative<double*>(spec.target),
+         "option --" + spec.name + ": a range on an option that is not a number");
+  if (IsInteger(spec.target) && open) {
+    value = is_low ? std::floor(value) + 1 : std::ceil(value) - 1;
+    open = false;
   }
+  (is_low ? spec.bounds.low : spec.bounds.high) = value;
+  (is_low ? spec.bounds.low_open : spec.bounds.high_open) = open;
+  return spec;
 }
 
-nlohmann::json ToJsonValue(const OptionTarget& target) {
-  return std::visit([](auto* v) { return nlohmann::json(*v); }, target);
+bool InBounds(const OptionBounds& b, double v) {
+  if (!std::isfinite(v)) return false;
+  if (b.low && (b.low_open ? !(v > *b.low) : !(v >= *b.low))) return false;
+  if (b.high && (b.high_open ? !(v < *b.high) : !(v <= *b.high))) return false;
+  return true;
+}
+
+std::string BoundsText(const OptionBounds& b, bool integer) {
+  if (b.low && b.high) {
+    if (integer) return "from " + NumberText(*b.low) + " to " + NumberText(*b.high);
+    return std::string("in ") + (b.low_open ? "(" : "[") + NumberText(*b.low) + ", " +
+           NumberText(*b.high) + (b.high_open ? ")" : "]");
+  }
+  if (b.low) return (b.low_open ? "above " : "at least ") + NumberText(*b.low);
+  if (b.high) return (b.high_open ? "below " : "at most ") + NumberText(*b.high);
+  return "";
 }
 
 }  // namespace
+
+OptionSpec& OptionSpec::AtLeast(double low) { return SetBound(*this, true, low, false); }
+OptionSpec& OptionSpec::Above(double low) { return SetBound(*this, true, low, true); }
+OptionSpec& OptionSpec::AtMost(double high) { return SetBound(*this, false, high, false); }
+OptionSpec& OptionSpec::Below(double high) { return SetBound(*this, false, high, true); }
+OptionSpec& OptionSpec::Range(double low, double high) { return AtLeast(low).AtMost(high); }
+
+std::string AllowedText(const OptionSpec& spec) {
+  if (!spec.choices.empty()) return "one of " + JoinChoices(spec.choices);
+  return BoundsText(spec.bounds, IsInteger(spec.target));
+}
+
+std::string ValueProblem(const OptionSpec& spec) {
+  if (!spec.choices.empty()) {
+    const std::string& value = *std::get<std::string*>(spec.target);
+    if (std::find(spec.choices.begin(), spec.choices.end(), value) != spec.choices.end()) {
+      return "";
+    }
+    return "must be " + AllowedText(spec) + ", got '" + value + "'";
+  }
+  if (!spec.bounds.Any()) return "";
+  if (const int* v = IsInteger(spec.target) ? std::get<int*>(spec.target) : nullptr) {
+    if (InBounds(spec.bounds, *v)) return "";
+    return "must be " + AllowedText(spec) + ", got " + std::to_string(*v);
+  }
+  const double v = *std::get<double*>(spec.target);
+  if (InBounds(spec.bounds, v)) return "";
+  return "must be " + AllowedText(spec) + ", got " + NumberText(v);
+}
 
 OptionSpec& OptionRegistry::Add(std::string name, OptionTarget target, std::string help) {
   Ensure(Find(name) == nullptr, "option registered twice: " + name);
@@ -94,50 +124,10 @@ const OptionSpec* OptionRegistry::Find(const std::string& name) const {
   return nullptr;
 }
 
-void OptionRegistry::ApplyYamlFile(const std::string& path) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::BadFile&) {
-    throw BadInput(path + ": cannot read the config file (does it exist?)");
-  } catch (const YAML::Exception& e) {
-    throw BadInput(path + ": not valid YAML: " + e.what());
-  }
-  if (root.IsNull()) return;  // an empty config changes nothing
-  if (!root.IsMap()) {
-    throw BadInput(path + ": a config file must be a mapping of option names to values");
-  }
-  for (const auto& item : root) {
-    const std::string key = item.first.as<std::string>();
-    const OptionSpec* spec = Find(key);
-    if (spec == nullptr || !spec->config_key) {
-      throw BadInput(path + ": unknown key '" + key +
-                     "' (the keys are the long option names; see --help)");
-    }
-    if (spec->given_on_cli) continue;  // the command line wins
-    SetFromYaml(*spec, item.second, path);
-    if (!spec->choices.empty()) {
-      const auto& value = *std::get<std::string*>(spec->target);
-      bool ok = false;
-      for (const auto& c : spec->choices) ok = ok || c == value;
-      if (!ok) {
-        throw BadInput(path + ": key '" + key + "' is " + Quote(value) + "; it must be one of " +
-                       JoinChoices(spec->choices));
-      }
-    }
-  }
-}
-
-void OptionRegistry::CheckChoices() const {
+void OptionRegistry::CheckValues() const {
   for (const auto& spec : options_) {
-    if (spec.choices.empty()) continue;
-    const auto& value = *std::get<std::string*>(spec.target);
-    bool ok = false;
-    for (const auto& c : spec.choices) ok = ok || c == value;
-    if (!ok) {
-      throw BadInput("--" + spec.name + " is " + Quote(value) + "; it must be one of " +
-                     JoinChoices(spec.choices));
-    }
+    const std::string problem = ValueProblem(spec);
+    if (!problem.empty()) throw BadInput("--" + spec.name + " " + problem);
   }
 }
 
@@ -175,7 +165,8 @@ std::string OptionRegistry::ToYaml() const {
                             out << YAML::EndSeq;
                           }},
                spec.target);
-    out << YAML::Comment(spec.help);
+    const std::string allowed = AllowedText(spec);
+    out << YAML::Comment(allowed.empty() ? spec.help : spec.help + "; must be " + allowed);
   }
   out << YAML::EndMap;
   return std::string(out.c_str()) + "\n";
@@ -184,7 +175,8 @@ std::string OptionRegistry::ToYaml() const {
 std::string OptionRegistry::ToJson() const {
   nlohmann::json j = nlohmann::json::object();
   for (const auto& spec : options_) {
-    if (spec.config_key) j[spec.name] = ToJsonValue(spec.target);
+    if (spec.config_key) j[spec.name] = std::visit([](auto* v) { return nlohmann::json(*v); },
+                                                   spec.target);
   }
   return j.dump();
 }

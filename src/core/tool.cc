@@ -17,7 +17,7 @@ void CommonOptions::Register(OptionRegistry& r, bool with_project) {
   if (uses_project) r.Add("project", &project, "the project directory");
   r.Add("config", &config, "YAML file of options; its keys are the long option names")
       .config_key = false;
-  r.Add("threads", &threads, "worker threads; 0 uses one per core");
+  r.Add("threads", &threads, "worker threads; 0 uses one per core").AtLeast(0);
   r.Add("force", &force, "overwrite or redo what already exists");
   r.AddChoice("progress", &progress, {"auto", "bar", "jsonl", "none"},
               "progress display: auto (a bar on a terminal), bar, jsonl (JSON lines on stdout), "
@@ -32,32 +32,44 @@ void CommonOptions::Check() const {
   if (uses_project && project.empty()) {
     throw BadInput("--project is required: the project directory");
   }
-  ResolveThreadCount(threads);
 }
 
 namespace {
 
+// The --help text of an option: its help, and the range it allows (choices show in the type:
+// TEXT:{m,cm,mm}).
+std::string CliHelp(const OptionSpec& spec) {
+  if (!spec.choices.empty() || !spec.bounds.Any()) return spec.help;
+  return spec.help + "; must be " + AllowedText(spec);
+}
+
+// Adds one option to CLI11 without a check of its own: the registry checks every value after
+// the config file is applied (OptionRegistry::CheckValues), so the flag and the key say alike.
 void AddToCli(CLI::App& app, OptionSpec& spec) {
   const std::string flag = "--" + spec.name;
+  const std::string help = CliHelp(spec);
   CLI::Option* option = std::visit(
       [&](auto* target) -> CLI::Option* {
         using T = std::remove_pointer_t<decltype(target)>;
         if constexpr (std::is_same_v<T, bool>) {
-          return app.add_flag(flag, *target, spec.help)
+          return app.add_flag(flag, *target, help)
               ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
         } else if constexpr (std::is_same_v<T, std::vector<std::string>>) {
           // Repeated flags accumulate; a positional list also takes the bare words.
-          return app.add_option(spec.positional ? flag + "," + spec.name : flag, *target,
-                                spec.help);
+          return app.add_option(spec.positional ? flag + "," + spec.name : flag, *target, help);
         } else {  // a repeated flag: the last one wins, as in most Unix tools
-          return app.add_option(flag, *target, spec.help)
+          return app.add_option(flag, *target, help)
               ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
         }
       },
       spec.target);
   option->group(spec.group);
   option->default_str(OptionValueText(spec.target));
-  if (!spec.choices.empty()) option->check(CLI::IsMember(spec.choices));
+  if (!spec.choices.empty()) {
+    std::string choices;
+    for (const auto& c : spec.choices) choices += (choices.empty() ? "" : ",") + c;
+    option->type_name(option->get_type_name() + ":{" + choices + "}");
+  }
 }
 
 int Fail(const ToolInfo& info, int code, const std::string& message) {
@@ -93,7 +105,7 @@ int RunToolWithRegistry(int argc, char** argv, const ToolInfo& info, OptionRegis
   RunInfo run_info{info.stage, UtcNowIso8601(), ""};
   try {
     if (!common.config.empty()) registry.ApplyYamlFile(common.config);
-    registry.CheckChoices();
+    registry.CheckValues();
     SetUpLogging(common.log_level);
     if (common.dump_config) {
       std::cout << registry.ToYaml();

@@ -226,12 +226,12 @@ TEST(ApplyYamlFile, MissingFileNamesIt) {
   EXPECT_NE(message.find(path), std::string::npos) << message;
 }
 
-TEST(CheckChoices, RejectsValueOutsideList) {
+TEST(CheckValues, RejectsValueOutsideList) {
   Fixture f;
-  EXPECT_NO_THROW(f.registry.CheckChoices());
+  EXPECT_NO_THROW(f.registry.CheckValues());
   f.options.mode = "medium";
   try {
-    f.registry.CheckChoices();
+    f.registry.CheckValues();
     FAIL() << "no BadInput";
   } catch (const BadInput& e) {
     EXPECT_NE(std::string(e.what()).find("--mode"), std::string::npos) << e.what();

@@ -308,6 +308,89 @@ TEST(RunTool, RunsTwiceInOneProcess) {
   EXPECT_EQ(r.code, 0) << r.err;
 }
 
+// Options whose checks are all ranges on the registrations: no Check() is needed.
+struct RangedOptions {
+  int tiles = 8;
+  double scale = 0.5;
+  void Register(OptionRegistry& r) {
+    r.Add("tiles", &tiles, "tiles along each side").Range(1, 64);
+    r.Add("scale", &scale, "image size factor").Above(0).AtMost(1);
+  }
+};
+
+ToolResult RunRanged(const std::vector<std::string>& args, RangedOptions& options) {
+  spdlog::drop("benthic");
+  std::vector<std::string> storage = {"benthic-ranged"};
+  storage.insert(storage.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (auto& s : storage) argv.push_back(s.data());
+  argv.push_back(nullptr);
+  const ToolInfo info{"benthic-ranged", "ranged", "Ranges.", false};
+  ToolResult result;
+  ::testing::internal::CaptureStdout();
+  ::testing::internal::CaptureStderr();
+  result.code = RunTool(static_cast<int>(storage.size()), argv.data(), info, options,
+                        [](ToolContext&) {});
+  result.out = ::testing::internal::GetCapturedStdout();
+  result.err = ::testing::internal::GetCapturedStderr();
+  return result;
+}
+
+TEST(RunTool, HelpShowsRangesAndChoices) {
+  RangedOptions ranged;
+  const auto r = RunRanged({"--help"}, ranged);
+  EXPECT_EQ(r.code, 0) << r.err;
+  const std::string tiles = HelpLine(r.out, "--tiles");
+  EXPECT_NE(tiles.find("INT=8"), std::string::npos) << r.out;
+  EXPECT_NE(tiles.find("tiles along each side; must be from 1 to 64"), std::string::npos)
+      << r.out;
+  EXPECT_NE(HelpLine(r.out, "--scale").find("image size factor; must be in (0, 1]"),
+            std::string::npos)
+      << r.out;
+  EXPECT_NE(HelpLine(r.out, "--threads").find("INT=0"), std::string::npos) << r.out;
+  EXPECT_NE(HelpLine(r.out, "--threads").find("must be at least 0"), std::string::npos) << r.out;
+  // Choices show in the type, as CLI11 shows them.
+  EXPECT_NE(HelpLine(r.out, "--progress").find("TEXT:{auto,bar,jsonl,none}=auto"),
+            std::string::npos)
+      << r.out;
+  TestOptions options;
+  const auto t = RunWith({"--help"}, options);
+  EXPECT_NE(HelpLine(t.out, "--method").find("TEXT:{fast,slow}=fast"), std::string::npos)
+      << t.out;
+}
+
+TEST(RunTool, ValueOutsideTheRangeIsExitTwo) {
+  for (const auto& [args, message] : std::vector<std::pair<std::vector<std::string>, std::string>>{
+           {{"--tiles", "0"}, "benthic-ranged: error: --tiles must be from 1 to 64, got 0\n"},
+           {{"--scale", "0"}, "benthic-ranged: error: --scale must be in (0, 1], got 0\n"},
+           {{"--scale", "nan"}, "--scale"},
+           {{"--threads", "-2"}, "benthic-ranged: error: --threads must be at least 0, got -2\n"},
+           {{"--progress", "loud"}, "--progress must be one of auto, bar, jsonl, none, got 'loud'"}}) {
+    RangedOptions options;
+    const auto r = RunRanged(args, options);
+    EXPECT_EQ(r.code, 2) << args[0];
+    EXPECT_NE(r.err.find(message), std::string::npos) << r.err;
+  }
+  RangedOptions options;
+  EXPECT_EQ(RunRanged({"--tiles", "64", "--scale", "1", "--progress", "none"}, options).code, 0);
+}
+
+TEST(RunTool, ConfigValueOutsideTheRangeNamesFileAndKey) {
+  ScratchDir dir;
+  const std::string config = dir / "c.yml";
+  WriteTextFile(config, "tiles: 65\n");
+  RangedOptions options;
+  const auto r = RunRanged({"--config", config}, options);
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find(config + ": key 'tiles' must be from 1 to 64, got 65"),
+            std::string::npos)
+      << r.err;
+  // The command line's value wins and is the one checked.
+  RangedOptions again;
+  EXPECT_EQ(RunRanged({"--config", config, "--tiles", "3", "--progress", "none"}, again).code, 0);
+  EXPECT_EQ(again.tiles, 3);
+}
+
 TEST(SetUpLogging, UnknownLevelIsBadInput) { EXPECT_THROW(SetUpLogging("loud"), BadInput); }
 
 TEST(UtcNowIso8601, HasMillisecondsAndZ) {

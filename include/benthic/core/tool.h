@@ -57,8 +57,10 @@ struct ToolContext {
   RunInfo run;
 };
 
-// Parses, checks and runs; returns the process exit code (0, 1 or 2). `check` validates the
-// stage's options (throwing BadInput), `run` does the work.
+// Parses (the flags, then the --config file), checks every value against its registration,
+// and runs; returns the process exit code (0, 1
+// or 2). `check` validates what the registrations cannot (throwing BadInput), `run` does the
+// work.
 int RunToolWithRegistry(int argc, char** argv, const ToolInfo& info, OptionRegistry& registry,
                         CommonOptions& common, const std::function<void()>& check,
                         const std::function<void(ToolContext&)>& run);
@@ -71,7 +73,11 @@ int RunTool(int argc, char** argv, const ToolInfo& info, StageOptions& options,
   common.Register(registry, info.uses_project);
   registry.SetGroup(info.stage + " options");
   options.Register(registry);
-  return RunToolWithRegistry(argc, argv, info, registry, common, [&] { options.Check(); }, run);
+  // A stage whose options need no check beyond their registered ranges has no Check().
+  const auto check = [&] {
+    if constexpr (requires { options.Check(); }) options.Check();
+  };
+  return RunToolWithRegistry(argc, argv, info, registry, common, check, run);
 }
 
 // Records one stage run in the project database: a 'running' row now, its outcome on Finish().
