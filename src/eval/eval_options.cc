@@ -24,21 +24,25 @@ void EvalOptions::Register(OptionRegistry& r) {
               "none: all");
   r.Add("label", &label, "the run's name in tables; default: the model's file name");
   r.Add("icp", &icp, "refine the coarse alignment with robust point-to-plane ICP");
-  r.Add("samples", &samples, "uniform area samples on each side, besides the vertices");
-  r.Add("seed", &seed, "seed of the area sampling and of RANSAC");
+  r.Add("samples", &samples, "uniform area samples on each side, besides the vertices")
+      .AtLeast(0);
+  r.Add("seed", &seed, "seed of the area sampling and of RANSAC").AtLeast(0);
   r.Add("max-distance", &max_distance,
         "metres: ICP's correspondence limit; fewer than 1% of samples this close is 'no "
-        "overlap'");
+        "overlap'")
+      .Positive();
   r.Add("thresholds", &thresholds, "millimetres, comma-separated: the accuracy, completeness "
                                    "and F-score thresholds");
-  r.Add("clip", &clip, "metres: the top of the error colour scale (errors.ply, heatmap.png)");
+  r.Add("clip", &clip, "metres: the top of the error colour scale (errors.ply, heatmap.png)")
+      .Positive();
   r.Add("model-poses", &model_poses, "COLMAP images.txt of the model's cameras; default: "
                                      "images.txt beside --model");
   r.Add("gt-poses", &gt_poses, "benthic-synth poses.txt; default: poses.txt beside --gt");
   r.Add("gt-rig", &gt_rig, "the true stereo calibration, for the right images' poses; default: "
                            "true_calibration.yaml beside --gt");
-  r.Add("heatmap-size", &heatmap_size, "pixels along the heatmap's longer side");
-  r.Add("bins", &bins, "histogram bars between 0 and --clip (one more for larger errors)");
+  r.Add("heatmap-size", &heatmap_size, "pixels along the heatmap's longer side").Range(64, 8192);
+  r.Add("bins", &bins, "histogram bars between 0 and --clip (one more for larger errors)")
+      .Range(1, 1000);
 }
 
 std::vector<double> EvalOptions::ThresholdsMetres() const {
@@ -73,17 +77,6 @@ void EvalOptions::Check() const {
   if (!named && fs::path(init).extension() != ".txt") {
     throw BadInput("--init '" + init + "': must be identity, poses, global or a FILE.txt with a "
                    "4x4 matrix");
-  }
-  if (samples < 0) throw BadInput("--samples must be 0 or more, got " + std::to_string(samples));
-  if (seed < 0) throw BadInput("--seed must not be negative, got " + std::to_string(seed));
-  if (!(max_distance > 0)) throw BadInput("--max-distance must be above 0 m");
-  if (!(clip > 0)) throw BadInput("--clip must be above 0 m");
-  if (heatmap_size < 64 || heatmap_size > 8192) {
-    throw BadInput("--heatmap-size must be between 64 and 8192, got " +
-                   std::to_string(heatmap_size));
-  }
-  if (bins < 1 || bins > 1000) {
-    throw BadInput("--bins must be between 1 and 1000, got " + std::to_string(bins));
   }
   ThresholdsMetres();
 }

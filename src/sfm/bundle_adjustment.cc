@@ -7,20 +7,6 @@
 #include "map_steps.h"
 
 namespace benthic {
-
-void BundleOptions::Check() const {
-  if (!(loss_px > 0)) throw BadInput("--ba-loss must be positive (pixels)");
-  if (max_iterations < 1) throw BadInput("--ba-iterations must be at least 1");
-  if (threads < 1) throw BadInput("--ba-threads must be at least 1");
-  if (!(scale_sigma_px >= 0)) throw BadInput("--ba-scale-sigma must be 0 (off) or positive (pixels)");
-  if (!(focal_prior > 0) || !(distortion_prior > 0)) {
-    throw BadInput("--focal-prior and --distortion-prior must be positive");
-  }
-  if (!(rig_prior_m > 0) || !(rig_prior_deg > 0)) {
-    throw BadInput("--rig-prior-m and --rig-prior-deg must be positive");
-  }
-}
-
 namespace {
 
 class Problem {

@@ -12,29 +12,6 @@
 #include "map_steps.h"
 
 namespace benthic {
-
-void MapperOptions::Check() const {
-  const auto require = [](bool ok, const std::string& option, double value, const std::string& what) {
-    if (!ok) throw BadInput(option + " " + std::to_string(value) + ": must be " + what);
-  };
-  require(registration.min_inliers >= 4, "--min-inliers", registration.min_inliers, "at least 4");
-  require(registration.max_error_px > 0, "--pnp-error", registration.max_error_px, "positive (pixels)");
-  require(registration.ransac_iterations >= 1, "--pnp-iterations", registration.ransac_iterations,
-          "at least 1");
-  require(triangulation.max_error_px > 0, "--max-error", triangulation.max_error_px, "positive (pixels)");
-  require(triangulation.min_angle_deg >= 0, "--min-angle", triangulation.min_angle_deg, "0 or more");
-  require(init_min_points >= 5, "--init-min-points", init_min_points, "at least 5");
-  require(init_min_angle_deg > 0, "--init-min-angle", init_min_angle_deg, "positive (degrees)");
-  require(local_frames >= 0, "--local-frames", local_frames, "0 or more");
-  require(interim_tolerance > 0 && interim_tolerance < 1, "--interim-tolerance",
-          interim_tolerance, "between 0 and 1");
-  require(global_growth > 1, "--global-growth", global_growth, "above 1");
-  require(max_attempts >= 1, "--max-attempts", max_attempts, "at least 1");
-  require(max_models >= 1, "--max-models", max_models, "at least 1");
-  require(min_model_frames >= 1, "--min-model-frames", min_model_frames, "at least 1");
-  bundle.Check();
-}
-
 namespace {
 
 // Frames that share a track with `frame`, with the number of shared tracks.

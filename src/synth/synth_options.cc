@@ -11,11 +11,14 @@ void SynthOptions::Register(OptionRegistry& r) {
               "path) or plane (a flat textured board)");
   r.AddChoice("rig", &rig, {"highend", "lowcost"}, "the stereo rig (configs/synth/rigs.md)");
   r.Add("out", &out, "the folder to write the survey into (must not exist unless --force)");
-  r.Add("seed", &seed, "random seed: the same seed gives byte-identical output");
-  r.Add("frames", &frames, "stereo pairs to render; 0 takes 80 x --scale (at least 2)");
-  r.Add("scale", &scale, "image size factor in (0, 1] for quick runs (0.25: 340x256 highend)");
+  r.Add("seed", &seed, "random seed: the same seed gives byte-identical output").AtLeast(0);
+  r.Add("frames", &frames, "stereo pairs to render; 0 takes 80 x --scale (at least 2)")
+      .AtLeast(0);
+  r.Add("scale", &scale, "image size factor for quick runs (0.25: 340x256 highend)")
+      .Above(0)
+      .AtMost(1);
   r.AddChoice("water", &water, {"pure", "coastal", "turbid"}, "water type (attenuation, backscatter)");
-  r.Add("samples", &samples, "samples per pixel along each axis (2: 4 per pixel)");
+  r.Add("samples", &samples, "samples per pixel along each axis (2: 4 per pixel)").Range(1, 8);
   r.Add("shadows", &shadows, "cast shadows from the rig's lights");
   r.AddChoice("port", &port, {"none", "flat"},
               "none, or flat: the cameras look through flat windows that bend the rays (Snell's "
@@ -25,15 +28,6 @@ void SynthOptions::Register(OptionRegistry& r) {
 
 void SynthOptions::Check() const {
   if (out.empty()) throw BadInput("--out is required: the folder to write the survey into");
-  if (frames < 0) throw BadInput("--frames must be 0 (the default count) or more, got " +
-                                 std::to_string(frames));
-  if (!(scale > 0 && scale <= 1)) {
-    throw BadInput("--scale must be in (0, 1], got " + std::to_string(scale));
-  }
-  if (samples < 1 || samples > 8) {
-    throw BadInput("--samples must be between 1 and 8, got " + std::to_string(samples));
-  }
-  if (seed < 0) throw BadInput("--seed must not be negative, got " + std::to_string(seed));
 }
 
 int SynthOptions::FrameCount() const {

@@ -32,8 +32,7 @@ struct ColourOptions {
   int clahe_tiles = 8;               // CLAHE tiles along each side
   bool skip_bad = false;             // record unreadable images and go on, instead of failing
 
-  void Register(OptionRegistry& registry);
-  void Check() const;
+  void Register(OptionRegistry& registry);  // every check is a registered range
 };
 
 struct ColourSummary {

@@ -22,8 +22,7 @@ struct FeaturesOptions {
   SiftOptions sift;             // detector and descriptor settings
   std::string images = "auto";  // auto (colour copy when there is one), colour, original
 
-  void Register(OptionRegistry& registry);
-  void Check() const;
+  void Register(OptionRegistry& registry);  // every check is a registered range
 };
 
 struct FeaturesSummary {

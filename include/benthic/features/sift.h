@@ -25,8 +25,7 @@ struct SiftOptions {
   bool root_sift = true;            // RootSIFT descriptors (COLMAP's default normalisation)
   bool upright = false;             // no orientation: every feature at angle 0
 
-  void Register(OptionRegistry& registry);
-  void Check() const;
+  void Register(OptionRegistry& registry);  // every check is a registered range
 };
 
 struct FeatureSet {

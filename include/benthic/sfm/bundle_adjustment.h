@@ -23,8 +23,6 @@ struct BundleOptions {
   // found at a coarse scale is located less well (0: every observation weighs the same).
   // docs/sfm.md says why the default is 1.
   double scale_sigma_px = 1;
-
-  void Check() const;
 };
 
 struct BundleReport {

@@ -51,8 +51,6 @@ struct MapperOptions {
   int max_attempts = 3;              // registration attempts of a frame
   int max_models = 20;               // models started before giving up on the rest
   int min_model_frames = 2;          // smaller models are dropped
-
-  void Check() const;
 };
 
 struct MapperModel {

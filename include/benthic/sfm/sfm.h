@@ -36,8 +36,7 @@ struct SfmOptions {
   CorrespondenceOptions correspondences;
   MapperOptions mapper;
 
-  void Register(OptionRegistry& registry);
-  void Check() const;
+  void Register(OptionRegistry& registry);  // every check is a registered range
 };
 
 struct SfmSummary {
