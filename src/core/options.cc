@@ -99,6 +99,13 @@ std::string ValueProblem(const OptionSpec& spec) {
   return "must be " + AllowedText(spec) + ", got " + NumberText(v);
 }
 
+const std::vector<std::string>& ConfigSectionNames() {
+  static const std::vector<std::string> names = {
+      "init", "colour", "features", "match", "sfm",  "mvs",        "mesh",
+      "texture", "eval", "eval-table", "synth", "run"};
+  return names;
+}
+
 OptionSpec& OptionRegistry::Add(std::string name, OptionTarget target, std::string help) {
   Ensure(Find(name) == nullptr, "option registered twice: " + name);
   OptionSpec spec;

@@ -1,6 +1,9 @@
-// OptionRegistry::ApplyYamlFile: reading a config file into the registered options.
+// OptionRegistry::ApplyYamlFile: reading a config file's top-level keys and the tool's own
+// section into the registered options (the format is described in benthic/core/options.h).
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
+#include <optional>
 #include <sstream>
 
 #include "benthic/core/error.h"
@@ -23,6 +26,11 @@ const char* TypeName(const OptionTarget& target) {
                                [](std::string*) { return "a string"; },
                                [](std::vector<std::string>*) { return "a list of strings"; }},
                     target);
+}
+
+// Where a value sits, for messages: "c.yml: key 'x'" or "c.yml: key 'x' of section 'sfm'".
+std::string Where(const std::string& file, const std::string& section, const std::string& key) {
+  return file + ": key '" + key + "'" + (section.empty() ? "" : " of section '" + section + "'");
 }
 
 // Sets the field behind `spec` from a YAML node; throws BadInput saying `where`.
@@ -63,16 +71,27 @@ YAML::Node LoadConfig(const std::string& path) {
   }
 }
 
-// Applies one key of the config file.
-void ApplyKey(const OptionRegistry& registry, const std::string& path, const std::string& key,
-              const YAML::Node& value) {
+// A top-level key is a stage's section when it names a stage (or is the tool's own stage) and
+// is not one of the tool's options, or is but holds a mapping: benthic-eval's option `init`
+// is a string, benthic-init's section `init` a mapping.
+bool IsSection(const std::string& key, const YAML::Node& value, const std::string& stage,
+               const OptionSpec* spec) {
+  const auto& names = ConfigSectionNames();
+  if (key != stage && std::find(names.begin(), names.end(), key) == names.end()) return false;
+  return spec == nullptr || !spec->config_key || value.IsMap();
+}
+
+// Applies one key of the top level (`section` empty) or of the tool's own section.
+void ApplyKey(const OptionRegistry& registry, const std::string& path, const std::string& section,
+              const std::string& key, const YAML::Node& value) {
   const OptionSpec* spec = registry.Find(key);
   if (spec == nullptr || !spec->config_key) {
-    throw BadInput(path + ": unknown key '" + key +
-                   "' (the keys are the long option names; see --help)");
+    throw BadInput(path + ": unknown key '" + key + "'" +
+                   (section.empty() ? "" : " in section '" + section + "'") +
+                   " (the keys are the long option names; see --help)");
   }
   if (spec->given_on_cli) return;  // the command line wins
-  const std::string where = path + ": key '" + key + "'";
+  const std::string where = Where(path, section, key);
   SetFromYaml(*spec, value, where);
   const std::string problem = ValueProblem(*spec);
   if (!problem.empty()) throw BadInput(where + " " + problem);
@@ -80,13 +99,28 @@ void ApplyKey(const OptionRegistry& registry, const std::string& path, const std
 
 }  // namespace
 
-void OptionRegistry::ApplyYamlFile(const std::string& path) {
+void OptionRegistry::ApplyYamlFile(const std::string& path, const std::string& stage) {
   const YAML::Node root = LoadConfig(path);
   if (root.IsNull()) return;  // an empty config changes nothing
   if (!root.IsMap()) {
     throw BadInput(path + ": a config file must be a mapping of option names to values");
   }
-  for (const auto& item : root) ApplyKey(*this, path, item.first.as<std::string>(), item.second);
+  std::optional<YAML::Node> own;  // the section of `stage`, applied over the top level
+  for (const auto& item : root) {
+    const std::string key = item.first.as<std::string>();
+    if (!IsSection(key, item.second, stage, Find(key))) {
+      ApplyKey(*this, path, "", key, item.second);
+      continue;
+    }
+    if (!item.second.IsMap() && !item.second.IsNull()) {  // a null section is an empty one
+      throw BadInput(path + ": unknown key '" + key + "': it is not an option of this tool, "
+                     "and as the section of stage " + key +
+                     " it must be a mapping of option names to values");
+    }
+    if (key == stage) own = item.second;
+  }
+  if (!own || !own->IsMap()) return;
+  for (const auto& item : *own) ApplyKey(*this, path, stage, item.first.as<std::string>(), item.second);
 }
 
 }  // namespace benthic

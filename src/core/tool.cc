@@ -15,7 +15,9 @@ void CommonOptions::Register(OptionRegistry& r, bool with_project) {
   uses_project = with_project;
   r.SetGroup("Common options");
   if (uses_project) r.Add("project", &project, "the project directory");
-  r.Add("config", &config, "YAML file of options; its keys are the long option names")
+  r.Add("config", &config,
+        "YAML file of options; its keys are the long option names, at the top level or in the "
+        "section named by the stage, which wins")
       .config_key = false;
   r.Add("threads", &threads, "worker threads; 0 uses one per core").AtLeast(0);
   r.Add("force", &force, "overwrite or redo what already exists");
@@ -104,7 +106,7 @@ int RunToolWithRegistry(int argc, char** argv, const ToolInfo& info, OptionRegis
 
   RunInfo run_info{info.stage, UtcNowIso8601(), ""};
   try {
-    if (!common.config.empty()) registry.ApplyYamlFile(common.config);
+    if (!common.config.empty()) registry.ApplyYamlFile(common.config, info.stage);
     registry.CheckValues();
     SetUpLogging(common.log_level);
     if (common.dump_config) {

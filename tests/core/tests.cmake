@@ -1,5 +1,6 @@
 benthic_test(core options DEPS benthic::core yaml-cpp nlohmann_json::nlohmann_json)
 benthic_test(core option_ranges DEPS benthic::core)
+benthic_test(core config_sections DEPS benthic::core)
 benthic_test(core progress DEPS benthic::core nlohmann_json::nlohmann_json)
 benthic_test(core atomic_file DEPS benthic::core)
 benthic_test(core digest DEPS benthic::core)

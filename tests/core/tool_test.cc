@@ -378,17 +378,75 @@ TEST(RunTool, ValueOutsideTheRangeIsExitTwo) {
 TEST(RunTool, ConfigValueOutsideTheRangeNamesFileAndKey) {
   ScratchDir dir;
   const std::string config = dir / "c.yml";
-  WriteTextFile(config, "tiles: 65\n");
+  WriteTextFile(config, "ranged:\n  tiles: 65\n");
   RangedOptions options;
   const auto r = RunRanged({"--config", config}, options);
   EXPECT_EQ(r.code, 2);
-  EXPECT_NE(r.err.find(config + ": key 'tiles' must be from 1 to 64, got 65"),
+  EXPECT_NE(r.err.find(config + ": key 'tiles' of section 'ranged' must be from 1 to 64, got 65"),
             std::string::npos)
       << r.err;
   // The command line's value wins and is the one checked.
   RangedOptions again;
   EXPECT_EQ(RunRanged({"--config", config, "--tiles", "3", "--progress", "none"}, again).code, 0);
   EXPECT_EQ(again.tiles, 3);
+}
+
+TEST(RunTool, ConfigSectionWinsOverTopLevelAndFlagsOverBoth) {
+  ScratchDir dir;
+  const std::string config = dir / "c.yml";
+  WriteTextFile(config,
+                "count: 7\nmethod: slow\nthreads: 3\n"
+                "test:\n  count: 8\n  inputs: [s.yml]\n"
+                "sfm:\n  count: 100\n  max-error: 2\n"
+                "eval: {max-distance: 0.05}\n");
+  TestOptions options;
+  int threads = -1;
+  auto r = RunWith({"--project", "p", "--config", config}, options,
+                   [&](ToolContext& ctx) { threads = ctx.common.threads; });
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(options.count, 8);  // the section wins over the top level
+  EXPECT_EQ(options.method, "slow");
+  EXPECT_EQ(options.inputs, std::vector<std::string>{"s.yml"});
+  EXPECT_EQ(threads, 3);
+  TestOptions flagged;
+  r = RunWith({"--project", "p", "--config", config, "--count", "9"}, flagged);
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(flagged.count, 9);  // the flag wins over both
+}
+
+TEST(RunTool, UnknownKeyInOwnSectionIsExitTwo) {
+  ScratchDir dir;
+  const std::string config = dir / "c.yml";
+  WriteTextFile(config, "test:\n  count: 8\n  max-error: 2\n");
+  TestOptions options;
+  bool ran = false;
+  const auto r = RunWith({"--project", "p", "--config", config}, options,
+                         [&](ToolContext&) { ran = true; });
+  EXPECT_EQ(r.code, 2);
+  EXPECT_FALSE(ran);
+  EXPECT_NE(r.err.find(config + ": unknown key 'max-error' in section 'test'"), std::string::npos)
+      << r.err;
+}
+
+TEST(RunTool, DumpConfigOfASectionedConfigIsAValidConfig) {
+  ScratchDir dir;
+  const std::string config = dir / "c.yml";
+  WriteTextFile(config, "method: slow\ntest: {count: 12}\nsfm: {count: 1}\n");
+  TestOptions options;
+  const auto r = RunWith({"--config", config, "--dump-config"}, options);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const YAML::Node root = YAML::Load(r.out);
+  EXPECT_EQ(root["count"].as<int>(), 12);
+  EXPECT_EQ(root["method"].as<std::string>(), "slow");
+  EXPECT_NE(r.out.find("# how many"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("# worker threads; 0 uses one per core; must be at least 0"),
+            std::string::npos)
+      << r.out;
+  WriteTextFile(dir / "dump.yml", r.out);
+  TestOptions again;
+  const auto r2 = RunWith({"--config", dir / "dump.yml", "--dump-config"}, again);
+  EXPECT_EQ(r2.code, 0) << r2.err;
+  EXPECT_EQ(r2.out, r.out);
 }
 
 TEST(SetUpLogging, UnknownLevelIsBadInput) { EXPECT_THROW(SetUpLogging("loud"), BadInput); }

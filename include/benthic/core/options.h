@@ -10,6 +10,17 @@
 // several options (or parse a value) stay in the struct's `Check()`, which throws BadInput
 // naming the bad option and value. The flag `--name` and the YAML key `name` are the same word.
 // Precedence: built-in default < YAML config (--config) < command-line flag.
+//
+// A config file is a YAML mapping of option names to values (they apply to every tool that
+// reads the file) and, beside them, at most one mapping per stage, named by the stage
+// (ToolInfo::stage: init, colour, features, match, sfm, eval, ...), which only that stage's
+// tool applies, over the top-level keys:
+//
+//   threads: 8
+//   sfm:
+//     max-error: 2
+//   eval:
+//     max-distance: 0.05
 #include <optional>
 #include <string>
 #include <variant>
@@ -57,6 +68,9 @@ std::string AllowedText(const OptionSpec& spec);
 // Empty when the option's current value is allowed, else "must be <allowed>, got <value>".
 std::string ValueProblem(const OptionSpec& spec);
 
+// The stage names (ToolInfo::stage) that a config file may hold a section for.
+const std::vector<std::string>& ConfigSectionNames();
+
 class OptionRegistry {
  public:
   // Options added from now on are listed under `group` in --help.
@@ -71,10 +85,12 @@ class OptionRegistry {
   const std::vector<OptionSpec>& Options() const { return options_; }
   const OptionSpec* Find(const std::string& name) const;
 
-  // Applies a YAML config file: a mapping of option names to values. Keys given on the command
-  // line are left alone. Throws BadInput naming the file and key for an unreadable file, an
-  // unknown key, a value of the wrong type or a value the option does not allow.
-  void ApplyYamlFile(const std::string& path);
+  // Applies a YAML config file: its top-level option keys, then the keys of the section named
+  // `stage` (when there is one). Sections of other stages are skipped unread; keys given on
+  // the command line are left alone. Throws BadInput naming the file (and the section) and
+  // the key for an unreadable file, an unknown key, a section that is not a mapping, a value of
+  // the wrong type or a value the option does not allow.
+  void ApplyYamlFile(const std::string& path, const std::string& stage = "");
 
   // Throws BadInput, naming the option (--name), when a value is one the option does not
   // allow (outside its choices or its range).

@@ -57,8 +57,8 @@ struct ToolContext {
   RunInfo run;
 };
 
-// Parses (the flags, then the --config file), checks every value against its registration,
-// and runs; returns the process exit code (0, 1
+// Parses (the flags, then the --config file's top level and its section named info.stage),
+// checks every value against its registration, and runs; returns the process exit code (0, 1
 // or 2). `check` validates what the registrations cannot (throwing BadInput), `run` does the
 // work.
 int RunToolWithRegistry(int argc, char** argv, const ToolInfo& info, OptionRegistry& registry,
