@@ -62,8 +62,10 @@ struct ToolContext {
   RunInfo run;
 };
 
-// Parses, checks and runs; returns the process exit code (0, 1 or 2). `check` validates the
-// stage's options (throwing BadInput), `run` does the work.
+// Parses (the flags, then the --config file's top level and its section named info.stage),
+// checks every value against its registration, and runs; returns the process exit code (0, 1
+// or 2). `check` validates what the registrations cannot (throwing BadInput), `run` does the
+// work.
 int RunToolWithRegistry(int argc, char** argv, const ToolInfo& info, OptionRegistry& registry,
                         CommonOptions& common, const std::function<void()>& check,
                         const std::function<void(ToolContext&)>& run);
@@ -76,7 +78,11 @@ int RunTool(int argc, char** argv, const ToolInfo& info, StageOptions& options,
   common.Register(registry, info.uses_project);
   registry.SetGroup(info.stage + " options");
   options.Register(registry);
-  return RunToolWithRegistry(argc, argv, info, registry, common, [&] { options.Check(); }, run);
+  // A stage whose options need no check beyond their registered ranges has no Check().
+  const auto check = [&] {
+    if constexpr (requires { options.Check(); }) options.Check();
+  };
+  return RunToolWithRegistry(argc, argv, info, registry, common, check, run);
 }
 
 // The row that a stage writes when it records itself inside its own transaction (benthic-init

@@ -1,0 +1,126 @@
+// OptionRegistry::ApplyYamlFile: reading a config file's top-level keys and the tool's own
+// section into the registered options (the format is described in benthic/core/options.h).
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <optional>
+#include <sstream>
+
+#include "benthic/core/error.h"
+#include "benthic/core/options.h"
+
+namespace benthic {
+namespace {
+
+template <class... Ts>
+struct Overloaded : Ts... {
+  using Ts::operator()...;
+};
+template <class... Ts>
+Overloaded(Ts...) -> Overloaded<Ts...>;
+
+const char* TypeName(const OptionTarget& target) {
+  return std::visit(Overloaded{[](bool*) { return "true or false"; },
+                               [](int*) { return "an integer"; },
+                               [](double*) { return "a number"; },
+                               [](std::string*) { return "a string"; },
+                               [](std::vector<std::string>*) { return "a list of strings"; }},
+                    target);
+}
+
+// Where a value sits, for messages: "c.yml: key 'x'" or "c.yml: key 'x' of section 'sfm'".
+std::string Where(const std::string& file, const std::string& section, const std::string& key) {
+  return file + ": key '" + key + "'" + (section.empty() ? "" : " of section '" + section + "'");
+}
+
+// Sets the field behind `spec` from a YAML node; throws BadInput saying `where`.
+void SetFromYaml(const OptionSpec& spec, const YAML::Node& node, const std::string& where) {
+  const auto fail = [&] {
+    std::ostringstream value;
+    value << node;
+    throw BadInput(where + " must be " + TypeName(spec.target) + ", got '" + value.str() + "'");
+  };
+  try {
+    std::visit(Overloaded{[&](bool* v) { *v = node.as<bool>(); },
+                          [&](int* v) { *v = node.as<int>(); },
+                          [&](double* v) { *v = node.as<double>(); },
+                          [&](std::string* v) {
+                            if (!node.IsScalar()) fail();
+                            *v = node.as<std::string>();
+                          },
+                          [&](std::vector<std::string>* v) {
+                            if (node.IsScalar()) {
+                              *v = {node.as<std::string>()};
+                            } else {
+                              *v = node.as<std::vector<std::string>>();
+                            }
+                          }},
+               spec.target);
+  } catch (const YAML::Exception&) {
+    fail();
+  }
+}
+
+YAML::Node LoadConfig(const std::string& path) {
+  try {
+    return YAML::LoadFile(path);
+  } catch (const YAML::BadFile&) {
+    throw BadInput(path + ": cannot read the config file (does it exist?)");
+  } catch (const YAML::Exception& e) {
+    throw BadInput(path + ": not valid YAML: " + e.what());
+  }
+}
+
+// A top-level key is a stage's section when it names a stage (or is the tool's own stage) and
+// is not one of the tool's options, or is but holds a mapping: benthic-eval's option `init`
+// is a string, benthic-init's section `init` a mapping.
+bool IsSection(const std::string& key, const YAML::Node& value, const std::string& stage,
+               const OptionSpec* spec) {
+  const auto& names = ConfigSectionNames();
+  if (key != stage && std::find(names.begin(), names.end(), key) == names.end()) return false;
+  return spec == nullptr || !spec->config_key || value.IsMap();
+}
+
+// Applies one key of the top level (`section` empty) or of the tool's own section.
+void ApplyKey(const OptionRegistry& registry, const std::string& path, const std::string& section,
+              const std::string& key, const YAML::Node& value) {
+  const OptionSpec* spec = registry.Find(key);
+  if (spec == nullptr || !spec->config_key) {
+    throw BadInput(path + ": unknown key '" + key + "'" +
+                   (section.empty() ? "" : " in section '" + section + "'") +
+                   " (the keys are the long option names; see --help)");
+  }
+  if (spec->given_on_cli) return;  // the command line wins
+  const std::string where = Where(path, section, key);
+  SetFromYaml(*spec, value, where);
+  const std::string problem = ValueProblem(*spec);
+  if (!problem.empty()) throw BadInput(where + " " + problem);
+}
+
+}  // namespace
+
+void OptionRegistry::ApplyYamlFile(const std::string& path, const std::string& stage) {
+  const YAML::Node root = LoadConfig(path);
+  if (root.IsNull()) return;  // an empty config changes nothing
+  if (!root.IsMap()) {
+    throw BadInput(path + ": a config file must be a mapping of option names to values");
+  }
+  std::optional<YAML::Node> own;  // the section of `stage`, applied over the top level
+  for (const auto& item : root) {
+    const std::string key = item.first.as<std::string>();
+    if (!IsSection(key, item.second, stage, Find(key))) {
+      ApplyKey(*this, path, "", key, item.second);
+      continue;
+    }
+    if (!item.second.IsMap() && !item.second.IsNull()) {  // a null section is an empty one
+      throw BadInput(path + ": unknown key '" + key + "': it is not an option of this tool, "
+                     "and as the section of stage " + key +
+                     " it must be a mapping of option names to values");
+    }
+    if (key == stage) own = item.second;
+  }
+  if (!own || !own->IsMap()) return;
+  for (const auto& item : *own) ApplyKey(*this, path, stage, item.first.as<std::string>(), item.second);
+}
+
+}  // namespace benthic
