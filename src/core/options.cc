@@ -9,16 +9,10 @@
 #include <sstream>
 
 #include "benthic/core/error.h"
+#include "overloaded.h"
 
 namespace benthic {
 namespace {
-
-template <class... Ts>
-struct Overloaded : Ts... {
-  using Ts::operator()...;
-};
-template <class... Ts>
-Overloaded(Ts...) -> Overloaded<Ts...>;
 
 // The shortest text that reads back as `v`: 1, 0.5, 1e-05, nan.
 std::string NumberText(double v) {

@@ -8,16 +8,10 @@
 
 #include "benthic/core/error.h"
 #include "benthic/core/options.h"
+#include "overloaded.h"
 
 namespace benthic {
 namespace {
-
-template <class... Ts>
-struct Overloaded : Ts... {
-  using Ts::operator()...;
-};
-template <class... Ts>
-Overloaded(Ts...) -> Overloaded<Ts...>;
 
 const char* TypeName(const OptionTarget& target) {
   return std::visit(Overloaded{[](bool*) { return "true or false"; },

@@ -1,4 +1,4 @@
 benthic_module(features
   SOURCES extract_features.cc features_options.cc sift.cc
   PUBLIC_DEPS benthic::core benthic::image
-  PRIVATE_DEPS TBB::tbb opencv_core opencv_features2d)
+  PRIVATE_DEPS benthic::camera TBB::tbb opencv_core opencv_features2d)

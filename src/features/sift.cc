@@ -7,6 +7,7 @@
 #include <cmath>
 #include <numeric>
 
+#include "benthic/camera/camera.h"
 #include "benthic/core/error.h"
 
 namespace benthic {
@@ -25,7 +26,8 @@ void AppendKeypoint(const cv::KeyPoint& k, std::vector<float>& out) {
   const double angle = k.angle * M_PI / 180.0;
   const double c = scale * std::cos(angle);
   const double s = scale * std::sin(angle);
-  const float shift = 0.5f - kOpenCvUpscaleShift;  // to COLMAP pixels, less the bias
+  // To COLMAP pixels (the one conversion's offset), less the upscaling bias.
+  const float shift = static_cast<float>(kColmapPixelOffset) - kOpenCvUpscaleShift;
   out.insert(out.end(), {k.pt.x + shift, k.pt.y + shift, static_cast<float>(c),
                          static_cast<float>(-s), static_cast<float>(s), static_cast<float>(c)});
 }
