@@ -9,14 +9,15 @@
 #include "benthic/core/error.h"
 #include "benthic/image/sampling.h"
 #include "benthic/synth/noise.h"
+#include "sensor_response.h"
 
 namespace benthic {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-constexpr int kPacket = 16;  // Embree's widest packet: the sample rays of a span of pixels
-constexpr int kSpan = 16;    // pixels shaded together: packets of 16 centre rays, 16 sample rays
-static_assert(kSpan <= kPacket, "a span's centre rays and lit points fill at most one packet");
+constexpr int kSpan = 16;  // pixels shaded together: packets of 16 centre rays, 16 sample rays
+static_assert(kSpan <= Renderer::kPacket,
+              "a span's centre rays and lit points fill at most one packet");
 
 // cos^m off a light's axis; a whole m (the presets' 5) by multiplication, not std::pow.
 double BeamFalloff(double cos_beam, double m) {
@@ -29,174 +30,6 @@ double BeamFalloff(double cos_beam, double m) {
 }
 
 }  // namespace
-
-Renderer::Renderer(const TriangleMesh& mesh, const AlbedoMap& albedo)
-    : mesh_(mesh), albedo_(albedo) {
-  // No "threads=N": Embree runs on oneTBB and would cap the whole process at N threads.
-  device_ = rtcNewDevice(nullptr);
-  Ensure(device_ != nullptr, "Embree: cannot create a device");
-  scene_ = rtcNewScene(device_);
-  // Watertight: a ray through a shared edge or vertex hits one of the triangles.
-  rtcSetSceneFlags(scene_, RTC_SCENE_FLAG_ROBUST);
-  RTCGeometry geometry = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_TRIANGLE);
-  auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(
-      geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float),
-      mesh.vertices.size()));
-  for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
-    for (int k = 0; k < 3; ++k) vertices[3 * i + k] = mesh.vertices[i][k];
-  }
-  auto* indices = static_cast<unsigned*>(rtcSetNewGeometryBuffer(
-      geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned),
-      mesh.faces.size()));
-  for (std::size_t i = 0; i < mesh.faces.size(); ++i) {
-    for (int k = 0; k < 3; ++k) indices[3 * i + k] = static_cast<unsigned>(mesh.faces[i][k]);
-  }
-  rtcCommitGeometry(geometry);
-  rtcAttachGeometry(scene_, geometry);
-  rtcReleaseGeometry(geometry);
-  rtcSetSceneBuildQuality(scene_, RTC_BUILD_QUALITY_HIGH);
-  rtcCommitScene(scene_);
-}
-
-Renderer::~Renderer() {
-  rtcReleaseScene(scene_);
-  rtcReleaseDevice(device_);
-}
-
-std::optional<SurfaceHit> Renderer::Cast(const Eigen::Vector3d& origin,
-                                         const Eigen::Vector3d& d) const {
-  RTCIntersectContext context;
-  rtcInitIntersectContext(&context);
-  RTCRayHit rh{};
-  rh.ray.org_x = static_cast<float>(origin.x());
-  rh.ray.org_y = static_cast<float>(origin.y());
-  rh.ray.org_z = static_cast<float>(origin.z());
-  rh.ray.dir_x = static_cast<float>(d.x());
-  rh.ray.dir_y = static_cast<float>(d.y());
-  rh.ray.dir_z = static_cast<float>(d.z());
-  rh.ray.tnear = 0.0f;
-  rh.ray.tfar = std::numeric_limits<float>::infinity();
-  rh.ray.mask = 0xffffffffu;
-  rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-  rtcIntersect1(scene_, &context, &rh);
-  if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return std::nullopt;
-
-  return Refine(origin, d, rh.hit.primID, rh.ray.tfar, true);
-}
-
-void Renderer::CastPacket(const Eigen::Vector3d* origins, const Eigen::Vector3d* d, int count,
-                          std::optional<SurfaceHit>* hits, bool exact) const {
-  Ensure(count >= 0 && count <= kPacket, "Renderer::CastPacket: at most 16 rays");
-  RTCIntersectContext context;
-  rtcInitIntersectContext(&context);
-  context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;  // neighbouring pixels' rays
-  alignas(64) RTCRayHit16 rh{};
-  alignas(64) int valid[kPacket] = {};
-  for (int i = 0; i < count; ++i) {
-    valid[i] = -1;
-    rh.ray.org_x[i] = static_cast<float>(origins[i].x());
-    rh.ray.org_y[i] = static_cast<float>(origins[i].y());
-    rh.ray.org_z[i] = static_cast<float>(origins[i].z());
-    rh.ray.dir_x[i] = static_cast<float>(d[i].x());
-    rh.ray.dir_y[i] = static_cast<float>(d[i].y());
-    rh.ray.dir_z[i] = static_cast<float>(d[i].z());
-    rh.ray.tnear[i] = 0.0f;
-    rh.ray.tfar[i] = std::numeric_limits<float>::infinity();
-    rh.ray.mask[i] = 0xffffffffu;
-    rh.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
-  }
-  rtcIntersect16(valid, scene_, &context, &rh);
-  for (int i = 0; i < count; ++i) {
-    if (rh.hit.geomID[i] == RTC_INVALID_GEOMETRY_ID) {
-      hits[i].reset();
-    } else if (exact) {
-      hits[i] = Refine(origins[i], d[i], rh.hit.primID[i], rh.ray.tfar[i], false);
-    } else {
-      SurfaceHit& hit = hits[i].emplace();
-      hit.distance = rh.ray.tfar[i];
-      hit.point = origins[i] + hit.distance * d[i];
-      hit.triangle = rh.hit.primID[i];
-    }
-  }
-}
-
-void Renderer::OccludedPacket(const Eigen::Vector3d* origins, const Eigen::Vector3d* d,
-                              const double* distances, int count, bool* occluded) const {
-  Ensure(count >= 0 && count <= kPacket, "Renderer::OccludedPacket: at most 16 rays");
-  RTCIntersectContext context;
-  rtcInitIntersectContext(&context);
-  context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
-  alignas(64) RTCRay16 ray{};
-  alignas(64) int valid[kPacket] = {};
-  for (int i = 0; i < count; ++i) {
-    valid[i] = -1;
-    ray.org_x[i] = static_cast<float>(origins[i].x());
-    ray.org_y[i] = static_cast<float>(origins[i].y());
-    ray.org_z[i] = static_cast<float>(origins[i].z());
-    ray.dir_x[i] = static_cast<float>(d[i].x());
-    ray.dir_y[i] = static_cast<float>(d[i].y());
-    ray.dir_z[i] = static_cast<float>(d[i].z());
-    ray.tnear[i] = 0.0f;
-    ray.tfar[i] = static_cast<float>(distances[i]);
-    ray.mask[i] = 0xffffffffu;
-  }
-  rtcOccluded16(valid, scene_, &context, &ray);
-  for (int i = 0; i < count; ++i) occluded[i] = ray.tfar[i] < 0;  // -inf: something blocks it
-}
-
-SurfaceHit Renderer::WithNormal(const SurfaceHit& hit) const {
-  SurfaceHit out = hit;
-  const Eigen::Vector3i tri = mesh_.faces[hit.triangle];
-  const Eigen::Vector3d a = mesh_.vertices[tri[0]].cast<double>();
-  const Eigen::Vector3d b = mesh_.vertices[tri[1]].cast<double>();
-  const Eigen::Vector3d c = mesh_.vertices[tri[2]].cast<double>();
-  const Eigen::Vector3d n = (b - a).cross(c - a);
-  // Barycentric weights of the point, for the interpolated normal.
-  const Eigen::Vector3d& p = hit.point;
-  const double area2 = n.squaredNorm();
-  const double wa = (b - p).cross(c - p).dot(n) / area2;
-  const double wb = (c - p).cross(a - p).dot(n) / area2;
-  const double wc = 1.0 - wa - wb;
-  out.normal = (wa * mesh_.normals[tri[0]].cast<double>() +
-                wb * mesh_.normals[tri[1]].cast<double>() +
-                wc * mesh_.normals[tri[2]].cast<double>())
-                   .normalized();
-  return out;
-}
-
-SurfaceHit Renderer::Refine(const Eigen::Vector3d& origin, const Eigen::Vector3d& d,
-                            unsigned triangle, double embree_distance, bool with_normal) const {
-  // Intersect the ray with the hit triangle's plane exactly, in double precision.
-  const Eigen::Vector3i tri = mesh_.faces[triangle];
-  const Eigen::Vector3d a = mesh_.vertices[tri[0]].cast<double>();
-  const Eigen::Vector3d b = mesh_.vertices[tri[1]].cast<double>();
-  const Eigen::Vector3d c = mesh_.vertices[tri[2]].cast<double>();
-  const Eigen::Vector3d n = (b - a).cross(c - a);
-  const double denom = n.dot(d);
-  SurfaceHit hit;
-  hit.distance = std::abs(denom) > 1e-15 ? n.dot(a - origin) / denom : embree_distance;
-  hit.point = origin + hit.distance * d;
-  hit.triangle = triangle;
-  return with_normal ? WithNormal(hit) : hit;
-}
-
-bool Renderer::Occluded(const Eigen::Vector3d& origin, const Eigen::Vector3d& d,
-                        double distance) const {
-  RTCIntersectContext context;
-  rtcInitIntersectContext(&context);
-  RTCRay ray{};
-  ray.org_x = static_cast<float>(origin.x());
-  ray.org_y = static_cast<float>(origin.y());
-  ray.org_z = static_cast<float>(origin.z());
-  ray.dir_x = static_cast<float>(d.x());
-  ray.dir_y = static_cast<float>(d.y());
-  ray.dir_z = static_cast<float>(d.z());
-  ray.tnear = 0.0f;
-  ray.tfar = static_cast<float>(distance);
-  ray.mask = 0xffffffffu;
-  rtcOccluded1(scene_, &context, &ray);
-  return ray.tfar < 0;  // Embree sets tfar to -inf when something blocks the ray
-}
 
 RayGrid::RayGrid(const Camera& camera) : width_(camera.width), height_(camera.height) {
   xy_.resize(static_cast<std::size_t>(width_ + 1) * (height_ + 1));
@@ -232,27 +65,6 @@ Eigen::Vector3d RayGrid::Ray(double u, double v) const {
   return {xy.x(), xy.y(), 1.0};
 }
 
-namespace {
-
-// value = round(255 * signal^(1/gamma)) through a table over [0, 1].
-class Encoder {
- public:
-  explicit Encoder(double gamma) : table_(kSteps + 1) {
-    for (int i = 0; i <= kSteps; ++i) {
-      table_[i] = static_cast<std::uint8_t>(std::lround(255.0 * std::pow(double(i) / kSteps, 1.0 / gamma)));
-    }
-  }
-  std::uint8_t operator()(double signal) const {
-    return table_[static_cast<int>(std::clamp(signal, 0.0, 1.0) * kSteps + 0.5)];
-  }
-
- private:
-  static constexpr int kSteps = 1 << 16;
-  std::vector<std::uint8_t> table_;
-};
-
-}  // namespace
-
 // One view's camera, pose and settings, shared by its pixels.
 struct Renderer::ViewState {
   const Camera& camera;
@@ -263,7 +75,7 @@ struct Renderer::ViewState {
   Eigen::Matrix3d world_from_cam;
   Eigen::Vector3d origin;
   std::uint64_t seed;
-  Encoder encode;
+  ResponseEncoder encode;
   bool ground_truth;
   std::vector<Eigen::Vector3d> light_positions;  // world
   std::vector<Eigen::Vector3d> light_axes;
@@ -281,40 +93,6 @@ struct Renderer::ViewState {
     }
   }
 };
-
-namespace {
-
-// What the sensor reads for a noise-free `signal` in each channel: photon and read noise. Their
-// sum is normal with variance electrons + read_noise^2. The deviates come in pairs from
-// Marsaglia's polar method on a chain of hashes that starts at `noise_hash`.
-Rgb Measure(const Rgb& signal, const RenderSettings& s, std::uint64_t noise_hash) {
-  if (!s.noise) return signal;
-  double normal[4];
-  std::uint64_t h = noise_hash;
-  for (int pair = 0; pair < 2; ++pair) {
-    while (true) {
-      h = HashMix(h);
-      const double a = 2 * HashToUnit(h) - 1;
-      h = HashMix(h);
-      const double b = 2 * HashToUnit(h) - 1;
-      const double r2 = a * a + b * b;
-      if (r2 <= 0 || r2 >= 1) continue;
-      const double f = std::sqrt(-2.0 * std::log(r2) / r2);
-      normal[2 * pair] = a * f;
-      normal[2 * pair + 1] = b * f;
-      break;
-    }
-  }
-  Rgb out;
-  const double read2 = s.sensor.read_noise_e * s.sensor.read_noise_e;
-  for (int c = 0; c < 3; ++c) {
-    const double electrons = std::max(0.0, signal[c]) * s.sensor.full_well_e;
-    out[c] = (electrons + std::sqrt(electrons + read2) * normal[c]) / s.sensor.full_well_e;
-  }
-  return out;
-}
-
-}  // namespace
 
 void Renderer::Irradiance(const ViewState& v, const SurfaceHit* hits, int count, Rgb* irradiance,
                           std::uint64_t* rays) const {
@@ -362,14 +140,40 @@ void Renderer::Irradiance(const ViewState& v, const SurfaceHit* hits, int count,
   if (paths > 0) add_visible();
 }
 
+// A span's pixels and the arrays its steps hand on, kSpan-sized, on the stack of RenderSpan.
+struct Renderer::Span {
+  Span(int x0_in, int y_in, int count_in) : x0(x0_in), y(y_in), count(count_in) {}
+  int x0, y, count;                         // pixels x0 .. x0 + count - 1 of row y
+  std::optional<SurfaceHit> centre[kSpan];  // the exact hit along each pixel centre's ray
+  Rgb gain[kSpan], offset[kSpan];           // at the centre: observed = albedo * gain + offset
+  std::uint64_t pixel_hash[kSpan];          // the start of each pixel's chain of hashes
+  Rgb sum[kSpan], albedo_sum[kSpan];        // over the pixel's samples: vignetted radiance, albedo
+};
+
+namespace {
+
+constexpr double kEdge = 0.005;  // metres: a sample this far from the centre's hit is an edge
+
+int SamplesPerAxis(const RenderSettings& s) { return std::max(1, s.samples_per_axis); }
+
+}  // namespace
+
 void Renderer::RenderSpan(const ViewState& v, int x0, int y, int count, RenderedView* view,
                           std::uint64_t* rays) const {
+  Span span(x0, y, count);
+  ShadeCentres(v, &span, view, rays);
+  SampleSpan(v, &span, rays);
+  WriteSpan(v, span, view);
+}
+
+void Renderer::ShadeCentres(const ViewState& v, Span* span, RenderedView* view,
+                            std::uint64_t* rays) const {
   const RenderSettings& s = v.settings;
-  constexpr double kEdge = 0.005;  // metres: a sample this far from the centre's hit is an edge
+  const int x0 = span->x0, y = span->y, count = span->count;
+  std::optional<SurfaceHit>* centre = span->centre;
   // The pixel centres, along their exact rays: the depth, and the shading of each pixel's
   // surface as observed = albedo * gain + offset.
-  Eigen::Vector3d from[kPacket], direction[kPacket], in_camera[kPacket];
-  std::optional<SurfaceHit> centre[kSpan];
+  Eigen::Vector3d from[kPacket], direction[kPacket];
   for (int k = 0; k < count; ++k) v.WorldRay(v.grid.Centre(x0 + k, y), &from[k], &direction[k]);
   CastPacket(from, direction, count, centre, true);
   *rays += count;
@@ -383,41 +187,43 @@ void Renderer::RenderSpan(const ViewState& v, int x0, int y, int count, Rendered
   }
   Rgb irradiance[kPacket];
   Irradiance(v, lit, lit_count, irradiance, rays);
-  Rgb gain[kSpan], offset[kSpan];
   for (int k = 0; k < count; ++k) {
-    gain[k] = {0, 0, 0};
-    offset[k] = s.water.backscatter;
+    span->gain[k] = {0, 0, 0};
+    span->offset[k] = s.water.backscatter;
   }
   for (int i = 0; i < lit_count; ++i) {
     const int k = lit_pixel[i];
     const double distance = centre[k]->distance;
     // ObservedFromSurface(albedo * E / pi, d) = albedo * gain + offset.
     const Rgb t = Transmission(s.water, distance);
-    offset[k] = Backscatter(s.water, distance);
-    for (int c = 0; c < 3; ++c) gain[k][c] = irradiance[i][c] / kPi * t[c];
+    span->offset[k] = Backscatter(s.water, distance);
+    for (int c = 0; c < 3; ++c) span->gain[k][c] = irradiance[i][c] / kPi * t[c];
     if (v.ground_truth) {
       const std::size_t p = static_cast<std::size_t>(y) * v.camera.width + x0 + k;
       view->depth[p] = static_cast<float>((v.cam_from_world * centre[k]->point).z());
     }
   }
+}
 
+void Renderer::SampleSpan(const ViewState& v, Span* span, std::uint64_t* rays) const {
+  const RenderSettings& s = v.settings;
+  const int x0 = span->x0, y = span->y, count = span->count;
   // The samples of all the span's pixels, a packet at a time.
-  const int n = std::max(1, s.samples_per_axis);
+  const int n = SamplesPerAxis(s);
   const int per_pixel = n * n;
-  Rgb sum[kSpan], albedo_sum[kSpan];
-  for (int k = 0; k < count; ++k) sum[k] = albedo_sum[k] = {0, 0, 0};
+  for (int k = 0; k < count; ++k) span->sum[k] = span->albedo_sum[k] = {0, 0, 0};
   const double inverse_n = 1.0 / n;
   // Every random number of a pixel comes from a chain of hashes of its seed: the samples'
   // jitter, then the sensor noise.
-  std::uint64_t pixel_hash[kSpan];
-  for (int k = 0; k < count; ++k) pixel_hash[k] = HashInts(v.seed, x0 + k, y);
+  for (int k = 0; k < count; ++k) span->pixel_hash[k] = HashInts(v.seed, x0 + k, y);
+  Eigen::Vector3d from[kPacket], direction[kPacket], in_camera[kPacket];
   int k = 0, sx = 0, sy = 0;  // the next sample: pixel x0 + k, stratum (sx, sy)
   for (int first = 0; first < count * per_pixel; first += kPacket) {
     const int rays_here = std::min(kPacket, count * per_pixel - first);
     int pixel_of[kPacket];
     for (int i = 0; i < rays_here; ++i) {
       const int x = x0 + k;
-      const std::uint64_t h = HashMix(pixel_hash[k] + 1 + sy * n + sx);
+      const std::uint64_t h = HashMix(span->pixel_hash[k] + 1 + sy * n + sx);
       // COLMAP's convention: pixel x covers [x, x + 1).
       in_camera[i] = v.grid.Ray(x + (sx + HashToUnit(h)) * inverse_n,
                                 y + (sy + HashToUnit(HashMix(h))) * inverse_n);
@@ -435,49 +241,65 @@ void Renderer::RenderSpan(const ViewState& v, int x0, int y, int count, Rendered
     CastPacket(from, direction, rays_here, hits, false);
     *rays += rays_here;
     Rgb albedo[kPacket], radiance[kPacket];
-    SurfaceHit edges[kPacket];
-    int edge_sample[kPacket], edge_count = 0;
-    for (int i = 0; i < rays_here; ++i) {
-      const int k = pixel_of[i];
-      albedo[i] = {0, 0, 0};
-      radiance[i] = s.water.backscatter;
-      if (!hits[i]) continue;
-      const SurfaceHit& hit = *hits[i];
-      albedo[i] = albedo_.At(hit.point.x(), hit.point.y());
-      if (centre[k] && std::abs(hit.distance - centre[k]->distance) < kEdge) {
-        for (int c = 0; c < 3; ++c) radiance[i][c] = albedo[i][c] * gain[k][c] + offset[k][c];
-      } else {  // a depth edge: this sample is shaded on its own
-        edges[edge_count] = WithNormal(hit);
-        edge_sample[edge_count++] = i;
-      }
-    }
-    Irradiance(v, edges, edge_count, irradiance, rays);
-    for (int e = 0; e < edge_count; ++e) {
-      const int i = edge_sample[e];
-      Rgb surface;
-      for (int c = 0; c < 3; ++c) surface[c] = irradiance[e][c] * albedo[i][c] / kPi;
-      radiance[i] = ObservedFromSurface(s.water, surface, edges[e].distance);
-    }
+    ShadeSamples(v, *span, hits, pixel_of, rays_here, albedo, radiance, rays);
     for (int i = 0; i < rays_here; ++i) {
       const int k = pixel_of[i];
       const double cos2 = 1.0 / in_camera[i].squaredNorm();
       const double vignette = s.vignetting ? cos2 * cos2 : 1.0;
       for (int c = 0; c < 3; ++c) {
-        sum[k][c] += radiance[i][c] * vignette;
-        albedo_sum[k][c] += albedo[i][c];
+        span->sum[k][c] += radiance[i][c] * vignette;
+        span->albedo_sum[k][c] += albedo[i][c];
       }
     }
   }
-  for (int k = 0; k < count; ++k) {
-    const int x = x0 + k;
-    const std::size_t p = static_cast<std::size_t>(y) * v.camera.width + x;
+}
+
+void Renderer::ShadeSamples(const ViewState& v, const Span& span,
+                            const std::optional<SurfaceHit>* hits, const int* pixel_of, int count,
+                            Rgb* albedo, Rgb* radiance, std::uint64_t* rays) const {
+  const RenderSettings& s = v.settings;
+  SurfaceHit edges[kPacket];
+  int edge_sample[kPacket], edge_count = 0;
+  for (int i = 0; i < count; ++i) {
+    const int k = pixel_of[i];
+    albedo[i] = {0, 0, 0};
+    radiance[i] = s.water.backscatter;
+    if (!hits[i]) continue;
+    const SurfaceHit& hit = *hits[i];
+    albedo[i] = albedo_.At(hit.point.x(), hit.point.y());
+    if (span.centre[k] && std::abs(hit.distance - span.centre[k]->distance) < kEdge) {
+      for (int c = 0; c < 3; ++c) {
+        radiance[i][c] = albedo[i][c] * span.gain[k][c] + span.offset[k][c];
+      }
+    } else {  // a depth edge: this sample is shaded on its own
+      edges[edge_count] = WithNormal(hit);
+      edge_sample[edge_count++] = i;
+    }
+  }
+  Rgb irradiance[kPacket];
+  Irradiance(v, edges, edge_count, irradiance, rays);
+  for (int e = 0; e < edge_count; ++e) {
+    const int i = edge_sample[e];
+    Rgb surface;
+    for (int c = 0; c < 3; ++c) surface[c] = irradiance[e][c] * albedo[i][c] / kPi;
+    radiance[i] = ObservedFromSurface(s.water, surface, edges[e].distance);
+  }
+}
+
+void Renderer::WriteSpan(const ViewState& v, const Span& span, RenderedView* view) const {
+  const RenderSettings& s = v.settings;
+  const int n = SamplesPerAxis(s);
+  const int per_pixel = n * n;
+  for (int k = 0; k < span.count; ++k) {
+    const int x = span.x0 + k;
+    const std::size_t p = static_cast<std::size_t>(span.y) * v.camera.width + x;
     Rgb signal;
-    for (int c = 0; c < 3; ++c) signal[c] = s.exposure * sum[k][c] / per_pixel;
-    const Rgb measured = Measure(signal, s, pixel_hash[k] ^ 0x5eed5eed5eed5eedull);
+    for (int c = 0; c < 3; ++c) signal[c] = s.exposure * span.sum[k][c] / per_pixel;
+    const Rgb measured = MeasureSignal(signal, s, span.pixel_hash[k] ^ 0x5eed5eed5eed5eedull);
     for (int c = 0; c < 3; ++c) {
       view->linear[3 * p + c] = static_cast<float>(signal[c]);
       view->rgb[3 * p + c] = v.encode(measured[c]);
-      if (v.ground_truth) view->albedo[3 * p + c] = v.encode(albedo_sum[k][c] / per_pixel);
+      if (v.ground_truth) view->albedo[3 * p + c] = v.encode(span.albedo_sum[k][c] / per_pixel);
     }
   }
 }
@@ -505,7 +327,7 @@ RenderedView Renderer::Render(const Camera& camera, const RayGrid& grid,
                         world_from_cam.rotation.toRotationMatrix(),
                         world_from_cam.translation,
                         HashInts(s.seed, static_cast<std::int64_t>(view_id)),
-                        Encoder(s.sensor.gamma),
+                        ResponseEncoder(s.sensor.gamma),
                         ground_truth,
                         {},
                         {}};

@@ -22,6 +22,9 @@
 // Every random number comes from a chain of hashes of (seed, view, pixel), so results do not
 // depend on the number of threads. Sixteen neighbouring pixels are rendered together, so that
 // their centre, shadow and sample rays go to Embree as packets of 16.
+//
+// Sources: src/synth/ray_casting.cc (Renderer's Embree ray casting), renderer.cc (the image
+// formation above), sensor_response.h (the noise and the camera response).
 #include <embree3/rtcore.h>
 
 #include <cstdint>
@@ -97,6 +100,9 @@ class Renderer {
   Renderer(const Renderer&) = delete;
   Renderer& operator=(const Renderer&) = delete;
 
+  // The most rays CastPacket and OccludedPacket take at once (Embree's widest packet).
+  static constexpr int kPacket = 16;
+
   std::optional<SurfaceHit> Cast(const Eigen::Vector3d& origin,
                                  const Eigen::Vector3d& unit_direction) const;
   // Up to 16 rays at once (Embree's packet traversal). `exact`: the hit is refined in double
@@ -120,9 +126,22 @@ class Renderer {
 
  private:
   struct ViewState;
-  // Pixels x0 .. x0 + count - 1 (count <= 16) of row y.
+  struct Span;
+  // Pixels x0 .. x0 + count - 1 (count <= 16) of row y, in three steps:
   void RenderSpan(const ViewState& view_state, int x0, int y, int count, RenderedView* view,
                   std::uint64_t* rays) const;
+  // (a) the pixel centres along their exact rays: each pixel's gain and offset, and the depth;
+  void ShadeCentres(const ViewState& view_state, Span* span, RenderedView* view,
+                    std::uint64_t* rays) const;
+  // (b) the samples of all the span's pixels, a packet at a time: the sums of radiance and albedo;
+  void SampleSpan(const ViewState& view_state, Span* span, std::uint64_t* rays) const;
+  // (c) each pixel's signal, its measured value (noise) and the written rgb, linear and albedo.
+  void WriteSpan(const ViewState& view_state, const Span& span, RenderedView* view) const;
+  // (b) for one packet of samples: each sample's albedo and radiance, with the gain and offset of
+  // its pixel's centre, or shaded on its own at a depth edge (or a pixel whose centre misses).
+  void ShadeSamples(const ViewState& view_state, const Span& span,
+                    const std::optional<SurfaceHit>* hits, const int* pixel_of, int count,
+                    Rgb* albedo, Rgb* radiance, std::uint64_t* rays) const;
   // The light reaching each surface point from the visible lights, per channel:
   // sum of I * cos^m(beam) * max(0, n . l) / r^2 * T_c(r).
   void Irradiance(const ViewState& view_state, const SurfaceHit* hits, int count, Rgb* irradiance,
