@@ -162,18 +162,19 @@ std::string PortYaml(const FlatPort& port) {
   return std::string(y.c_str()) + "\n";
 }
 
-}  // namespace
+// A survey as GenerateSurvey's steps build it up.
+struct Survey {
+  RigPreset preset;              // 1. the true rig and the calibration handed to the pipeline
+  std::optional<FlatPort> port;  //    the flat port's window (--port flat)
+  SceneSpec spec;                // 2. the scene's description
+  Scene scene;                   //    and the scene
+  RenderSettings settings;       // 3. water, lights, sensor, sampling, exposure
+};
 
-SynthSummary GenerateSurvey(const SynthOptions& o, const ToolContext& context) {
-  const auto start = std::chrono::steady_clock::now();
-  fs::path out = fs::absolute(o.out).lexically_normal();
-  if (out.filename().empty()) out = out.parent_path();  // "tank-hi/" names the folder tank-hi
-  CheckOutput(out, context.common.force);
-  const int frames = o.FrameCount();
-
-  // 1-2. Rig and scene.
-  RigPreset preset = MakeRigPreset(o.rig, o.scale);
-  std::optional<FlatPort> port;
+// 1-2. Rig and scene.
+void MakeRigAndScene(const SynthOptions& o, int frames, Survey* survey) {
+  RigPreset& preset = survey->preset = MakeRigPreset(o.rig, o.scale);
+  std::optional<FlatPort>& port = survey->port;
   if (o.port == "flat") {
     // Behind a flat window the in-air focal length is the in-water one over n_water; the
     // calibration handed to the pipeline stays the in-water pinhole a calibration in the water
@@ -185,7 +186,7 @@ SynthSummary GenerateSurvey(const SynthOptions& o, const ToolContext& context) {
     }
   }
   const Camera& left = preset.calibration.left;  // the in-water view: footprints and texels
-  SceneSpec spec;
+  SceneSpec& spec = survey->spec;
   spec.name = o.scene;
   spec.seed = static_cast<std::uint64_t>(o.seed);
   spec.frames = frames;
@@ -196,27 +197,45 @@ SynthSummary GenerateSurvey(const SynthOptions& o, const ToolContext& context) {
   spec.texel_m = std::max(0.0005, altitude / left.Fx());  // about one pixel's footprint
   spdlog::info("synth: {} scene, {} rig, {} frames of {}x{}", o.scene, o.rig, frames, left.width,
                left.height);
-  const Scene scene = MakeScene(spec);
-  spdlog::debug("synth: scene built in {:.2f} s ({} triangles, albedo {}x{})", Seconds(start),
-                scene.mesh.faces.size(), scene.albedo.Nx(), scene.albedo.Ny());
+  survey->scene = MakeScene(spec);
+}
 
-  // 3. Renderer.
+// 3. Renderer settings.
+RenderSettings SettingsFor(const SynthOptions& o, const Survey& survey) {
   RenderSettings rs;
   rs.water = WaterPreset(o.water);
-  for (const auto& position : preset.light_positions) {
-    rs.lights.push_back({position, {0, 0, 1}, 1.0, preset.light_beam_exponent});
+  for (const auto& position : survey.preset.light_positions) {
+    rs.lights.push_back({position, {0, 0, 1}, 1.0, survey.preset.light_beam_exponent});
   }
-  rs.sensor = preset.sensor;
+  rs.sensor = survey.preset.sensor;
   rs.samples_per_axis = o.samples;
   rs.shadows = o.shadows;
-  rs.seed = spec.seed;
-  rs.exposure = ExposureFor(rs, altitude);
-  rs.port = port;
-  const Renderer renderer(scene.mesh, scene.albedo);
-  spdlog::debug("synth: ray-casting structure built at {:.2f} s", Seconds(start));
+  rs.seed = survey.spec.seed;
+  rs.exposure = ExposureFor(rs, NominalAltitudeM(o.scene));
+  rs.port = survey.port;
+  return rs;
+}
 
-  // 4. Write into a staging folder.
-  const fs::path staging = StagingFor(out);
+// One rendered view's files in `staging`: its image, and for a left view (side 0) the depth
+// and albedo ground truth.
+void WriteView(const fs::path& staging, const std::string& extension, int jpeg_quality, int frame,
+               int side, const RenderedView& view) {
+  const std::string name = FrameName(frame, extension);
+  WriteImage8((staging / (side == 0 ? "left" : "right") / name).string(), view.rgb.data(),
+              view.width, view.height, 3, jpeg_quality);
+  if (side == 0) {
+    WriteImageFloat((staging / "gt/depth" / FrameName(frame, ".tif")).string(),
+                    view.depth.data(), view.width, view.height, 1);
+    WriteImage8((staging / "gt/albedo" / FrameName(frame, ".png")).string(),
+                view.albedo.data(), view.width, view.height, 3);
+  }
+}
+
+// 4. Every view rendered and written into `staging`; returns the rays cast.
+std::uint64_t RenderViews(const Survey& survey, const Renderer& renderer, int frames,
+                          const fs::path& staging, const ToolContext& context) {
+  const RigPreset& preset = survey.preset;
+  const RenderSettings& rs = survey.settings;
   for (const char* dir : {"left", "right", "gt/depth", "gt/albedo"}) {
     fs::create_directories(staging / dir);
   }
@@ -235,7 +254,7 @@ SynthSummary GenerateSurvey(const SynthOptions& o, const ToolContext& context) {
     progress.Advance();
   };
   for (int i = 0; i < frames; ++i) {
-    const Rigid3d& rig_from_world = scene.rig_from_world[i];
+    const Rigid3d& rig_from_world = survey.scene.rig_from_world[i];
     for (int side = 0; side < 2; ++side) {
       const Camera& camera = side == 0 ? preset.truth.left : preset.truth.right;
       const Rigid3d cam_from_world =
@@ -247,15 +266,7 @@ SynthSummary GenerateSurvey(const SynthOptions& o, const ToolContext& context) {
       finish_writing();
       writing = std::async(std::launch::async, [&staging, &extension, &rs, i, side,
                                                 view = std::move(view)] {
-        const std::string name = FrameName(i, extension);
-        WriteImage8((staging / (side == 0 ? "left" : "right") / name).string(), view.rgb.data(),
-                    view.width, view.height, 3, rs.sensor.jpeg_quality);
-        if (side == 0) {
-          WriteImageFloat((staging / "gt/depth" / FrameName(i, ".tif")).string(),
-                          view.depth.data(), view.width, view.height, 1);
-          WriteImage8((staging / "gt/albedo" / FrameName(i, ".png")).string(),
-                      view.albedo.data(), view.width, view.height, 3);
-        }
+        WriteView(staging, extension, rs.sensor.jpeg_quality, i, side, view);
       });
     }
   }
@@ -263,20 +274,52 @@ SynthSummary GenerateSurvey(const SynthOptions& o, const ToolContext& context) {
   progress.Finish();
   spdlog::debug("synth: {:.2f} s of the rendering time went to waiting for images to be written",
                 wait_seconds);
-  spdlog::debug("synth: rendered at {:.2f} s", Seconds(start));
-  WriteStereoCalibration(preset.calibration, (staging / "calibration.yaml").string());
-  WriteStereoCalibration(preset.truth, (staging / "gt/true_calibration.yaml").string());
-  WriteMeshPly((staging / "gt/mesh.ply").string(), scene.mesh);
-  WriteSynthPoses(scene.rig_from_world, (staging / "gt/poses.txt").string());
+  return rays;
+}
+
+// The calibrations, the ground truth besides the views' and scene.yaml, into `staging`.
+void WriteSurveyFiles(const SynthOptions& o, const Survey& survey, int frames,
+                      const fs::path& staging) {
+  WriteStereoCalibration(survey.preset.calibration, (staging / "calibration.yaml").string());
+  WriteStereoCalibration(survey.preset.truth, (staging / "gt/true_calibration.yaml").string());
+  WriteMeshPly((staging / "gt/mesh.ply").string(), survey.scene.mesh);
+  WriteSynthPoses(survey.scene.rig_from_world, (staging / "gt/poses.txt").string());
   WriteFileAtomic((staging / "scene.yaml").string(),
-                  SceneYaml(o, preset, spec, scene, rs, frames));
-  if (port) WriteFileAtomic((staging / "gt/port.yaml").string(), PortYaml(*port));
+                  SceneYaml(o, survey.preset, survey.spec, survey.scene, survey.settings, frames));
+  if (survey.port) {
+    WriteFileAtomic((staging / "gt/port.yaml").string(), PortYaml(*survey.port));
+  }
+}
+
+}  // namespace
+
+SynthSummary GenerateSurvey(const SynthOptions& o, const ToolContext& context) {
+  const auto start = std::chrono::steady_clock::now();
+  fs::path out = fs::absolute(o.out).lexically_normal();
+  if (out.filename().empty()) out = out.parent_path();  // "tank-hi/" names the folder tank-hi
+  CheckOutput(out, context.common.force);
+  const int frames = o.FrameCount();
+
+  Survey survey;
+  MakeRigAndScene(o, frames, &survey);  // 1-2
+  const Scene& scene = survey.scene;
+  spdlog::debug("synth: scene built in {:.2f} s ({} triangles, albedo {}x{})", Seconds(start),
+                scene.mesh.faces.size(), scene.albedo.Nx(), scene.albedo.Ny());
+  survey.settings = SettingsFor(o, survey);  // 3
+  const Renderer renderer(scene.mesh, scene.albedo);
+  spdlog::debug("synth: ray-casting structure built at {:.2f} s", Seconds(start));
+
+  // 4. Write into a staging folder, put in place once complete.
+  const fs::path staging = StagingFor(out);
+  const std::uint64_t rays = RenderViews(survey, renderer, frames, staging, context);
+  spdlog::debug("synth: rendered at {:.2f} s", Seconds(start));
+  WriteSurveyFiles(o, survey, frames, staging);
   PutInPlace(staging, out);
 
   SynthSummary summary;
   summary.frames = frames;
-  summary.width = left.width;
-  summary.height = left.height;
+  summary.width = survey.preset.calibration.left.width;
+  summary.height = survey.preset.calibration.left.height;
   summary.seconds = Seconds(start);
   summary.rays_per_second = rays / std::max(1e-9, summary.seconds);
   return summary;
