@@ -15,7 +15,6 @@
 namespace benthic {
 namespace {
 
-using colmap_detail::Str;
 
 constexpr std::uint64_t kNoPoint3D = std::numeric_limits<std::uint64_t>::max();
 constexpr std::uint64_t kMaxInt64 = std::numeric_limits<std::int64_t>::max();
@@ -120,7 +119,7 @@ void ReadCamerasBinary(const std::string& path, Reconstruction& model) {
   const std::size_t count = file.Count(24, "the number of cameras");
   for (std::size_t i = 0; i < count; ++i) {
     const CameraId id(file.U32("a camera id"));
-    const std::string camera = "camera " + Str(id);
+    const std::string camera = "camera " + IdText(id);
     const int model_id = static_cast<std::int32_t>(file.U32("the model id of " + camera));
     const int width = ImageSize(file, "the width of " + camera);
     const int height = ImageSize(file, "the height of " + camera);
@@ -153,7 +152,7 @@ void ReadImagesBinary(const std::string& path, Reconstruction& model) {
   for (std::size_t i = 0; i < count; ++i) {
     ModelImage image;
     image.image_id = ImageId(file.U32("an image id"));
-    const std::string what = "image " + Str(image.image_id);
+    const std::string what = "image " + IdText(image.image_id);
     std::array<double, 7> qt{};
     for (double& value : qt) value = file.Real("the pose of " + what);
     image.cam_from_world = PoseFromColmap(qt, path + ": " + what);
@@ -173,7 +172,7 @@ void ReadPointsBinary(const std::string& path, Reconstruction& model) {
     const std::uint64_t raw_id = file.U64("a point id");
     if (raw_id > kMaxInt64) file.Fail("point id " + std::to_string(raw_id) + " is out of range");
     const Point3DId id(static_cast<std::int64_t>(raw_id));
-    const std::string what = "point " + Str(id);
+    const std::string what = "point " + IdText(id);
     Point3D point;
     for (int k = 0; k < 3; ++k) point.xyz[k] = file.Real("the position of " + what);
     for (std::uint8_t& c : point.rgb) c = file.U8("the colour of " + what);
@@ -208,7 +207,7 @@ std::string ImagesBinary(const Reconstruction& model) {
   out.U64(model.images.size());
   for (const auto& [id, image] : model.images) {
     Ensure(image.points2d.size() == image.point3d_ids.size(),
-           "image " + Str(id) + ": points2d and point3d_ids differ in size");
+           "image " + IdText(id) + ": points2d and point3d_ids differ in size");
     out.U32(id.value);
     const Eigen::Quaterniond& q = image.cam_from_world.rotation;
     const Eigen::Vector3d& t = image.cam_from_world.translation;

@@ -6,12 +6,6 @@
 
 namespace benthic::colmap_detail {
 
-// An id as its number, for messages.
-template <typename Tag>
-std::string Str(Id<Tag> id) {
-  return std::to_string(id.value);
-}
-
 // The end of every message that refuses a camera model.
 inline constexpr const char* kSupportedModels =
     "benthic reads PINHOLE, OPENCV and FULL_OPENCV, and SIMPLE_PINHOLE, SIMPLE_RADIAL and RADIAL "

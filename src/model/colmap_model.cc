@@ -18,7 +18,6 @@ namespace {
 
 namespace fs = std::filesystem;
 using colmap_detail::kSupportedModels;
-using colmap_detail::Str;
 
 struct ColmapModelInfo {
   const char* name;
@@ -46,9 +45,9 @@ using Claimed = std::map<ImageId, std::vector<bool>>;  // 2D points listed by a 
 
 void CheckTrack(const Reconstruction& model, Point3DId id, const Point3D& point,
                 const ColmapModelSource& source, Claimed& claimed) {
-  const std::string what = source.Point(id) + ": point " + Str(id) + "'s track ";
+  const std::string what = source.Point(id) + ": point " + IdText(id) + "'s track ";
   for (const TrackElement& element : point.track) {
-    const std::string image = "image " + Str(element.image_id);
+    const std::string image = "image " + IdText(element.image_id);
     const std::string point2d = "2D point " + std::to_string(element.point2d_idx) + " of " + image;
     const auto found = model.images.find(element.image_id);
     if (found == model.images.end()) {
@@ -65,7 +64,7 @@ void CheckTrack(const Reconstruction& model, Point3DId id, const Point3D& point,
     if (listed != id) {
       throw BadInput(what + "lists " + point2d + ", but " + source.Image(element.image_id) +
                      " gives that 2D point " +
-                     (listed.Valid() ? "point " + Str(listed) : "no 3D point (-1)"));
+                     (listed.Valid() ? "point " + IdText(listed) : "no 3D point (-1)"));
     }
     std::vector<bool>::reference seen = claimed.at(element.image_id)[element.point2d_idx];
     if (seen) throw BadInput(what + "lists " + point2d + " twice");
@@ -81,7 +80,7 @@ void CheckUnclaimed(const Reconstruction& model, const ModelImage& image,
     if (!id.Valid() || claimed[i]) continue;
     const bool exists = model.points.count(id) > 0;
     throw BadInput(source.Image(image.image_id) + ": 2D point " + std::to_string(i) + " of image " +
-                   Str(image.image_id) + " refers to point " + Str(id) + ", " +
+                   IdText(image.image_id) + " refers to point " + IdText(id) + ", " +
                    (exists ? "whose track in " + source.Point(id) + " does not list it"
                            : "which is not in " + FileName(source.points_path)));
   }
@@ -141,7 +140,7 @@ int ColmapCameraModelParamCount(int model_id) {
 
 Camera CameraFromColmap(CameraId camera_id, int model_id, int width, int height,
                         const std::vector<double>& params, const std::string& where) {
-  const std::string camera = where + ": camera " + Str(camera_id);
+  const std::string camera = where + ": camera " + IdText(camera_id);
   const std::string name = ColmapCameraModelName(model_id);
   if (name.empty()) {
     throw BadInput(camera + " has model id " + std::to_string(model_id) +
@@ -204,10 +203,10 @@ void CheckColmapModelLinks(const Reconstruction& model, const ColmapModelSource&
   Claimed claimed;
   for (const auto& [id, image] : model.images) {
     Ensure(image.points2d.size() == image.point3d_ids.size(),
-           "image " + Str(id) + ": points2d and point3d_ids differ in size");
+           "image " + IdText(id) + ": points2d and point3d_ids differ in size");
     if (model.cameras.count(image.camera_id) == 0) {
-      throw BadInput(source.Image(id) + ": image " + Str(id) + " (" + image.name +
-                     ") uses camera " + Str(image.camera_id) + ", which is not in " +
+      throw BadInput(source.Image(id) + ": image " + IdText(id) + " (" + image.name +
+                     ") uses camera " + IdText(image.camera_id) + ", which is not in " +
                      FileName(source.cameras_path));
     }
     claimed[id].assign(image.point3d_ids.size(), false);

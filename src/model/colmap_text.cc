@@ -19,7 +19,6 @@ namespace {
 
 namespace fs = std::filesystem;
 using colmap_detail::kSupportedModels;
-using colmap_detail::Str;
 
 // COLMAP's ids are uint32 and uint32's maximum means "invalid" there.
 constexpr std::int64_t kMaxColmapId = std::numeric_limits<std::uint32_t>::max() - 1;
@@ -54,7 +53,7 @@ std::string CamerasText(const Reconstruction& model) {
       "# Number of cameras: " +
       std::to_string(model.cameras.size()) + "\n";
   for (const auto& [id, camera] : model.cameras) {
-    Ensure(id == camera.camera_id && id.value <= kMaxColmapId, "camera id " + Str(id));
+    Ensure(id == camera.camera_id && id.value <= kMaxColmapId, "camera id " + IdText(id));
     AppendInt(out, id.value);
     out += ' ' + CameraModelName(camera.model) + ' ' + std::to_string(camera.width) + ' ' +
            std::to_string(camera.height);
@@ -66,7 +65,7 @@ std::string CamerasText(const Reconstruction& model) {
 
 void CheckImageName(const ModelImage& image) {
   if (image.name.empty() || image.name.find_first_of(" \t\r\n") != std::string::npos) {
-    throw BadInput("image " + Str(image.image_id) + " is named '" + image.name +
+    throw BadInput("image " + IdText(image.image_id) + " is named '" + image.name +
                    "': COLMAP's images.txt cannot hold an empty name or one with white space; "
                    "rename the image file");
   }
@@ -76,8 +75,8 @@ void CheckImageName(const ModelImage& image) {
 // does) could change its last digit and so break the exact round trip.
 void AppendImage(std::string& out, const ModelImage& image) {
   Ensure(image.points2d.size() == image.point3d_ids.size(),
-         "image " + Str(image.image_id) + ": points2d and point3d_ids differ in size");
-  Ensure(image.image_id.value <= kMaxColmapId, "image id " + Str(image.image_id));
+         "image " + IdText(image.image_id) + ": points2d and point3d_ids differ in size");
+  Ensure(image.image_id.value <= kMaxColmapId, "image id " + IdText(image.image_id));
   CheckImageName(image);
   const Eigen::Quaterniond& q = image.cam_from_world.rotation;
   const Eigen::Vector3d& t = image.cam_from_world.translation;
@@ -85,7 +84,7 @@ void AppendImage(std::string& out, const ModelImage& image) {
   for (const double value : {q.w(), q.x(), q.y(), q.z(), t.x(), t.y(), t.z()}) {
     AppendReal(out += ' ', value);
   }
-  out += ' ' + Str(image.camera_id) + ' ' + image.name + '\n';
+  out += ' ' + IdText(image.camera_id) + ' ' + image.name + '\n';
   for (std::size_t i = 0; i < image.points2d.size(); ++i) {
     if (i > 0) out += ' ';
     AppendReal(out, image.points2d[i].x());
@@ -126,7 +125,7 @@ std::string PointsText(const Reconstruction& model) {
     out += ' ';
     for (std::size_t i = 0; i < point.track.size(); ++i) {
       if (i > 0) out += ' ';
-      out += Str(point.track[i].image_id) + ' ' + std::to_string(point.track[i].point2d_idx);
+      out += IdText(point.track[i].image_id) + ' ' + std::to_string(point.track[i].point2d_idx);
     }
     out += '\n';
   }
@@ -224,7 +223,7 @@ void ReadCamerasText(const std::string& path, Reconstruction& model) {
     const std::string name(file.Field(1));
     const int model_id = ColmapCameraModelId(name);
     if (model_id < 0) {
-      file.Fail("camera " + Str(id) + " has model '" + name +
+      file.Fail("camera " + IdText(id) + " has model '" + name +
                 "', which is not a COLMAP camera model; " + kSupportedModels);
     }
     const int max_size = std::numeric_limits<int>::max();
@@ -234,7 +233,7 @@ void ReadCamerasText(const std::string& path, Reconstruction& model) {
     for (std::size_t i = 4; i < file.NumFields(); ++i) params.push_back(file.Real(i, "PARAMS"));
     const auto [first, added] = lines.emplace(id, file.Line());
     if (!added) {
-      file.Fail("camera " + Str(id) + " appears twice (also line " + std::to_string(first->second) +
+      file.Fail("camera " + IdText(id) + " appears twice (also line " + std::to_string(first->second) +
                 ")");
     }
     model.cameras.emplace(id, CameraFromColmap(id, model_id, width, height, params, file.Where()));
@@ -243,7 +242,7 @@ void ReadCamerasText(const std::string& path, Reconstruction& model) {
 
 void ReadPoints2D(const TextFile& file, ModelImage& image) {
   if (file.NumFields() % 3 != 0) {
-    file.Fail("expected X Y POINT3D_ID for every 2D point of image " + Str(image.image_id) +
+    file.Fail("expected X Y POINT3D_ID for every 2D point of image " + IdText(image.image_id) +
               ", got " + std::to_string(file.NumFields()) + " numbers");
   }
   const std::size_t count = file.NumFields() / 3;
@@ -277,11 +276,11 @@ std::vector<ColmapTextImage> ReadColmapImagesText(const std::string& path,
     image.name = file.Field(9);
     const auto [first, added] = lines.emplace(image.image_id, file.Line());
     if (!added) {
-      file.Fail("image " + Str(image.image_id) + " appears twice (also line " +
+      file.Fail("image " + IdText(image.image_id) + " appears twice (also line " +
                 std::to_string(first->second) + ")");
     }
     if (!file.NextLine()) {
-      file.Fail("the file ends before the line of 2D points of image " + Str(image.image_id));
+      file.Fail("the file ends before the line of 2D points of image " + IdText(image.image_id));
     }
     if (points2d == ColmapPoints2D::kRead) ReadPoints2D(file, image);
     images.push_back({std::move(image), first->second});
@@ -312,7 +311,7 @@ std::vector<ColmapTextPoint> ReadColmapPointsText(const std::string& path) {
     }
     const auto [first, added] = lines.emplace(id, file.Line());
     if (!added) {
-      file.Fail("point " + Str(id) + " appears twice (also line " + std::to_string(first->second) +
+      file.Fail("point " + IdText(id) + " appears twice (also line " + std::to_string(first->second) +
                 ")");
     }
     points.push_back({id, std::move(point), first->second});

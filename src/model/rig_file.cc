@@ -20,7 +20,6 @@ constexpr FileFormat kFormat{"benthic-rig", kRigFileVersion, "benthic rig file",
 // 1 m, so that a survey kilometres from its origin is held to the same number of digits).
 constexpr double kPoseTolerance = 1e-6;
 
-using colmap_detail::Str;
 
 void AppendPose(std::ostream& out, const Rigid3d& pose) {
   const Eigen::Quaterniond& q = pose.rotation;
@@ -104,12 +103,12 @@ const ModelImage& FrameImage(const std::string& where, const Reconstruction& mod
                              CameraId rig_camera, const std::string& role) {
   const auto image = model.images.find(id);
   if (image == model.images.end()) {
-    Fail(where, "the " + role + " image " + Str(id) + " is not in the model (images.txt)");
+    Fail(where, "the " + role + " image " + IdText(id) + " is not in the model (images.txt)");
   }
   if (image->second.camera_id != rig_camera) {
-    Fail(where, "the " + role + " image " + Str(id) + " uses camera " +
-                    Str(image->second.camera_id) + ", but the rig's " + role + " camera is " +
-                    Str(rig_camera));
+    Fail(where, "the " + role + " image " + IdText(id) + " uses camera " +
+                    IdText(image->second.camera_id) + ", but the rig's " + role + " camera is " +
+                    IdText(rig_camera));
   }
   return image->second;
 }
@@ -118,7 +117,7 @@ void CheckFrame(const std::string& where, const ModelFrame& frame,
                 const std::map<RigId, ModelRig>& rigs, const Reconstruction& model) {
   const auto rig = rigs.find(frame.rig_id);
   if (rig == rigs.end()) {
-    Fail(where, "frame " + Str(frame.frame_id) + " refers to rig " + Str(frame.rig_id) +
+    Fail(where, "frame " + IdText(frame.frame_id) + " refers to rig " + IdText(frame.rig_id) +
                     ", which is not in the file");
   }
   const ModelImage& left =
@@ -127,13 +126,13 @@ void CheckFrame(const std::string& where, const ModelFrame& frame,
       FrameImage(where, model, frame.right_image_id, rig->second.right_camera_id, "right");
   const std::string left_off = PoseDifference(left.cam_from_world, frame.rig_from_world);
   if (!left_off.empty()) {
-    Fail(where, "frame " + Str(frame.frame_id) + ": the left image's cam_from_world differs " +
+    Fail(where, "frame " + IdText(frame.frame_id) + ": the left image's cam_from_world differs " +
                     "from the frame's rig_from_world " + left_off);
   }
   const std::string right_off =
       PoseDifference(right.cam_from_world, rig->second.right_from_left * frame.rig_from_world);
   if (!right_off.empty()) {
-    Fail(where, "frame " + Str(frame.frame_id) + ": the right image's cam_from_world differs " +
+    Fail(where, "frame " + IdText(frame.frame_id) + ": the right image's cam_from_world differs " +
                     "from right_from_left * rig_from_world " + right_off);
   }
 }
@@ -175,11 +174,11 @@ void ReadRigFile(const std::string& path, Reconstruction& model) {
     if (!(line.words >> tag) || tag[0] == '#') continue;
     if (tag == "RIG") {
       const ModelRig rig = ReadRig(line);
-      if (!rigs.emplace(rig.rig_id, rig).second) line.Fail("rig " + Str(rig.rig_id) + " repeated");
+      if (!rigs.emplace(rig.rig_id, rig).second) line.Fail("rig " + IdText(rig.rig_id) + " repeated");
     } else if (tag == "FRAME") {
       const ModelFrame frame = ReadFrame(line);
       if (!frames.emplace(frame.frame_id, frame).second) {
-        line.Fail("frame " + Str(frame.frame_id) + " repeated");
+        line.Fail("frame " + IdText(frame.frame_id) + " repeated");
       }
       frame_lines.emplace_back(frame.frame_id, line.where);
     } else {

@@ -12,12 +12,6 @@
 namespace benthic {
 namespace {
 
-// An id as its number, for messages.
-template <typename Tag>
-std::string Str(Id<Tag> id) {
-  return std::to_string(id.value);
-}
-
 // Up to five names, then how many more.
 std::string FewNames(const std::vector<std::string>& names) {
   constexpr std::size_t kShown = 5;
@@ -40,7 +34,7 @@ std::map<ImageId, ImageRow> MatchImages(const Reconstruction& colmap, const Data
   for (const auto& [id, image] : colmap.images) {
     const auto [first, added] = seen.emplace(image.name, id);
     if (!added) {
-      throw BadInput(dir + ": images " + Str(first->second) + " and " + Str(id) +
+      throw BadInput(dir + ": images " + IdText(first->second) + " and " + IdText(id) +
                      " of the model are both named " + image.name);
     }
     const auto row = project.find(image.name);
@@ -70,10 +64,10 @@ std::map<CameraId, CameraId> MatchCameras(const Reconstruction& colmap,
     const CameraId project_camera = rows.at(id).camera_id;
     const auto [first, added] = ids.emplace(image.camera_id, project_camera);
     if (!added && first->second != project_camera) {
-      throw BadInput(dir + ": model camera " + Str(image.camera_id) +
+      throw BadInput(dir + ": model camera " + IdText(image.camera_id) +
                      " holds images of two project cameras: " + example[image.camera_id] +
-                     " (project camera " + Str(first->second) + ") and " + image.name +
-                     " (project camera " + Str(project_camera) +
+                     " (project camera " + IdText(first->second) + ") and " + image.name +
+                     " (project camera " + IdText(project_camera) +
                      "); benthic keeps one camera per project camera: run COLMAP with the "
                      "project's cameras (its database) or one camera per folder");
     }
@@ -83,9 +77,9 @@ std::map<CameraId, CameraId> MatchCameras(const Reconstruction& colmap,
   for (const auto& [model_camera, project_camera] : ids) {
     const auto [first, added] = model_camera_of.emplace(project_camera, model_camera);
     if (!added) {
-      throw BadInput(dir + ": model cameras " + Str(first->second) + " and " + Str(model_camera) +
+      throw BadInput(dir + ": model cameras " + IdText(first->second) + " and " + IdText(model_camera) +
                      " (images " + example[first->second] + " and " + example[model_camera] +
-                     ") are both project camera " + Str(project_camera) +
+                     ") are both project camera " + IdText(project_camera) +
                      "; benthic keeps one camera per project camera: run COLMAP with the "
                      "project's cameras (its database) or one camera per folder");
     }
@@ -105,9 +99,9 @@ void CheckImageSizes(const Reconstruction& colmap, const std::map<CameraId, Came
     Ensure(row != project.end(), db.Path() + ": an image refers to a missing camera");
     if (camera.width != row->second.width || camera.height != row->second.height) {
       throw BadInput(
-          dir + ": model camera " + Str(model_camera) + " is " + std::to_string(camera.width) +
+          dir + ": model camera " + IdText(model_camera) + " is " + std::to_string(camera.width) +
           " x " + std::to_string(camera.height) + " pixels, but its images' project camera " +
-          Str(project_camera) + " is " + std::to_string(row->second.width) + " x " +
+          IdText(project_camera) + " is " + std::to_string(row->second.width) + " x " +
           std::to_string(row->second.height) + ": the model was made from images of another size");
     }
   }
@@ -170,8 +164,8 @@ void AddStereoFrames(const Database& db, Reconstruction& model, ImportSummary& s
     if (left == model.images.end() || model.images.count(row.right_image_id) == 0) continue;
     const auto rig = rigs.find(row.rig_id);
     if (rig == rigs.end()) {
-      throw BadInput(db.Path() + ": frame " + Str(row.frame_id) + " (" + row.name +
-                     ") refers to rig " + Str(row.rig_id) + ", which has no cameras");
+      throw BadInput(db.Path() + ": frame " + IdText(row.frame_id) + " (" + row.name +
+                     ") refers to rig " + IdText(row.rig_id) + ", which has no cameras");
     }
     model.frames[row.frame_id] = ModelFrame{row.frame_id, row.rig_id, row.left_image_id,
                                             row.right_image_id, left->second.cam_from_world};
@@ -208,7 +202,7 @@ double MeanFrameBaseline(const Reconstruction& model) {
   if (model.frames.empty()) return 0.0;
   const auto centre = [&model](ImageId id) {
     const auto image = model.images.find(id);
-    Ensure(image != model.images.end(), "a frame's image " + Str(id) + " is not in the model");
+    Ensure(image != model.images.end(), "a frame's image " + IdText(id) + " is not in the model");
     return CentreOf(image->second.cam_from_world);
   };
   double sum = 0;

@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <functional>
 #include <ostream>
+#include <string>
 
 namespace benthic {
 
@@ -18,6 +19,12 @@ struct Id {
   friend constexpr bool operator<(Id a, Id b) { return a.value < b.value; }
   friend std::ostream& operator<<(std::ostream& os, Id id) { return os << id.value; }
 };
+
+// An id as its number, for messages: "image " + IdText(id).
+template <typename Tag>
+std::string IdText(Id<Tag> id) {
+  return std::to_string(id.value);
+}
 
 using CameraId = Id<struct CameraIdTag>;
 using ImageId = Id<struct ImageIdTag>;
