@@ -3,6 +3,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <map>
 #include <optional>
 #include <sstream>
 
@@ -75,9 +76,14 @@ bool IsSection(const std::string& key, const YAML::Node& value, const std::strin
   return spec == nullptr || !spec->config_key || value.IsMap();
 }
 
+// Where each option's value was last set from, "c.yml: key 'tiles' of section 'colour'": its
+// allowed values are checked once both layers are applied, so that a top-level value the
+// tool's own section replaces is never judged.
+using Origins = std::map<const OptionSpec*, std::string>;
+
 // Applies one key of the top level (`section` empty) or of the tool's own section.
 void ApplyKey(const OptionRegistry& registry, const std::string& path, const std::string& section,
-              const std::string& key, const YAML::Node& value) {
+              const std::string& key, const YAML::Node& value, Origins& origins) {
   const OptionSpec* spec = registry.Find(key);
   if (spec == nullptr || !spec->config_key) {
     throw BadInput(path + ": unknown key '" + key + "'" +
@@ -87,8 +93,7 @@ void ApplyKey(const OptionRegistry& registry, const std::string& path, const std
   if (spec->given_on_cli) return;  // the command line wins
   const std::string where = Where(path, section, key);
   SetFromYaml(*spec, value, where);
-  const std::string problem = ValueProblem(*spec);
-  if (!problem.empty()) throw BadInput(where + " " + problem);
+  origins[spec] = where;
 }
 
 }  // namespace
@@ -100,10 +105,11 @@ void OptionRegistry::ApplyYamlFile(const std::string& path, const std::string& s
     throw BadInput(path + ": a config file must be a mapping of option names to values");
   }
   std::optional<YAML::Node> own;  // the section of `stage`, applied over the top level
+  Origins origins;
   for (const auto& item : root) {
     const std::string key = item.first.as<std::string>();
     if (!IsSection(key, item.second, stage, Find(key))) {
-      ApplyKey(*this, path, "", key, item.second);
+      ApplyKey(*this, path, "", key, item.second, origins);
       continue;
     }
     if (!item.second.IsMap() && !item.second.IsNull()) {  // a null section is an empty one
@@ -113,8 +119,17 @@ void OptionRegistry::ApplyYamlFile(const std::string& path, const std::string& s
     }
     if (key == stage) own = item.second;
   }
-  if (!own || !own->IsMap()) return;
-  for (const auto& item : *own) ApplyKey(*this, path, stage, item.first.as<std::string>(), item.second);
+  if (own && own->IsMap()) {
+    for (const auto& item : *own) {
+      ApplyKey(*this, path, stage, item.first.as<std::string>(), item.second, origins);
+    }
+  }
+  for (const OptionSpec& spec : Options()) {
+    const auto origin = origins.find(&spec);
+    if (origin == origins.end()) continue;
+    const std::string problem = ValueProblem(spec);
+    if (!problem.empty()) throw BadInput(origin->second + " " + problem);
+  }
 }
 
 }  // namespace benthic

@@ -70,6 +70,7 @@ std::map<std::string, Material> ReadMtl(const std::string& path, const std::stri
   std::map<std::string, Material> materials;
   std::string line, current;
   while (std::getline(in, line)) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();  // written on Windows
     std::istringstream words(line);
     std::string key;
     words >> key;
@@ -105,7 +106,10 @@ class ObjReader {
  private:
   std::string Where() const { return path_ + " line " + std::to_string(number_); }
 
-  void Line(const std::string& line) {
+  // One line, without its comment ('#' to the end) and a Windows line end.
+  void Line(std::string line) {
+    line = line.substr(0, line.find('#'));
+    if (!line.empty() && line.back() == '\r') line.pop_back();
     std::istringstream words(line);
     std::string key;
     words >> key;
@@ -136,9 +140,11 @@ class ObjReader {
     if (v.size() == 6) mesh_.colours.emplace_back(v[3], v[4], v[5]);
   }
 
+  // `vt u [v [w]]`: v is 0 when missing, w is not used.
   void TexCoord(std::istringstream& words) {
     float u = 0, v = 0;
-    if (!(words >> u >> v)) throw BadInput(Where() + ": a texture coordinate needs u v");
+    if (!(words >> u)) throw BadInput(Where() + ": a texture coordinate needs at least u");
+    if (!(words >> v)) v = 0;
     uvs_.emplace_back(u, v);
   }
 

@@ -25,12 +25,10 @@ class BodyReader {
              const std::string& path)
       : data_(data), pos_(offset), format_(format), path_(path) {}
 
+  std::size_t Remaining() const { return data_.size() - std::min(pos_, data_.size()); }
+
   double Read(PlyType type, const char* where) {
-    if (format_ == PlyFormat::kAscii) {
-      // A float property holds a float, whatever digits the file gives.
-      const double value = ReadAscii(where);
-      return type == PlyType::kFloat32 ? static_cast<float>(value) : value;
-    }
+    if (format_ == PlyFormat::kAscii) return ReadAscii(where);
     const int size = SizeOf(type);
     if (pos_ + size > data_.size()) Truncated(where);
     unsigned char bytes[8];
@@ -157,9 +155,11 @@ std::size_t ParseHeader(const std::string& data, const std::string& path, PlyDat
 
 // Reads the rows of one element; `where` names a row in messages ("a vertex").
 void ReadElement(PlyElement& e, BodyReader& body, const char* where) {
+  // No more rows than the bytes left could hold: a corrupt count ends early, not out of memory.
+  const std::size_t rows = std::min(e.count, body.Remaining());
   for (PlyProperty& p : e.properties) {
-    if (!p.IsList()) p.values.reserve(e.count);
-    else p.list_sizes.reserve(e.count);
+    if (!p.IsList()) p.values.reserve(rows);
+    else p.list_sizes.reserve(rows);
   }
   for (std::size_t i = 0; i < e.count; ++i) {
     for (PlyProperty& p : e.properties) {

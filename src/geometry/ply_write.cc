@@ -21,6 +21,7 @@ T Narrow(double value) {
   if constexpr (std::is_floating_point_v<T>) {
     return static_cast<T>(value);
   } else {
+    Ensure(!std::isnan(value), "PLY: NaN written into an integer property");
     const double lo = static_cast<double>(std::numeric_limits<T>::min());
     const double hi = static_cast<double>(std::numeric_limits<T>::max());
     return static_cast<T>(std::clamp(std::nearbyint(value), lo, hi));
@@ -55,8 +56,10 @@ class BodyWriter {
   void Put(T value) {
     if (format_ == PlyFormat::kAscii) {
       char buffer[32];
+      // A float as the shortest text of its exact double value: read back as a double, it is
+      // that float again, to the last bit.
       const auto end = std::is_floating_point_v<T>
-                           ? std::to_chars(buffer, buffer + sizeof buffer, value).ptr
+                           ? std::to_chars(buffer, buffer + sizeof buffer, double{value}).ptr
                            : std::to_chars(buffer, buffer + sizeof buffer, +value).ptr;
       out_.append(buffer, end);
       out_ += ' ';
@@ -98,7 +101,23 @@ std::string Header(const PlyData& ply) {
   return out + "end_header\n";
 }
 
-// InternalError when a column does not match its element's row count.
+// The largest list length a count of `type` can state.
+double LargestCount(PlyType type) {
+  switch (type) {
+    case PlyType::kInt8: return 127;
+    case PlyType::kUint8: return 255;
+    case PlyType::kInt16: return 32767;
+    case PlyType::kUint16: return 65535;
+    case PlyType::kInt32: return 2147483647.0;
+    case PlyType::kUint32: return 4294967295.0;
+    case PlyType::kFloat32: return 16777216.0;  // 2^24: every count up to it is exact
+    case PlyType::kFloat64: return 4294967295.0;
+  }
+  return 0;
+}
+
+// InternalError when a column does not match its element's row count, or a list is longer
+// than its count type can say.
 void CheckColumns(const PlyElement& e) {
   for (const PlyProperty& p : e.properties) {
     const std::size_t items =
@@ -107,6 +126,12 @@ void CheckColumns(const PlyElement& e) {
     Ensure((!p.IsList() || p.list_sizes.size() == e.count) && p.values.size() == items,
            "PLY element " + e.name + ": property " + p.name + " does not match the row count " +
                std::to_string(e.count));
+    if (!p.IsList()) continue;
+    const double most = LargestCount(*p.list_count);
+    for (const std::uint32_t n : p.list_sizes) {
+      Ensure(n <= most, "PLY element " + e.name + ": a list of " + p.name + " has " +
+                            std::to_string(n) + " items, more than its count type holds");
+    }
   }
 }
 

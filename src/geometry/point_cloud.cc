@@ -4,6 +4,7 @@
 #include <bit>
 #include <cstring>
 #include <fstream>
+#include <limits>
 
 #include "benthic/core/atomic_file.h"
 #include "benthic/core/error.h"
@@ -43,6 +44,8 @@ void CheckSize(const std::vector<T>& column, std::size_t n, const char* what) {
 void PointCloud::AddViews(std::span<const std::uint32_t> views) {
   if (view_offsets.empty()) view_offsets.push_back(0);
   view_indices.insert(view_indices.end(), views.begin(), views.end());
+  Ensure(view_indices.size() <= std::numeric_limits<std::uint32_t>::max(),
+         "point cloud: more views than 32-bit offsets can hold");
   view_offsets.push_back(static_cast<std::uint32_t>(view_indices.size()));
 }
 
@@ -109,6 +112,9 @@ void ReadVisibility(const std::string& path, PointCloud& cloud) {
       throw BadInput(path + ": ends early, in point " + std::to_string(i) + " (truncated?)");
     }
     const std::size_t first = cloud.view_indices.size();
+    if (first + n > std::numeric_limits<std::uint32_t>::max()) {
+      throw BadInput(path + ": lists more image indices than benthic can hold (2^32)");
+    }
     cloud.view_indices.resize(first + n);
     std::memcpy(cloud.view_indices.data() + first, data.data() + pos, std::size_t{4} * n);
     pos += std::size_t{4} * n;

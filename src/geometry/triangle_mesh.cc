@@ -1,6 +1,8 @@
 // Triangle meshes: the checks and the PLY file (triangle_mesh.h).
 #include "benthic/geometry/triangle_mesh.h"
 
+#include <limits>
+
 #include "benthic/core/error.h"
 #include "benthic/geometry/ply.h"
 #include "vertex_columns.h"
@@ -30,7 +32,11 @@ void ReadFaces(const PlyElement& face, const std::string& path, TriangleMesh& me
     const std::uint32_t n = list.list_sizes[i];
     if (n < 3) throw BadInput(path + ": face " + std::to_string(i) + " has fewer than 3 vertices");
     const bool uv = texcoord != nullptr && texcoord->list_sizes[i] == 2 * n;
-    const auto corner = [&](std::uint32_t j) { return static_cast<int>(list.values[first + j]); };
+    // An index that is no int is -1: CheckTriangleMesh refuses it with the others out of range.
+    const auto corner = [&](std::uint32_t j) {
+      const double v = list.values[first + j];
+      return v >= 0 && v <= std::numeric_limits<int>::max() ? static_cast<int>(v) : -1;
+    };
     const auto uv_of = [&](std::uint32_t j) {
       return Eigen::Vector2f(texcoord->values[first_uv + 2 * j], texcoord->values[first_uv + 2 * j + 1]);
     };

@@ -123,6 +123,15 @@ std::vector<Reconstruction> Map(const SfmInput& input, const SfmOptions& o,
   return models;
 }
 
+// The image each point colour is read from: the colour-corrected copy where there is one.
+std::map<ImageId, std::string> ColourSources(const Project& project) {
+  std::map<ImageId, std::string> paths = project.VariantPaths("colour");
+  for (const ImageRow& image : project.Db().ReadImages()) {
+    paths.emplace(image.image_id, project.ImagePath(image));
+  }
+  return paths;
+}
+
 // Checks that sparse/ may be written (and replaced with --force); writes nothing.
 std::string CheckSparseFolder(const SfmOptions& o, const Project& project, bool force) {
   const std::string sparse = (fs::path(project.Dir()) / "sparse").string();
@@ -142,14 +151,24 @@ std::string CheckSparseFolder(const SfmOptions& o, const Project& project, bool 
 
 }  // namespace
 
-std::string SfmInputsDigest(const Database& db, const std::string& mode) {
+std::string SfmInputsDigest(const SfmOptions& o, const Project& project) {
+  const Database& db = project.Db();
   Digest digest;
-  digest.Update(mode);
+  digest.Update(o.import_colmap.empty() ? ModeOf(o, project) : "imported");
   for (const auto& [id, rows] : db.ReadKeypointCounts()) {
     digest.Update(id.value);
     digest.Update(std::int64_t{rows});
   }
   for (const std::int64_t pair : db.ReadTwoViewGeometryPairIds()) digest.Update(pair);
+  if (!o.import_colmap.empty()) {
+    std::error_code error;
+    for (const auto& entry : fs::directory_iterator(o.import_colmap, error)) {
+      if (entry.is_regular_file()) digest.UpdateFileStamp(entry.path().string());
+    }
+  }
+  if (o.colours) {  // the images the points' colours come from
+    for (const auto& [id, path] : ColourSources(project)) digest.UpdateFileStamp(path);
+  }
   return digest.Hex();
 }
 
@@ -170,11 +189,10 @@ SfmSummary RunSfm(const SfmOptions& o, const ToolContext& tool) {
     CheckInput(*input, db.Path());
     summary.input_frames = static_cast<int>(input->frames.size());
   }
-  RecordStageRun(db, tool.run, SfmInputsDigest(db, summary.mode), [&](StageRunId) {
+  RecordStageRun(db, tool.run, SfmInputsDigest(o, project), [&](StageRunId) {
     if (input) models = Map(*input, o, tool, summary);
     if (o.colours) {
-      std::map<ImageId, std::string> paths = project.VariantPaths("colour");
-      for (const ImageRow& image : db.ReadImages()) paths.emplace(image.image_id, project.ImagePath(image));
+      const std::map<ImageId, std::string> paths = ColourSources(project);
       for (Reconstruction& model : models) ColourPoints(model, paths, tool.progress);
     }
     summary.statistics = ComputeStatistics(models.front());

@@ -48,6 +48,21 @@ std::string SectionMessage(OptionRegistry& registry, const std::string& path) {
   return "";
 }
 
+TEST(ConfigSections, ATopLevelValueTheOwnSectionReplacesIsNotJudged) {
+  // `mode: medium` may suit another stage; this tool's own section sets its own mode.
+  ScratchDir dir;
+  WriteTextFile(dir / "c.yml", "mode: medium\nsfm:\n  mode: slow\n");
+  Fixture f;
+  f.registry.ApplyYamlFile(dir / "c.yml", "sfm");
+  EXPECT_EQ(f.options.mode, "slow");
+  // Left in place, it is refused, naming the file and key.
+  WriteTextFile(dir / "d.yml", "mode: medium\nsfm:\n  ratio: 2\n");
+  Fixture g;
+  const std::string message = SectionMessage(g.registry, dir / "d.yml");
+  EXPECT_NE(message.find("d.yml"), std::string::npos) << message;
+  EXPECT_NE(message.find("'mode'"), std::string::npos) << message;
+}
+
 TEST(ConfigSections, OwnSectionWinsOverTopLevel) {
   ScratchDir dir;
   WriteTextFile(dir / "c.yml",

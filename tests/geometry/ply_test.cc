@@ -6,6 +6,8 @@
 #include <gtest/gtest.h>
 
 #include <bit>
+#include <cmath>
+#include <filesystem>
 #include <cstring>
 
 #include "benthic/core/error.h"
@@ -113,6 +115,31 @@ TEST(Ply, ColumnsThatDoNotMatchTheCountAreABug) {
   e.count = 2;
   EXPECT_THROW(e.AddScalar("x", PlyType::kFloat32, {1}), InternalError);
   EXPECT_THROW(e.AddList("l", PlyType::kUint8, PlyType::kInt32, {1}, {1}), InternalError);
+}
+
+TEST(Ply, WhatTheFileCannotSayIsABug) {
+  ScratchDir dir;
+  PlyData long_list;
+  PlyElement& e = long_list.elements.emplace_back();
+  e.name = "face";
+  e.count = 1;
+  e.AddList("vertex_indices", PlyType::kUint8, PlyType::kInt32, {300}, std::vector<double>(300, 1));
+  EXPECT_THROW(WritePly(dir / "l.ply", long_list), InternalError);
+  PlyData nan;
+  PlyElement& v = nan.elements.emplace_back();
+  v.name = "vertex";
+  v.count = 1;
+  v.AddScalar("red", PlyType::kUint8, {std::nan("")});
+  EXPECT_THROW(WritePly(dir / "n.ply", nan), InternalError);
+  EXPECT_FALSE(std::filesystem::exists(dir / "l.ply") || std::filesystem::exists(dir / "n.ply"));
+}
+
+TEST(Ply, AHugeCountInTheHeaderIsATruncatedFile) {
+  ScratchDir dir;
+  WriteTextFile(dir / "h.ply", "ply\nformat binary_little_endian 1.0\nelement junk 4000000000000\n"
+                               "property double a\nend_header\n" + std::string(16, '\0'));
+  EXPECT_THAT(BadInputMessage([&] { ReadPly(dir / "h.ply"); }),
+              AllOf(HasSubstr("h.ply"), HasSubstr("ends early")));
 }
 
 TEST(Ply, BadFilesAreRefusedNamingTheFile) {

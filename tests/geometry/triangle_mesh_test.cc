@@ -89,6 +89,20 @@ TEST(TriangleMesh, ObjCornersNegativeIndicesAndMissingMaterialFile) {
   EXPECT_TRUE(m.materials[0].diffuse_map.empty());
 }
 
+TEST(TriangleMesh, ObjCommentsWindowsLineEndsAndShortTextureCoordinates) {
+  ScratchDir dir;
+  WriteTextFile(dir / "w.mtl", "newmtl skin\r\nmap_Kd skin.png\r\n");
+  WriteTextFile(dir / "w.obj", "mtllib w.mtl\r\nv 0 0 0 # the origin\r\nv 1 0 0\r\nv 0 1 0\r\n"
+                               "vt 0.5\r\nvt 1 1\r\nvt 0 1 0\r\nusemtl skin\r\nf 1/1 2/2 3/3\r\n");
+  const TriangleMesh m = ReadObj(dir / "w.obj");
+  ASSERT_EQ(m.vertices.size(), 3u);
+  ASSERT_TRUE(m.HasUvs());
+  EXPECT_EQ(m.uvs[0], Eigen::Vector2f(0.5f, 0));
+  ASSERT_EQ(m.materials.size(), 1u);
+  EXPECT_EQ(m.materials[0].name, "skin");
+  EXPECT_EQ(m.materials[0].diffuse_map, "skin.png");
+}
+
 TEST(TriangleMesh, ObjTextureCoordinatesThatAreNotThereLeaveTheMeshUntextured) {
   ScratchDir dir;
   WriteTextFile(dir / "t.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nf 1/1 2/4 3/1\n");
@@ -116,6 +130,12 @@ TEST(TriangleMesh, BadFilesAreRefusedNamingTheFileAndLine) {
                                "property float y\nproperty float z\nelement face 1\n"
                                "property list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n"
                                "0 1 0\n3 0 1 5\n");
+  WriteTextFile(dir / "huge.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n"
+                                  "property float y\nproperty float z\nelement face 1\n"
+                                  "property list uchar uint vertex_indices\nend_header\n0 0 0\n"
+                                  "1 0 0\n0 1 0\n3 0 1 4000000000\n");
+  EXPECT_THAT(BadInputMessage([&] { ReadMeshPly(dir / "huge.ply"); }),
+              AllOf(HasSubstr("huge.ply"), HasSubstr("triangle 0 refers to a vertex that does not exist")));
   WriteTextFile(dir / "two.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n"
                                  "property float y\nproperty float z\nelement face 1\n"
                                  "property list uchar int vertex_indices\nend_header\n0 0 0\n"

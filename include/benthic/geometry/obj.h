@@ -2,7 +2,8 @@
 // Wavefront OBJ meshes with their MTL materials: what benthic-texture writes and what any
 // mesh tool reads.
 //
-// Read: `v x y z [r g b]` (colours kept only when every vertex has them), `vt u v`,
+// Read (a '#' starts a comment; Windows line ends are fine): `v x y z [r g b]` (colours kept
+// only when every vertex has them), `vt u [v]`,
 // `f a b c ...` with corners `v`, `v/vt`, `v//vn` or `v/vt/vn` (1-based, or negative counting
 // back; polygons become fans of triangles), `mtllib FILE` (read relative to the OBJ: `newmtl
 // NAME` and `map_Kd IMAGE`) and `usemtl NAME`. Normals, groups and everything else are

@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "benthic/core/options.h"
+#include "benthic/core/project.h"
 #include "benthic/core/tool.h"
 #include "benthic/sfm/correspondences.h"
 #include "benthic/sfm/incremental_mapper.h"
@@ -50,8 +51,9 @@ struct SfmSummary {
 
 SfmSummary RunSfm(const SfmOptions& options, const ToolContext& context);
 
-// What an sfm run in `mode` (stereo, mono or imported) consumes: each image's keypoint count and
-// the verified pairs (core/stage_run.h).
-std::string SfmInputsDigest(const Database& db, const std::string& mode);
+// What an sfm run consumes: the mode (stereo, mono or imported), each image's keypoint count,
+// the verified pairs, the files of the COLMAP model it imports (path, size, modification time)
+// and, with --colours, the images the points' colours come from (core/stage_run.h).
+std::string SfmInputsDigest(const SfmOptions& options, const Project& project);
 
 }  // namespace benthic
