@@ -40,7 +40,16 @@ StereoGeometry::StereoGeometry(const StereoRig& rig) : rig_(rig) {
 
 RectifiedPoint StereoGeometry::Rectify(const Camera& camera, const Eigen::Matrix3d& rect_from_camera,
                                        const Eigen::Vector2d& pixel) const {
-  const Eigen::Vector3d ray = rect_from_camera * CameraRayFromImage(camera, pixel);
+  return RectifyRay(rect_from_camera * CameraRayFromImage(camera, pixel));
+}
+
+RectifiedPoint StereoGeometry::RectifyLeftRay(const Eigen::Vector3d& ray, double* rectified_z) const {
+  const Eigen::Vector3d rectified = left_rect_from_camera_ * (ray / ray.z());
+  if (rectified_z != nullptr) *rectified_z = rectified.z();
+  return RectifyRay(rectified);
+}
+
+RectifiedPoint StereoGeometry::RectifyRay(const Eigen::Vector3d& ray) const {
   const double u = focal_px_ * ray.x() / ray.z() + cx_;
   const double v = focal_px_ * ray.y() / ray.z() + cy_;
   RectifiedPoint p;

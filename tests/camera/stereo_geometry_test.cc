@@ -42,5 +42,24 @@ TEST(StereoGeometry, DepthIsExactForAParallelRig) {
   }
 }
 
+// A left ray's rectified position is its pixel's, and the disparity of a point with its
+// rectified depth gives back its left-camera depth exactly (what dense stereo relies on).
+void ExpectRaysGiveLeftDepths(const StereoRig& rig) {
+  const StereoGeometry g(rig);
+  for (const auto& p : PointsInView(rig, 100, 0.5, 4.0, 3)) {
+    double rectified_z = 0;
+    const RectifiedPoint a = g.RectifyLeftRay(p, &rectified_z);
+    const RectifiedPoint b = g.RectifyLeft(ImageFromCamera(rig.left, p));
+    EXPECT_NEAR(a.row, b.row, 1e-3);
+    EXPECT_NEAR(a.column, b.column, 1e-3);
+    const RectifiedPoint r = g.RectifyRight(ImageFromCamera(rig.right, rig.right_from_left * p));
+    const double rectified_depth = g.DepthFromDisparity(a.column - r.column);
+    EXPECT_NEAR(rectified_depth / rectified_z, p.z(), 1e-4 * p.z());
+  }
+}
+
+TEST(StereoGeometry, LeftRaysGiveLeftDepthsHorizontal) { ExpectRaysGiveLeftDepths(TestRig(false)); }
+TEST(StereoGeometry, LeftRaysGiveLeftDepthsVertical) { ExpectRaysGiveLeftDepths(TestRig(true)); }
+
 }  // namespace
 }  // namespace benthic

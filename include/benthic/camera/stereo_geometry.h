@@ -35,6 +35,10 @@ class StereoGeometry {
   // The rectified position of a pixel (COLMAP convention) of the left or right image.
   RectifiedPoint RectifyLeft(const Eigen::Vector2d& pixel) const;
   RectifiedPoint RectifyRight(const Eigen::Vector2d& pixel) const;
+  // The rectified position of a ray in left camera coordinates (any length, z > 0), and the
+  // rectified depth of the ray's point at z = 1 (`rectified_z`), so that the point at rectified
+  // depth Z lies at left-camera depth Z / rectified_z. Dense stereo maps its depths with it.
+  RectifiedPoint RectifyLeftRay(const Eigen::Vector3d& ray, double* rectified_z = nullptr) const;
   // The pixel (COLMAP convention) of the left or right image at a rectified position.
   Eigen::Vector2d LeftPixel(double row, double column) const;
   Eigen::Vector2d RightPixel(double row, double column) const;
@@ -50,6 +54,7 @@ class StereoGeometry {
  private:
   RectifiedPoint Rectify(const Camera& camera, const Eigen::Matrix3d& rectify_from_camera,
                          const Eigen::Vector2d& pixel) const;
+  RectifiedPoint RectifyRay(const Eigen::Vector3d& ray_in_rectified_frame) const;
   Eigen::Vector2d Unrectify(const Camera& camera, const Eigen::Matrix3d& rectify_from_camera,
                             double row, double column) const;
 
