@@ -64,9 +64,17 @@ std::optional<StageRunRow> LastSuccessfulRun(const Database& db, const std::stri
 
 bool IsUpToDate(const StageRunRow& last, const std::string& options_json,
                 const std::string& inputs_digest) {
-  return last.outcome == "success" && last.inputs_digest == inputs_digest &&
-         last.benthic_version == kVersion &&
-         StageOptions(last.options_json) == StageOptions(options_json);
+  return last.outcome == "success" && SameWork(last, options_json, inputs_digest, {});
+}
+
+bool SameWork(const StageRunRow& earlier, const std::string& options_json,
+              const std::string& inputs_digest, const std::vector<std::string>& ignored) {
+  nlohmann::json a = StageOptions(earlier.options_json), b = StageOptions(options_json);
+  for (const std::string& name : ignored) {
+    if (a.is_object()) a.erase(name);
+    if (b.is_object()) b.erase(name);
+  }
+  return earlier.inputs_digest == inputs_digest && earlier.benthic_version == kVersion && a == b;
 }
 
 }  // namespace benthic

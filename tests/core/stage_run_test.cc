@@ -80,5 +80,18 @@ TEST(StageRun, UpToDateOnlyWithTheSameStageOptionsInputsAndVersion) {
   EXPECT_FALSE(IsUpToDate(older, options, "d1"));
 }
 
+TEST(StageRun, SameWorkIgnoresTheNamedOptionsAndTheOutcome) {
+  StageRunRow killed;
+  killed.outcome = "running";  // a killed run: its finished items still count
+  killed.options_json = R"({"image-range":"0:4","window":5,"threads":2})";
+  killed.inputs_digest = "d1";
+  killed.benthic_version = kVersion;
+  EXPECT_TRUE(SameWork(killed, R"({"image-range":"4:8","window":5})", "d1", {"image-range"}));
+  EXPECT_FALSE(SameWork(killed, R"({"image-range":"4:8","window":5})", "d1", {}));
+  EXPECT_FALSE(SameWork(killed, R"({"image-range":"0:4","window":7})", "d1", {"image-range"}));
+  EXPECT_FALSE(SameWork(killed, R"({"image-range":"0:4","window":5})", "d2", {"image-range"}));
+  EXPECT_FALSE(IsUpToDate(killed, R"({"image-range":"0:4","window":5})", "d1"));
+}
+
 }  // namespace
 }  // namespace benthic

@@ -17,6 +17,7 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "benthic/core/database.h"
 #include "benthic/core/error.h"
@@ -38,5 +39,12 @@ std::optional<StageRunRow> LastSuccessfulRun(const Database& db, const std::stri
 // digest and the same benthic version: running the stage again would redo the same work.
 bool IsUpToDate(const StageRunRow& last, const std::string& options_json,
                 const std::string& inputs_digest);
+
+// True when `earlier` (whatever its outcome: a killed run's finished parts count) ran with the
+// same stage options, less `ignored` (options that select which items a run does, not how, e.g.
+// benthic-mvs's --image-range), the same inputs digest and the same benthic version: an item it
+// wrote is what this run would write.
+bool SameWork(const StageRunRow& earlier, const std::string& options_json,
+              const std::string& inputs_digest, const std::vector<std::string>& ignored);
 
 }  // namespace benthic
