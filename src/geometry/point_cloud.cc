@@ -1,6 +1,8 @@
 // Point clouds: the PLY file and COLMAP's visibility file (point_cloud.h).
 #include "benthic/geometry/point_cloud.h"
 
+#include <algorithm>
+
 #include <bit>
 #include <cstring>
 #include <fstream>
@@ -90,6 +92,11 @@ void WritePointCloud(const std::string& path, const PointCloud& cloud,
   if (cloud.HasColours()) AddColours(vertex, cloud.colours);
   if (cloud.HasScales()) AddFloatColumn(vertex, "scale", cloud.scales);
   if (cloud.HasConfidences()) AddFloatColumn(vertex, "confidence", cloud.confidences);
+  if (cloud.HasViews()) {  // the count only: the visibility file holds which images
+    std::vector<double> views(cloud.size());
+    for (std::size_t i = 0; i < cloud.size(); ++i) views[i] = static_cast<double>(std::min<std::size_t>(cloud.Views(i).size(), 65535));
+    vertex.AddScalar("views", PlyType::kUint16, std::move(views));
+  }
   WritePly(path, ply);
 }
 

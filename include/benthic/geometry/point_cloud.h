@@ -5,7 +5,9 @@
 // PLY: the element `vertex` with `x y z` (written as float, read as any type), and, each only
 // when present: `nx ny nz` (float), `red green blue` (uchar 0..255; float 0..1 is read too),
 // `scale` (float, metres: the sample's footprint on the surface; MVE's name `value` is read
-// too) and `confidence` (float). Other elements and properties are ignored on reading.
+// too), `confidence` (float) and, for a cloud with views, `views` (ushort: how many images see
+// the point; written for viewers and scripts, not read back: the visibility file says which).
+// Other elements and properties are ignored on reading.
 //
 // Visibility file (COLMAP's fused.ply.vis), little-endian binary: uint64 number of points, then
 // per point uint32 number of images and that many uint32 image indices. The indices are those
