@@ -17,3 +17,7 @@ benthic_warnings(bench_eval)
 add_executable(bench_sfm sfm/bench_sfm.cc)
 target_link_libraries(bench_sfm PRIVATE benthic::eval benthic::camera)
 benthic_warnings(bench_sfm)
+
+add_executable(bench_mvs mvs/bench_mvs.cc)
+target_link_libraries(bench_mvs PRIVATE benthic::mvs)
+benthic_warnings(bench_mvs)

@@ -1,0 +1,6 @@
+benthic_module(mvs
+  SOURCES depth_accuracy.cc dense_image.cc dense_layout.cc dense_steps.cc depth_filter.cc depth_normals.cc fusion.cc
+          mvs_options.cc run_mvs.cc stereo_engine.cc workspace.cc
+  PUBLIC_DEPS benthic::core benthic::geometry benthic::camera benthic::image benthic::model
+              Eigen3::Eigen
+  PRIVATE_DEPS opencv_core opencv_imgproc opencv_calib3d TBB::tbb)

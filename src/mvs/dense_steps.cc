@@ -1,0 +1,196 @@
+#include "dense_steps.h"
+
+#include <filesystem>
+
+#include "benthic/core/error.h"
+#include "benthic/core/logging.h"
+#include "benthic/core/stage_run.h"
+#include "benthic/image/colmap_depth_map.h"
+#include "benthic/image/image.h"
+#include "lru_cache.h"
+
+namespace fs = std::filesystem;
+
+namespace benthic {
+namespace {
+
+constexpr const char* kRaw = "depth-raw";
+constexpr const char* kFiltered = "depth";
+// Options that choose which maps a run computes, not how: a map of another range is reused.
+const std::vector<std::string> kSelectionOptions = {"image-range"};
+
+// `path`, with its folder made.
+const std::string& Prepared(const std::string& path) {
+  fs::create_directories(fs::path(path).parent_path());
+  return path;
+}
+
+std::shared_ptr<const DepthMap> LoadMap(const std::string& path) {
+  return std::make_shared<const DepthMap>(ReadDepthMap(path));
+}
+
+}  // namespace
+
+DenseSteps::DenseSteps(Project& project, const MvsOptions& options, const ToolContext& tool)
+    : layout(project.Dir()), project_(project), o_(options), tool_(tool) {}
+
+void DenseSteps::Begin(StageRunId run, const std::string& inputs_digest) {
+  run_ = run;
+  digest_ = inputs_digest;
+  for (StageRunRow& row : project_.Db().ReadStageRuns()) runs_[row.run_id] = std::move(row);
+  for (const char* variant : {kRaw, kFiltered}) {
+    for (const ImageVariantRow& row : project_.Db().ReadImageVariants(variant)) {
+      variants_[variant][row.image_id] = row;
+    }
+  }
+  for (std::size_t r = 0; r < references.size(); ++r) position_[references[r]] = r;
+  neighbours_.assign(references.size(), {});
+  std::vector<std::vector<int>> sources(references.size());
+  for (std::size_t r = 0; r < references.size(); ++r) {
+    // Enough candidates that `neighbours` of them are references (a stereo partner is not).
+    sources[r] = SelectNeighbours(input, references[r], 2 * o_.neighbours + 1, o_.min_angle_deg);
+    for (const int v : sources[r]) {
+      if (position_.count(v) > 0 && static_cast<int>(neighbours_[r].size()) < o_.neighbours) {
+        neighbours_[r].push_back(v);
+      }
+    }
+    if (sources[r].size() > static_cast<std::size_t>(o_.neighbours)) sources[r].resize(o_.neighbours);
+  }
+  WriteDenseModel(layout, input, references, sources);
+}
+
+bool DenseSteps::Done(const char* variant, int view) const {
+  const DenseView& v = input.views[view];
+  const auto rows = variants_.find(variant);
+  if (rows == variants_.end()) return false;
+  const auto row = rows->second.find(v.image_id);
+  if (row == rows->second.end()) return false;
+  if (!fs::is_regular_file(fs::path(project_.Dir()) / row->second.path)) return false;
+  if (row->second.run_id == run_) return true;
+  if (tool_.common.force) return false;
+  const auto earlier = runs_.find(row->second.run_id);
+  return earlier != runs_.end() &&
+         SameWork(earlier->second, tool_.run.options_json, digest_, kSelectionOptions);
+}
+
+void DenseSteps::Record(const char* variant, int view, const std::string& path) {
+  const ImageVariantRow row{input.views[view].image_id, variant, layout.Relative(path), run_};
+  project_.Db().SetImageVariant(row);
+  variants_[variant][row.image_id] = row;
+}
+
+DepthMap DenseSteps::ComputeOne(int view) {
+  const DenseView& ref = input.views[view];
+  const RgbImage image = ReadViewImage(ref);
+  WriteRgb8(Prepared(layout.Image(ref.name)), UndistortImage(image, ref.source_camera, ref.camera));
+  const DepthRange range = ViewDepthRange(ref, o_.range_margin, fallback);
+  if (!range.from_points) {
+    spdlog::warn("mvs: {} sees too few sparse points; searching the survey's depths {:.3f} to "
+                 "{:.3f} m", ref.name, range.min, range.max);
+  }
+  if (engine != "stereo") {
+    throw BadInput(input.sparse_dir + ": a mono model needs the patchmatch engine, which this "
+                   "build does not have yet");
+  }
+  const DenseView& partner = input.views[ref.partner];
+  const RgbImage right = ReadViewImage(partner);
+  WriteRgb8(Prepared(layout.Image(partner.name)), UndistortImage(right, partner.source_camera, partner.camera));
+  return StereoDepthMap({&ref, &partner, &image, &right, range}, o_.stereo);
+}
+
+void DenseSteps::ComputeDepthMaps(int first, int end, MvsSummary& summary) {
+  Progress progress(tool_.progress, "mvs", "depth maps", static_cast<std::size_t>(end - first));
+  for (int r = first; r < end; ++r) {
+    const int view = references[r];
+    if (Done(kRaw, view)) {
+      ++summary.reused;
+    } else {
+      const std::string path = layout.RawDepth(input.views[view].name);
+      WriteDepthMap(Prepared(path), ComputeOne(view));
+      Record(kRaw, view, path);
+      ++summary.computed;
+    }
+    progress.Advance();
+  }
+  if (summary.reused > 0) {
+    spdlog::info("mvs: {} depth map(s) of an earlier run with the same options and inputs reused "
+                 "(--force redoes them)", summary.reused);
+  }
+}
+
+bool DenseSteps::FilterDepthMaps(int first, int end, MvsSummary& summary) {
+  for (int r = first; r < end; ++r) {
+    for (const int v : neighbours_[r]) {
+      if (!Done(kRaw, v)) {
+        spdlog::info("mvs: the multi-view check waits for {}'s depth map (another --image-range)",
+                     input.views[v].name);
+        return false;
+      }
+    }
+  }
+  LruCache<DepthMap> raw([&](int v) { return LoadMap(layout.RawDepth(input.views[v].name)); },
+                         static_cast<std::size_t>(2 * o_.neighbours + 2));
+  Progress progress(tool_.progress, "mvs", "multi-view check", static_cast<std::size_t>(end - first));
+  for (int r = first; r < end; ++r) {
+    const int view = references[r];
+    const DenseView& v = input.views[view];
+    if (Done(kFiltered, view) && Done(kRaw, view)) {
+      progress.Advance();
+      continue;
+    }
+    std::vector<std::shared_ptr<const DepthMap>> held;
+    std::vector<NeighbourMap> neighbours;
+    for (const int n : neighbours_[r]) {
+      held.push_back(raw.Get(n));
+      neighbours.emplace_back(&input.views[n], held.back().get());
+    }
+    DepthMap map = *raw.Get(view);
+    const DepthFilterCounts counts = FilterDepthMap(map, v, neighbours, o_.filter);
+    summary.raw_pixels += counts.before;
+    summary.filtered_pixels += counts.after;
+    spdlog::debug("mvs: {}: {} depths, {} contradicted, {} unsupported, {} too deep, {} kept",
+                  v.name, counts.before, counts.contradicted, counts.unsupported, counts.too_deep,
+                  counts.after);
+    WriteColmapDepthMap(Prepared(layout.ColmapDepth(v.name)), map);
+    WriteColmapNormalMap(Prepared(layout.ColmapNormal(v.name)), map);
+    const std::string path = layout.Depth(v.name);
+    WriteDepthMap(Prepared(path), map);
+    Record(kFiltered, view, path);
+    progress.Advance();
+  }
+  return true;
+}
+
+bool DenseSteps::Fuse(MvsSummary& summary) {
+  for (const int view : references) {
+    if (!Done(kFiltered, view)) return false;
+  }
+  std::vector<FusionView> order;
+  for (std::size_t r = 0; r < references.size(); ++r) {
+    FusionView f;
+    f.view = references[r];
+    f.neighbours = neighbours_[r];
+    f.images.push_back(static_cast<std::uint32_t>(f.view));
+    const int partner = input.views[f.view].partner;
+    if (engine == "stereo" && partner >= 0) f.images.push_back(static_cast<std::uint32_t>(partner));
+    order.push_back(std::move(f));
+  }
+  const ViewLoader load = [&](int v) {
+    auto loaded = std::make_shared<LoadedView>();
+    loaded->map = ReadDepthMap(layout.Depth(input.views[v].name));
+    const Image image = ReadImage(layout.Image(input.views[v].name));
+    loaded->image = {image.Width(), image.Height(), {}};
+    loaded->image.pixels.resize(3 * static_cast<std::size_t>(image.Width()) * image.Height());
+    for (std::size_t i = 0; i < loaded->image.pixels.size(); ++i) {
+      loaded->image.pixels[i] = image.Pixels()[(i / 3) * image.Channels() + (image.Channels() >= 3 ? i % 3 : 0)];
+    }
+    return std::shared_ptr<const LoadedView>(loaded);
+  };
+  PointCloud cloud =
+      FuseDepthMaps(input.views, order, load, o_.fusion, tool_.progress, &summary.fusion);
+  WritePointCloud(layout.Fused(), cloud, {"benthic-mvs " + engine + " engine"});
+  WriteVisibility(layout.FusedVisibility(), cloud);
+  return true;
+}
+
+}  // namespace benthic

@@ -1,0 +1,49 @@
+#pragma once
+// The steps of one benthic-mvs run (mvs.h) over the state they share: the input, the reference
+// views and their neighbours, and which depth maps are done.
+#include <map>
+#include <string>
+#include <vector>
+
+#include "benthic/core/project.h"
+#include "benthic/core/tool.h"
+#include "benthic/mvs/mvs.h"
+#include "dense_layout.h"
+
+namespace benthic {
+
+class DenseSteps {
+ public:
+  DenseSteps(Project& project, const MvsOptions& options, const ToolContext& tool);
+
+  DenseInput input;
+  std::string engine;
+  std::vector<int> references;  // views that get a depth map
+  DepthRange fallback;          // for views that see too few sparse points
+  DenseLayout layout;
+
+  // Chooses the neighbours and writes the workspace's model and configuration files.
+  void Begin(StageRunId run, const std::string& inputs_digest);
+  // Steps 2 to 4 of mvs.h for the references [first, end); filtering and fusion return false
+  // when maps they need (other image ranges') are missing.
+  void ComputeDepthMaps(int first, int end, MvsSummary& summary);
+  bool FilterDepthMaps(int first, int end, MvsSummary& summary);
+  bool Fuse(MvsSummary& summary);
+
+ private:
+  bool Done(const char* variant, int view) const;
+  void Record(const char* variant, int view, const std::string& path);
+  DepthMap ComputeOne(int view);
+
+  Project& project_;
+  const MvsOptions& o_;
+  const ToolContext& tool_;
+  StageRunId run_;
+  std::string digest_;
+  std::map<StageRunId, StageRunRow> runs_;
+  std::map<std::string, std::map<ImageId, ImageVariantRow>> variants_;
+  std::vector<std::vector<int>> neighbours_;  // per reference position: reference views
+  std::map<int, std::size_t> position_;       // view -> its position in references
+};
+
+}  // namespace benthic
