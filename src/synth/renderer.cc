@@ -105,7 +105,7 @@ void Renderer::Irradiance(const ViewState& v, const SurfaceHit* hits, int count,
   const auto add_visible = [&] {
     bool blocked[kPacket] = {};
     if (s.shadows) {
-      OccludedPacket(from, direction, shadow_length, paths, blocked);
+      caster_.OccludedPacket(from, direction, shadow_length, paths, blocked);
       *rays += paths;
     }
     for (int i = 0; i < paths; ++i) {
@@ -175,13 +175,14 @@ void Renderer::ShadeCentres(const ViewState& v, Span* span, RenderedView* view,
   // surface as observed = albedo * gain + offset.
   Eigen::Vector3d from[kPacket], direction[kPacket];
   for (int k = 0; k < count; ++k) v.WorldRay(v.grid.Centre(x0 + k, y), &from[k], &direction[k]);
-  CastPacket(from, direction, count, centre, true);
+  std::optional<RayHit> hits[kPacket];
+  caster_.CastPacket(from, direction, count, hits, true);
   *rays += count;
   SurfaceHit lit[kSpan];
   int lit_pixel[kSpan], lit_count = 0;
   for (int k = 0; k < count; ++k) {
-    if (!centre[k]) continue;
-    centre[k] = WithNormal(*centre[k]);
+    if (!hits[k]) continue;
+    centre[k] = WithNormal(*hits[k]);
     lit[lit_count] = *centre[k];
     lit_pixel[lit_count++] = k;
   }
@@ -237,8 +238,8 @@ void Renderer::SampleSpan(const ViewState& v, Span* span, std::uint64_t* rays) c
         }
       }
     }
-    std::optional<SurfaceHit> hits[kPacket];
-    CastPacket(from, direction, rays_here, hits, false);
+    std::optional<RayHit> hits[kPacket];
+    caster_.CastPacket(from, direction, rays_here, hits, false);
     *rays += rays_here;
     Rgb albedo[kPacket], radiance[kPacket];
     ShadeSamples(v, *span, hits, pixel_of, rays_here, albedo, radiance, rays);
@@ -255,7 +256,7 @@ void Renderer::SampleSpan(const ViewState& v, Span* span, std::uint64_t* rays) c
 }
 
 void Renderer::ShadeSamples(const ViewState& v, const Span& span,
-                            const std::optional<SurfaceHit>* hits, const int* pixel_of, int count,
+                            const std::optional<RayHit>* hits, const int* pixel_of, int count,
                             Rgb* albedo, Rgb* radiance, std::uint64_t* rays) const {
   const RenderSettings& s = v.settings;
   SurfaceHit edges[kPacket];
@@ -265,7 +266,7 @@ void Renderer::ShadeSamples(const ViewState& v, const Span& span,
     albedo[i] = {0, 0, 0};
     radiance[i] = s.water.backscatter;
     if (!hits[i]) continue;
-    const SurfaceHit& hit = *hits[i];
+    const RayHit& hit = *hits[i];
     albedo[i] = albedo_.At(hit.point.x(), hit.point.y());
     if (span.centre[k] && std::abs(hit.distance - span.centre[k]->distance) < kEdge) {
       for (int c = 0; c < 3; ++c) {

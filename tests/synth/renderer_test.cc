@@ -39,7 +39,9 @@ Rigid3d LookingDown(double distance) {
   return {q, -(q * Eigen::Vector3d(0, 0, distance))};
 }
 
-TEST(Renderer, CastHitsThePlaneWhereGeometrySays) {
+// The ray casting itself is geometry's (tests/geometry/ray_caster_test.cc); the renderer adds
+// the interpolated normal.
+TEST(Renderer, CastHitsThePlaneWhereGeometrySaysWithItsNormal) {
   const Plane plane(-0.3, 0.5);
   const Renderer renderer(plane.mesh, plane.albedo);
   const Eigen::Vector3d origin(0.1, 0.2, 1.0);
@@ -51,62 +53,6 @@ TEST(Renderer, CastHitsThePlaneWhereGeometrySays) {
   EXPECT_NEAR(hit->distance, (1.0 - plane_z) / -d.z(), 1e-12);
   EXPECT_NEAR(hit->normal.z(), 1.0, 1e-12);
   EXPECT_FALSE(renderer.Cast(origin, Eigen::Vector3d(0, 0, 1)).has_value());
-  EXPECT_TRUE(renderer.Occluded(origin, d, 10.0));
-  EXPECT_FALSE(renderer.Occluded(origin, d, 0.5 * hit->distance));
-}
-
-TEST(Renderer, PacketsAgreeWithSingleRays) {
-  // The plane at z = 0 and, above part of it, a small square at z = 0.5 that hides some rays.
-  Plane scene(0.0, 0.5);
-  const auto base = static_cast<int>(scene.mesh.vertices.size());
-  for (const auto& v : {Eigen::Vector3f(-0.2f, -0.2f, 0.5f), Eigen::Vector3f(0.2f, -0.2f, 0.5f),
-                        Eigen::Vector3f(0.2f, 0.2f, 0.5f), Eigen::Vector3f(-0.2f, 0.2f, 0.5f)}) {
-    scene.mesh.vertices.push_back(v.cast<double>());
-    scene.mesh.normals.emplace_back(0, 0, 1);
-    scene.mesh.colours.emplace_back(0.5f, 0.5f, 0.5f);
-  }
-  scene.mesh.faces.emplace_back(base, base + 1, base + 2);
-  scene.mesh.faces.emplace_back(base, base + 2, base + 3);
-  const Renderer renderer(scene.mesh, scene.albedo);
-  // 16 rays from above, fanned out so that some hit the square, some the plane, some nothing.
-  Eigen::Vector3d origins[16], directions[16];
-  double lengths[16];
-  for (int i = 0; i < 16; ++i) {
-    origins[i] = Eigen::Vector3d(0.013 + 0.05 * (i % 4), -0.03 * (i / 4), 1.5);  // off the diagonals
-    directions[i] = Eigen::Vector3d(0.35 * (i % 4 - 1.5), 0.35 * (i / 4 - 1.5), -1).normalized();
-    if (i == 5) directions[i] = Eigen::Vector3d(0, 0, 1);  // upwards: no hit
-    lengths[i] = 1.2 + 0.1 * i;
-  }
-  for (int count : {1, 7, 16}) {
-    SCOPED_TRACE(count);
-    std::optional<SurfaceHit> exact[16], fast[16];
-    renderer.CastPacket(origins, directions, count, exact, true);
-    renderer.CastPacket(origins, directions, count, fast, false);
-    bool occluded[16];
-    renderer.OccludedPacket(origins, directions, lengths, count, occluded);
-    int hits = 0, on_square = 0, blocked = 0;
-    for (int i = 0; i < count; ++i) {
-      const auto single = renderer.Cast(origins[i], directions[i]);
-      ASSERT_EQ(single.has_value(), exact[i].has_value()) << "ray " << i;
-      ASSERT_EQ(single.has_value(), fast[i].has_value()) << "ray " << i;
-      EXPECT_EQ(occluded[i], renderer.Occluded(origins[i], directions[i], lengths[i])) << i;
-      blocked += occluded[i];
-      if (!single) continue;
-      ++hits;
-      on_square += single->point.z() > 0.25;
-      EXPECT_EQ(exact[i]->triangle, single->triangle);
-      EXPECT_EQ(exact[i]->distance, single->distance);  // the same double-precision refinement
-      EXPECT_NEAR(fast[i]->distance, single->distance, 1e-6 * single->distance);
-      EXPECT_LT((fast[i]->point - single->point).norm(), 1e-6);
-    }
-    if (count == 16) {  // the rays cover all the cases
-      EXPECT_GT(on_square, 0);
-      EXPECT_GT(hits - on_square, 0);
-      EXPECT_LT(hits, count);
-      EXPECT_GT(blocked, 0);
-      EXPECT_LT(blocked, count);
-    }
-  }
 }
 
 TEST(Renderer, WhitePlaneHasTheChannelRatiosOfTheWaterModel) {

@@ -23,16 +23,16 @@
 // depend on the number of threads. Sixteen neighbouring pixels are rendered together, so that
 // their centre, shadow and sample rays go to Embree as packets of 16.
 //
-// Sources: src/synth/ray_casting.cc (Renderer's Embree ray casting), renderer.cc (the image
-// formation above), sensor_response.h (the noise and the camera response).
-#include <embree3/rtcore.h>
-
+// Sources: geometry/ray_caster.h (the Embree ray casting), src/synth/ray_casting.cc (Renderer's
+// hits with interpolated normals), renderer.cc (the image formation above), sensor_response.h
+// (the noise and the camera response).
 #include <cstdint>
 #include <optional>
 #include <vector>
 
 #include "benthic/camera/flat_port.h"
 #include "benthic/camera/rig.h"
+#include "benthic/geometry/ray_caster.h"
 #include "benthic/synth/rig_preset.h"
 #include "benthic/synth/scene.h"
 #include "benthic/water/water.h"
@@ -61,11 +61,9 @@ struct RenderSettings {
   std::optional<FlatPort> port;
 };
 
-struct SurfaceHit {
-  double distance = 0;          // along the unit ray direction, metres
-  Eigen::Vector3d point;
-  Eigen::Vector3d normal{0, 0, 0};  // interpolated vertex normal, unit (zero: not computed)
-  unsigned int triangle = 0;
+// A ray's hit (geometry/ray_caster.h) with the surface's normal for shading.
+struct SurfaceHit : RayHit {
+  Eigen::Vector3d normal{0, 0, 0};  // interpolated vertex normal, unit
 };
 
 // One rendered view: 8-bit RGB (rows top to bottom) and, on request, the ground truth.
@@ -95,29 +93,19 @@ class RayGrid {
 
 class Renderer {
  public:
+  // Both are referenced, not copied: they must outlive the renderer.
   Renderer(const TriangleMesh& mesh, const AlbedoMap& albedo);
-  ~Renderer();
   Renderer(const Renderer&) = delete;
   Renderer& operator=(const Renderer&) = delete;
 
-  // The most rays CastPacket and OccludedPacket take at once (Embree's widest packet).
-  static constexpr int kPacket = 16;
+  // The most rays cast together (RayCaster's packets).
+  static constexpr int kPacket = RayCaster::kPacket;
 
+  // The first surface along a ray (refined in double precision), with its normal.
   std::optional<SurfaceHit> Cast(const Eigen::Vector3d& origin,
                                  const Eigen::Vector3d& unit_direction) const;
-  // Up to 16 rays at once (Embree's packet traversal). `exact`: the hit is refined in double
-  // precision like Cast(); otherwise its distance is Embree's (single precision, about 1e-7
-  // relative), enough to look up the albedo. These hits carry no normal (it is zero):
-  // WithNormal() adds it when a hit needs shading.
-  void CastPacket(const Eigen::Vector3d* origins, const Eigen::Vector3d* unit_directions,
-                  int count, std::optional<SurfaceHit>* hits, bool exact) const;
-  SurfaceHit WithNormal(const SurfaceHit& hit) const;
-  // True when a surface lies along the ray closer than `distance`.
-  bool Occluded(const Eigen::Vector3d& origin, const Eigen::Vector3d& unit_direction,
-                double distance) const;
-  // Occluded() for up to 16 rays at once.
-  void OccludedPacket(const Eigen::Vector3d* origins, const Eigen::Vector3d* unit_directions,
-                      const double* distances, int count, bool* occluded) const;
+  // A hit with the normal interpolated from the mesh's vertex normals at its point.
+  SurfaceHit WithNormal(const RayHit& hit) const;
 
   // `rays` must be RayGrid(camera) (built once per camera, reused for every view).
   RenderedView Render(const Camera& camera, const RayGrid& rays, const Rigid3d& cam_from_world,
@@ -140,20 +128,15 @@ class Renderer {
   // (b) for one packet of samples: each sample's albedo and radiance, with the gain and offset of
   // its pixel's centre, or shaded on its own at a depth edge (or a pixel whose centre misses).
   void ShadeSamples(const ViewState& view_state, const Span& span,
-                    const std::optional<SurfaceHit>* hits, const int* pixel_of, int count,
+                    const std::optional<RayHit>* hits, const int* pixel_of, int count,
                     Rgb* albedo, Rgb* radiance, std::uint64_t* rays) const;
   // The light reaching each surface point from the visible lights, per channel:
   // sum of I * cos^m(beam) * max(0, n . l) / r^2 * T_c(r).
   void Irradiance(const ViewState& view_state, const SurfaceHit* hits, int count, Rgb* irradiance,
                   std::uint64_t* rays) const;
-  // The exact hit of a ray on triangle `triangle` (double precision), with the normal on request.
-  SurfaceHit Refine(const Eigen::Vector3d& origin, const Eigen::Vector3d& d, unsigned triangle,
-                    double embree_distance, bool with_normal) const;
 
-  const TriangleMesh& mesh_;
+  RayCaster caster_;  // the scene's mesh
   const AlbedoMap& albedo_;
-  RTCDevice device_ = nullptr;
-  RTCScene scene_ = nullptr;
 };
 
 // The exposure that makes a surface of reflectance `albedo` under the rig centre, `distance`
