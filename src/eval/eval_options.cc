@@ -40,6 +40,11 @@ void EvalOptions::Register(OptionRegistry& r) {
   r.Add("gt-poses", &gt_poses, "benthic-synth poses.txt; default: poses.txt beside --gt");
   r.Add("gt-rig", &gt_rig, "the true stereo calibration, for the right images' poses; default: "
                            "true_calibration.yaml beside --gt");
+  r.Add("gt-visible", &gt_visible,
+        "also report completeness and F-scores over the ground-truth surface seen by at least 2 "
+        "of the survey's cameras (left and right of every frame, from --gt-poses and --gt-rig, "
+        "by ray casting), besides the whole mesh's; off by default because it needs the "
+        "survey's true poses and calibration, which a ground-truth mesh alone does not have");
   r.Add("heatmap-size", &heatmap_size, "pixels along the heatmap's longer side").Range(64, 8192);
   r.Add("bins", &bins, "histogram bars between 0 and --clip (one more for larger errors)")
       .Range(1, 1000);

@@ -12,6 +12,7 @@
 #include "benthic/eval/eval.h"
 #include "benthic/eval/report.h"
 #include "benthic/eval/sampling.h"
+#include "benthic/eval/visibility.h"
 
 namespace fs = std::filesystem;
 
@@ -37,6 +38,8 @@ struct Inputs {
   Model model, gt;
   std::vector<PosePair> poses;  // matched cameras; empty when either side has none
   std::string model_poses, gt_poses;  // where they came from ("" when absent)
+  std::vector<SurveyCamera> survey_cameras;  // --gt-visible: the survey's true cameras
+  std::string visible_poses, visible_rig;    // and the files they came from
 };
 
 // `given`, or the file `name` beside `neighbour` when it exists, or "".
@@ -45,6 +48,32 @@ std::string GivenOrBeside(const std::string& given, const std::string& neighbour
   if (!given.empty()) return given;
   const fs::path beside = fs::path(neighbour).parent_path() / name;
   return fs::exists(beside) ? beside.string() : "";
+}
+
+// --gt-visible's cameras, from the true poses and calibration beside the ground truth (or
+// given), which must exist.
+void ReadSurveyCameras(const EvalOptions& o, const std::string& poses, const std::string& rig,
+                       Inputs& in) {
+  const fs::path dir = fs::path(o.gt).parent_path();
+  if (poses.empty()) {
+    throw BadInput("--gt-visible needs the survey's true poses: --gt-poses is not given and " +
+                   (dir / "poses.txt").string() + " does not exist");
+  }
+  if (rig.empty()) {
+    throw BadInput("--gt-visible needs the survey's true calibration: --gt-rig is not given "
+                   "and " + (dir / "true_calibration.yaml").string() + " does not exist");
+  }
+  if (fs::exists(dir / "port.yaml")) {
+    throw BadInput((dir / "port.yaml").string() + ": the survey was rendered through a flat "
+                   "port, whose refraction --gt-visible does not model; leave --gt-visible out");
+  }
+  in.survey_cameras =
+      StereoSurveyCameras(ReadGroundTruthPoses(poses), ReadStereoCalibration({rig}, "m"));
+  if (in.survey_cameras.empty()) {
+    throw BadInput(poses + ": no frames, so no cameras for --gt-visible");
+  }
+  in.visible_poses = poses;
+  in.visible_rig = rig;
 }
 
 Inputs ReadInputs(const EvalOptions& o) {
@@ -63,6 +92,7 @@ Inputs ReadInputs(const EvalOptions& o) {
   }
   in.model_poses = model_poses;
   in.gt_poses = gt_poses;
+  if (o.gt_visible) ReadSurveyCameras(o, gt_poses, gt_rig, in);
   if (!model_poses.empty() && !gt_poses.empty()) {
     std::optional<Rigid3d> right_from_left;
     if (!gt_rig.empty()) right_from_left = ReadStereoCalibration({gt_rig}, "m").right_from_left;
@@ -125,7 +155,39 @@ double ColourDistance(const Model& gt, const SurfaceHit& hit, const Eigen::Vecto
 struct Measured {
   std::vector<double> vertex_errors;  // NaN where cropped out
   std::vector<double> model_to_gt, gt_to_model, photometric;
+  std::vector<double> gt_to_model_seen;  // --gt-visible: gt_to_model of the samples seen
 };
+
+constexpr int kMinCameras = 2;  // --gt-visible keeps the gt samples this many cameras see
+
+// --gt-visible: the gt -> model distances of the samples the survey's cameras saw.
+std::vector<double> SeenDistances(const Inputs& in, const SurfaceSamples& gt_samples,
+                                  const std::vector<double>& gt_to_model,
+                                  const ToolContext& context) {
+  const auto start = std::chrono::steady_clock::now();
+  VisibilityOptions visibility;
+  visibility.min_cameras = kMinCameras;
+  const std::vector<bool> seen =
+      SeenByCameras(in.gt, in.survey_cameras, gt_samples.points, visibility,
+                    {&context.progress, "eval", "visibility of the gt samples"});
+  std::vector<double> kept;
+  for (std::size_t i = 0; i < seen.size(); ++i) {
+    if (seen[i]) kept.push_back(gt_to_model[i]);
+  }
+  if (kept.empty()) {
+    throw BadInput("--gt-visible: none of the " + std::to_string(seen.size()) + " samples of " +
+                   in.gt.path + " is seen by " + std::to_string(kMinCameras) + " of the " +
+                   std::to_string(in.survey_cameras.size()) + " cameras of " + in.visible_poses +
+                   " and " + in.visible_rig + "; are they that survey's?");
+  }
+  spdlog::info("eval: --gt-visible keeps {} of {} ground-truth samples ({:.1f} %), those seen "
+               "by at least {} of the {} cameras", kept.size(), seen.size(),
+               100.0 * static_cast<double>(kept.size()) / static_cast<double>(seen.size()),
+               kMinCameras, in.survey_cameras.size());
+  spdlog::debug("eval: the visibility of the ground-truth samples in {:.2f} s",
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  return kept;
+}
 
 Measured Measure(const EvalOptions& o, const Inputs& in, const TriangleSurface& gt_surface,
                  const Model& aligned, const SurfaceSamples& samples, const Sim3d& gt_from_model,
@@ -160,7 +222,26 @@ Measured Measure(const EvalOptions& o, const Inputs& in, const TriangleSurface& 
       aligned.IsMesh() ? TriangleSurface(aligned).Closest(gt_samples.points, reverse)
                        : PointCloudIndex(aligned.vertices).Nearest(gt_samples.points, reverse);
   for (const auto& hit : back) m.gt_to_model.push_back(hit.distance);
+  if (!in.survey_cameras.empty()) {
+    m.gt_to_model_seen = SeenDistances(in, gt_samples, m.gt_to_model, context);
+  }
   return m;
+}
+
+// --gt-visible's figures: completeness and F-scores over the seen part of the ground truth.
+VisibleGtResult VisibleFigures(const EvalOptions& o, const Inputs& in, const Measured& m) {
+  VisibleGtResult v;
+  v.poses_path = in.visible_poses;
+  v.rig_path = in.visible_rig;
+  v.cameras = in.survey_cameras.size();
+  v.min_cameras = kMinCameras;
+  v.samples = m.gt_to_model.size();
+  v.kept = m.gt_to_model_seen.size();
+  v.gt_to_model = Summarise(m.gt_to_model_seen);
+  for (double t : o.ThresholdsMetres()) {
+    v.scores.push_back(ScoreAt(m.model_to_gt, m.gt_to_model_seen, t));
+  }
+  return v;
 }
 
 void WriteReports(const EvalOptions& o, const EvalResult& result, const Model& aligned,
@@ -239,6 +320,7 @@ EvalSummary Evaluate(const EvalOptions& o, const ToolContext& context) {
   result.gt_to_model = Summarise(m.gt_to_model);
   result.hausdorff = std::max(result.model_to_gt.max, result.gt_to_model.max);
   for (double t : o.ThresholdsMetres()) result.scores.push_back(ScoreAt(m.model_to_gt, m.gt_to_model, t));
+  if (!in.survey_cameras.empty()) result.gt_visible = VisibleFigures(o, in, m);
   if (!m.photometric.empty()) result.photometric = Summarise(m.photometric);
   if (!in.poses.empty()) result.poses = ComparePoses(in.poses, result.gt_from_model);
   WriteReports(o, result, aligned, m);

@@ -48,6 +48,31 @@ json AlignmentJson(const EvalResult& r) {
   return a;
 }
 
+json ScoresJson(const std::vector<ThresholdScore>& scores) {
+  json out = json::array();
+  for (const auto& s : scores) {
+    out.push_back({{"threshold_m", s.threshold},
+                   {"accuracy", s.accuracy},
+                   {"completeness", s.completeness},
+                   {"f_score", s.f_score}});
+  }
+  return out;
+}
+
+json VisibleJson(const VisibleGtResult& v) {
+  const double share =
+      v.samples ? static_cast<double>(v.kept) / static_cast<double>(v.samples) : 0.0;
+  return {{"poses", v.poses_path},
+          {"rig", v.rig_path},
+          {"cameras", v.cameras},
+          {"min_cameras", v.min_cameras},
+          {"gt_samples", v.samples},
+          {"gt_samples_kept", v.kept},
+          {"kept_share", share},
+          {"gt_to_model", StatsJson(v.gt_to_model)},
+          {"thresholds", ScoresJson(v.scores)}};
+}
+
 json LegendJson(double clip) {
   json stops = json::array();
   for (const LegendStop& s : ErrorLegend(clip)) {
@@ -80,14 +105,8 @@ std::string MetricsJson(const EvalResult& r) {
   j["hausdorff"] = {{"model_to_gt", r.model_to_gt.max},
                     {"gt_to_model", r.gt_to_model.max},
                     {"symmetric", r.hausdorff}};
-  json scores = json::array();
-  for (const auto& s : r.scores) {
-    scores.push_back({{"threshold_m", s.threshold},
-                      {"accuracy", s.accuracy},
-                      {"completeness", s.completeness},
-                      {"f_score", s.f_score}});
-  }
-  j["thresholds"] = scores;
+  j["thresholds"] = ScoresJson(r.scores);
+  j["gt_visible"] = r.gt_visible ? VisibleJson(*r.gt_visible) : json(nullptr);
   j["photometric"] = r.photometric ? StatsJson(*r.photometric) : json(nullptr);
   if (r.poses) {
     j["poses"] = {{"cameras", r.poses->cameras},

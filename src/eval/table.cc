@@ -1,4 +1,5 @@
 // The study-style table: one run from its metrics.json, or several (benthic-eval table).
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -15,17 +16,30 @@ namespace fs = std::filesystem;
 namespace benthic {
 namespace {
 
-std::vector<std::string> Header(const std::vector<double>& thresholds) {
+constexpr std::size_t kStatColumns = 8;  // the numeric columns before the F-scores
+
+std::string FName(double threshold, const char* suffix) {
+  std::ostringstream name;
+  name << "F@" << std::lround(threshold * 1000) << "mm" << suffix;
+  return name.str();
+}
+
+// `visible`: the --gt-visible F-scores follow the whole mesh's.
+std::vector<std::string> Header(const std::vector<double>& thresholds, bool visible) {
   std::vector<std::string> h = {"System",     "Mean [m]",     "Std Dev [m]", "RMS [m]",
                                 "Median [m]", "P95 [m]",      "Max [m]",     "Hausdorff [m]",
                                 "GT->Model Mean [m]"};
-  for (double t : thresholds) {
-    std::ostringstream name;
-    name << "F@" << std::lround(t * 1000) << "mm";
-    h.push_back(name.str());
+  for (double t : thresholds) h.push_back(FName(t, ""));
+  if (visible) {
+    for (double t : thresholds) h.push_back(FName(t, " visible"));
   }
   h.push_back("Scale");
   return h;
+}
+
+bool AnyVisible(const std::vector<TableEntry>& rows) {
+  return std::any_of(rows.begin(), rows.end(),
+                     [](const TableEntry& r) { return !r.visible_f_scores.empty(); });
 }
 
 std::string Format(double value, const char* format) {
@@ -74,6 +88,15 @@ TableEntry TableEntryOf(const std::string& metrics_json, const std::string& sour
       e.values.push_back(t.at("f_score"));
     }
     e.values.push_back(j.at("alignment").at("gt_from_model").at("scale"));
+    if (j.contains("gt_visible") && !j.at("gt_visible").is_null()) {
+      for (const auto& t : j.at("gt_visible").at("thresholds")) {
+        e.visible_f_scores.push_back(t.at("f_score"));
+      }
+      if (e.visible_f_scores.size() != e.thresholds.size()) {
+        throw BadInput(source + ": gt_visible has " + std::to_string(e.visible_f_scores.size()) +
+                       " thresholds, the run " + std::to_string(e.thresholds.size()));
+      }
+    }
   } catch (const nlohmann::json::exception& error) {
     throw BadInput(source + ": not a valid benthic-eval metrics.json (" + error.what() + ")");
   }
@@ -83,7 +106,8 @@ TableEntry TableEntryOf(const std::string& metrics_json, const std::string& sour
 std::string TableMarkdown(const std::vector<TableEntry>& rows) {
   if (rows.empty()) return "";
   CheckSameThresholds(rows);
-  const std::vector<std::string> header = Header(rows.front().thresholds);
+  const bool visible = AnyVisible(rows);
+  const std::vector<std::string> header = Header(rows.front().thresholds, visible);
   std::string out = "|";
   for (const auto& h : header) out += " " + h + " |";
   out += "\n|---|";
@@ -91,12 +115,20 @@ std::string TableMarkdown(const std::vector<TableEntry>& rows) {
   out += "\n";
   for (const TableEntry& row : rows) {
     out += "| " + row.label + " |";
-    for (std::size_t i = 0; i < row.values.size(); ++i) {
-      const bool fraction = i + 1 < row.values.size() && i >= 8;  // F-scores
+    const auto cell = [&](const std::string& text) {
       out += ' ';
-      out += Format(row.values[i], i + 1 == row.values.size() ? "%.5f" : fraction ? "%.3f" : "%.4f");
+      out += text;
       out += " |";
+    };
+    for (std::size_t i = 0; i + 1 < row.values.size(); ++i) {
+      cell(Format(row.values[i], i >= kStatColumns ? "%.3f" : "%.4f"));  // F-scores: 3 decimals
     }
+    if (visible) {
+      for (std::size_t i = 0; i < row.thresholds.size(); ++i) {
+        cell(row.visible_f_scores.empty() ? "-" : Format(row.visible_f_scores[i], "%.3f"));
+      }
+    }
+    cell(Format(row.values.back(), "%.5f"));  // the scale
     out += "\n";
   }
   return out;
@@ -106,7 +138,8 @@ std::string TableCsv(const std::vector<TableEntry>& rows) {
   if (rows.empty()) return "";
   CheckSameThresholds(rows);
   std::string out;
-  const std::vector<std::string> header = Header(rows.front().thresholds);
+  const bool visible = AnyVisible(rows);
+  const std::vector<std::string> header = Header(rows.front().thresholds, visible);
   for (std::size_t i = 0; i < header.size(); ++i) {
     if (i) out += ',';
     out += CsvField(header[i]);
@@ -114,10 +147,18 @@ std::string TableCsv(const std::vector<TableEntry>& rows) {
   out += "\n";
   for (const TableEntry& row : rows) {
     out += CsvField(row.label);
-    for (double v : row.values) {
+    for (std::size_t i = 0; i + 1 < row.values.size(); ++i) {
       out += ',';
-      out += Format(v, "%.9g");
+      out += Format(row.values[i], "%.9g");
     }
+    if (visible) {
+      for (std::size_t i = 0; i < row.thresholds.size(); ++i) {
+        out += ',';  // empty without --gt-visible figures
+        if (!row.visible_f_scores.empty()) out += Format(row.visible_f_scores[i], "%.9g");
+      }
+    }
+    out += ',';
+    out += Format(row.values.back(), "%.9g");
     out += "\n";
   }
   return out;

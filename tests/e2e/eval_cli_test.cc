@@ -3,6 +3,7 @@
 // table subcommand, and every kind of bad input.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -161,6 +162,89 @@ TEST_F(EvalCli, SparsePointsAgainstTheGroundTruth) {
   EXPECT_EQ(m["poses"]["cameras"], 8);  // 4 frames, left and right
 }
 
+// The surface the left cameras saw, from the survey's own depth maps (gt/depth: z along each
+// left camera's axis at pixel centres): an independent record of what the cameras saw.
+Model CloudFromDepthMaps(const std::string& survey) {
+  const StereoRig rig = ReadStereoCalibration({survey + "/gt/true_calibration.yaml"}, "m");
+  Model cloud;
+  for (const auto& [frame, rig_from_world] : ReadGroundTruthPoses(survey + "/gt/poses.txt")) {
+    char name[32];
+    std::snprintf(name, sizeof name, "/gt/depth/%04d.tif", frame);
+    const cv::Mat depth = cv::imread(survey + name, cv::IMREAD_UNCHANGED);
+    EXPECT_EQ(depth.type(), CV_32FC1) << name;
+    const Rigid3d world_from_cam = rig_from_world.Inverse();
+    for (int y = 0; y < depth.rows; ++y) {
+      for (int x = 0; x < depth.cols; ++x) {
+        const float d = depth.at<float>(y, x);
+        if (!std::isfinite(d)) continue;
+        const Eigen::Vector2d centre = ColmapFromOpenCvPixel({double(x), double(y)});
+        cloud.vertices.push_back(world_from_cam * (d * CameraRayFromImage(rig.left, centre)));
+      }
+    }
+  }
+  return cloud;
+}
+
+TEST_F(EvalCli, GtVisibleScoresTheSurfaceTheCamerasSaw) {
+  // A cloud of the seen surface only is complete over what --gt-visible keeps, and far from
+  // complete over the whole mesh (most of the tank's floor is outside the 4 frames).
+  const std::string cloud = scratch_ / "seen.ply";
+  WriteMeshPly(cloud, CloudFromDepthMaps(survey_));
+  const std::string common = "--model " + Quote(cloud) + " --gt " + Quote(Gt()) +
+                             " --icp=false --samples 20000 --thresholds 5,10 --out ";
+  const CommandResult r = RunCommand(Eval(common + Quote(scratch_ / "visible") + " --gt-visible"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("--gt-visible keeps"), std::string::npos) << r.err;
+  const json m = ReadJson(scratch_ / "visible/metrics.json");
+  const json& v = m["gt_visible"];
+  ASSERT_FALSE(v.is_null());
+  EXPECT_EQ(v["cameras"], 8);  // 4 frames, left and right
+  EXPECT_EQ(v["gt_samples"], m["gt_to_model"]["count"]);
+  const double share = v["kept_share"].get<double>();
+  const double whole = m["thresholds"][0]["completeness"].get<double>();
+  const double seen = v["thresholds"][0]["completeness"].get<double>();
+  for (int t = 0; t < 2; ++t) {
+    std::printf("--gt-visible: %.1f %% of the gt samples kept; at %s mm completeness %.4f (whole "
+                "mesh %.4f), F %.4f (whole %.4f)\n", 100 * share, t ? "10" : "5",
+                v["thresholds"][t]["completeness"].get<double>(),
+                m["thresholds"][t]["completeness"].get<double>(),
+                v["thresholds"][t]["f_score"].get<double>(),
+                m["thresholds"][t]["f_score"].get<double>());
+  }
+  // Measured: 38.5 % kept; completeness 0.952 (samples only right cameras saw are not in the
+  // left depth maps; see below), 0.427 over the whole mesh.
+  EXPECT_GT(share, 0.2);
+  EXPECT_LT(share, 0.6);
+  EXPECT_GT(seen, 0.93);
+  EXPECT_LT(whole, 0.5);
+  EXPECT_DOUBLE_EQ(v["thresholds"][0]["accuracy"].get<double>(),
+                   m["thresholds"][0]["accuracy"].get<double>());  // precision is unchanged
+  EXPECT_GT(m["thresholds"][0]["accuracy"].get<double>(), 0.999);
+  EXPECT_NE(ReadTextFile(scratch_ / "visible/table.md").find("| F@5mm visible | F@10mm visible |"),
+            std::string::npos);
+  // With right cameras that are the left ones (a rig of 1 um baseline), what is kept is what a
+  // left camera sees, which is what the depth maps hold: the cloud is complete over it.
+  StereoRig doubled = ReadStereoCalibration({survey_ + "/gt/true_calibration.yaml"}, "m");
+  doubled.right = doubled.left;
+  doubled.right_from_left = Rigid3d(Eigen::Quaterniond::Identity(), {1e-6, 0, 0});
+  WriteStereoCalibration(doubled, scratch_ / "left_twice.yaml");
+  ASSERT_EQ(RunCommand(Eval(common + Quote(scratch_ / "left") + " --gt-visible --gt-rig " +
+                            Quote(scratch_ / "left_twice.yaml"))).exit_code, 0);
+  const json left = ReadJson(scratch_ / "left/metrics.json")["gt_visible"];
+  std::printf("seen by a left camera: %.1f %% of the gt samples; completeness at 5 mm %.4f\n",
+              100 * left["kept_share"].get<double>(),
+              left["thresholds"][0]["completeness"].get<double>());
+  EXPECT_GT(left["thresholds"][0]["completeness"].get<double>(), 0.985);  // measured 0.993
+  EXPECT_GT(left["kept_share"].get<double>(), share);  // one left camera is two cameras now
+  // Without the flag the figures are the same and none over the visible part is written.
+  ASSERT_EQ(RunCommand(Eval(common + Quote(scratch_ / "whole"))).exit_code, 0);
+  const json w = ReadJson(scratch_ / "whole/metrics.json");
+  EXPECT_TRUE(w["gt_visible"].is_null());
+  EXPECT_EQ(w["thresholds"], m["thresholds"]);
+  EXPECT_EQ(w["gt_to_model"], m["gt_to_model"]);
+  EXPECT_EQ(ReadTextFile(scratch_ / "whole/table.md").find("visible"), std::string::npos);
+}
+
 TEST_F(EvalCli, TableOfSeveralRuns) {
   const Model small = MakeTerrain(40);
   WriteMeshPly(scratch_ / "gt.ply", small);
@@ -251,6 +335,13 @@ TEST_F(EvalCli, BadInputExitsTwoNamingTheFileAndWritesNothing) {
   fs::create_directories(scratch_ / "p");  // not beside gt.ply, where they would be defaults
   WriteTextFile(scratch_ / "p/poses.txt", "# benthic-synth poses 1\n0 1 0 0 0 0 0 1\n");
   WriteTextFile(scratch_ / "p/images.txt", "1 1 0 0 0 0 0 1 1 left/0000.png\n\n");
+  const std::string rig = Quote(survey_ + "/gt/true_calibration.yaml");
+  const std::string tank_poses = Quote(survey_ + "/gt/poses.txt");
+  fs::create_directories(scratch_ / "port");  // a survey rendered through a flat port
+  WriteMeshPly(scratch_ / "port/mesh.ply", small);
+  fs::copy_file(survey_ + "/gt/poses.txt", scratch_ / "port/poses.txt");
+  fs::copy_file(survey_ + "/gt/true_calibration.yaml", scratch_ / "port/true_calibration.yaml");
+  WriteTextFile(scratch_ / "port/port.yaml", "format: benthic-synth-port\nversion: 1\n");
   const std::string gt = Quote(scratch_ / "gt.ply");
   const std::vector<std::tuple<std::string, std::string, std::string>> cases = {
       {"--model " + gt + " --gt " + Quote(scratch_ / "empty.ply"), "empty.ply", "empty"},
@@ -267,6 +358,18 @@ TEST_F(EvalCli, BadInputExitsTwoNamingTheFileAndWritesNothing) {
       {"--model " + gt + " --gt " + gt + " --thresholds 5,x", "--thresholds", "not a number"},
       {"--model " + gt + " --gt " + gt + " --init poses --model-poses " + Quote(scratch_ / "p/images.txt") +
            " --gt-poses " + Quote(scratch_ / "p/poses.txt"), "images.txt against", "at least 2"},
+      {"--model " + gt + " --gt " + gt + " --gt-visible", scratch_ / "poses.txt",
+       "--gt-visible needs the survey's true poses"},
+      {"--model " + gt + " --gt " + gt + " --gt-visible --gt-poses " +
+           Quote(scratch_ / "p/poses.txt"), scratch_ / "true_calibration.yaml", "--gt-visible needs the survey's true calibration"},
+      {"--model " + gt + " --gt " + gt + " --gt-visible --gt-rig " + rig + " --gt-poses " +
+           Quote(scratch_ / "p/missing.txt"), "p/missing.txt", "cannot be read"},
+      {"--model " + gt + " --gt " + gt + " --gt-visible --gt-poses " + tank_poses + " --gt-rig " +
+           Quote(scratch_ / "p/missing.yaml"), "p/missing.yaml", "no such calibration file"},
+      {"--model " + Quote(scratch_ / "port/mesh.ply") + " --gt " +
+           Quote(scratch_ / "port/mesh.ply") + " --gt-visible", "port/port.yaml", "flat port"},
+      {"--model " + Quote(scratch_ / "far.ply") + " --gt " + Quote(scratch_ / "far.ply") +
+           " --gt-visible --gt-poses " + tank_poses + " --gt-rig " + rig, "far.ply", "none of the"},
   };
   for (const auto& [args, file, needle] : cases) {
     const CommandResult r = RunCommand(Eval(args + " --out " + Quote(scratch_ / "out")));
@@ -292,7 +395,8 @@ TEST_F(EvalCli, HelpListsEveryOption) {
   EXPECT_EQ(help.exit_code, 0);
   for (const char* option : {"--model", "--gt", "--out", "--scale", "--init", "--crop", "--label",
                              "--icp", "--samples", "--max-distance", "--thresholds", "--clip",
-                             "--model-poses", "--gt-poses", "benthic-eval table"}) {
+                             "--model-poses", "--gt-poses", "--gt-visible", "needs the survey's",
+                             "benthic-eval table"}) {
     EXPECT_NE(help.out.find(option), std::string::npos) << option;
   }
   EXPECT_EQ(help.out.find("--project"), std::string::npos);

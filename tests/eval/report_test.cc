@@ -67,6 +67,40 @@ TEST(Report, TableInTheStudysLayout) {
             std::string::npos);
 }
 
+TEST(Report, VisibleFScoresBesideTheWholeMeshs) {
+  EvalResult seen = Result("dense", 0.001);
+  VisibleGtResult& v = seen.gt_visible.emplace();
+  v.poses_path = "gt/poses.txt";
+  v.cameras = 8;
+  v.samples = 1000;
+  v.kept = 250;
+  v.gt_to_model.mean = 0.0005;
+  v.scores = {{0.005, 0.1, 0.9, 0.18}, {0.01, 0.5, 1.0, 0.6667}};
+  const nlohmann::json j = nlohmann::json::parse(MetricsJson(seen));
+  EXPECT_EQ(j["gt_visible"]["cameras"], 8);
+  EXPECT_EQ(j["gt_visible"]["min_cameras"], 2);
+  EXPECT_EQ(j["gt_visible"]["gt_samples_kept"], 250);
+  EXPECT_DOUBLE_EQ(j["gt_visible"]["kept_share"].get<double>(), 0.25);
+  EXPECT_DOUBLE_EQ(j["gt_visible"]["thresholds"][1]["completeness"].get<double>(), 1.0);
+  EXPECT_DOUBLE_EQ(j["thresholds"][1]["completeness"].get<double>(), 0.5);  // the whole mesh's
+  EXPECT_TRUE(nlohmann::json::parse(MetricsJson(Result("x", 0.1)))["gt_visible"].is_null());
+  // A row without them gets empty cells; the columns follow the whole mesh's F-scores.
+  const std::vector<TableEntry> rows = {TableEntryOf(MetricsJson(seen), "a"),
+                                        TableEntryOf(MetricsJson(Result("sparse", 0.02)), "b")};
+  const std::string md = TableMarkdown(rows);
+  EXPECT_NE(md.find("| F@5mm | F@10mm | F@5mm visible | F@10mm visible | Scale |"),
+            std::string::npos) << md;
+  EXPECT_NE(md.find("| 0.133 | 0.500 | 0.180 | 0.667 | 1.25000 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| 0.133 | 0.500 | - | - | 1.25000 |"), std::string::npos) << md;
+  const std::string csv = TableCsv(rows);
+  EXPECT_NE(csv.find(",F@5mm,F@10mm,F@5mm visible,F@10mm visible,Scale\n"), std::string::npos)
+      << csv;
+  EXPECT_NE(csv.find(",0.1333,0.5,0.18,0.6667,1.25\n"), std::string::npos) << csv;
+  EXPECT_NE(csv.find(",0.1333,0.5,,,1.25\n"), std::string::npos) << csv;
+  // Without any, the table is as before.
+  EXPECT_EQ(TableMarkdown({rows[1]}).find("visible"), std::string::npos);
+}
+
 TEST(Report, HistogramBarsHoldTheSamples) {
   std::vector<double> errors(300, 0.001);        // first bar
   errors.insert(errors.end(), 100, 0.5);         // beyond the clip

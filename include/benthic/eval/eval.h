@@ -11,6 +11,8 @@
 //   5. CropToFootprint               --crop gt-bbox                               (crop.h)
 //   6. TriangleSurface, PointCloudIndex  exact closest points, model -> gt and gt -> model
 //                                    (CGAL AABB tree / k-d tree)                  (surface.h)
+//      SeenByCameras                 --gt-visible: the gt samples >= 2 of the survey's
+//                                    cameras see (projection, Embree rays)        (visibility.h)
 //   7. Summarise, ScoreAt            statistics, Hausdorff, accuracy / completeness / F-score,
 //                                    photometric distance                        (statistics.h)
 //   8. ComparePoses                  camera-pose errors when both sides have poses (poses.h)
@@ -44,6 +46,8 @@ struct EvalOptions {
   std::string gt_poses;             // benthic-synth poses.txt; default: poses.txt beside --gt
   std::string gt_rig;               // the true stereo calibration (right images' poses);
                                     // default: true_calibration.yaml beside --gt
+  bool gt_visible = false;          // also score completeness over the gt surface seen by at
+                                    // least 2 of the survey's cameras (needs --gt-poses, --gt-rig)
   int heatmap_size = 1024;          // pixels along the heatmap's longer side
   int bins = 60;                    // histogram bins between 0 and --clip
 

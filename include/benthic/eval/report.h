@@ -17,6 +17,17 @@
 
 namespace benthic {
 
+// --gt-visible: the figures over the ground-truth samples the survey's cameras saw.
+struct VisibleGtResult {
+  std::string poses_path, rig_path;   // the true poses and calibration used
+  std::size_t cameras = 0;            // the survey's cameras (left and right of every frame)
+  int min_cameras = 2;                // a kept sample is seen by at least this many
+  std::size_t samples = 0, kept = 0;  // the ground-truth samples, and those seen
+  ErrorStats gt_to_model;             // over the kept samples
+  std::vector<ThresholdScore> scores;  // accuracy as over the whole mesh, completeness over
+                                       // the kept samples
+};
+
 struct EvalResult {
   std::string label, model_path, gt_path, options_json;
   std::string init, scale_mode, crop;
@@ -27,6 +38,7 @@ struct EvalResult {
   ErrorStats model_to_gt, gt_to_model;
   double hausdorff = 0;
   std::vector<ThresholdScore> scores;
+  std::optional<VisibleGtResult> gt_visible;
   std::optional<ErrorStats> photometric;
   std::optional<PoseErrors> poses;
   double clip = 0.12;
@@ -38,9 +50,12 @@ std::string MetricsJson(const EvalResult& result);
 // One run's row of the table, read from its metrics.json text (`source` names it in messages):
 // System | Mean [m] | Std Dev [m] (the study's columns), then RMS, Median, P95, Max, Hausdorff,
 // the gt -> model mean (completeness), the F-score at each threshold and the fitted scale.
+// When any row has --gt-visible figures, the F-scores over the visible ground truth follow the
+// whole mesh's ("F@5mm visible", ...; empty in a row without them), before the scale.
 struct TableEntry {
   std::vector<double> thresholds;  // metres, the F-score columns
   std::vector<double> values;      // the numeric cells after System, in column order
+  std::vector<double> visible_f_scores;  // one per threshold, or empty: no --gt-visible
   std::string label;
 };
 TableEntry TableEntryOf(const std::string& metrics_json, const std::string& source);
