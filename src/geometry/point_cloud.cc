@@ -94,8 +94,8 @@ void WritePointCloud(const std::string& path, const PointCloud& cloud,
   if (cloud.HasConfidences()) AddFloatColumn(vertex, "confidence", cloud.confidences);
   if (cloud.HasViews()) {  // the count only: the visibility file holds which images
     std::vector<double> views(cloud.size());
-    for (std::size_t i = 0; i < cloud.size(); ++i) views[i] = static_cast<double>(std::min<std::size_t>(cloud.Views(i).size(), 65535));
-    vertex.AddScalar("views", PlyType::kUint16, std::move(views));
+    for (std::size_t i = 0; i < cloud.size(); ++i) views[i] = static_cast<double>(std::min<std::size_t>(cloud.Views(i).size(), 255));
+    vertex.AddScalar("views", PlyType::kUint8, std::move(views));
   }
   WritePly(path, ply);
 }

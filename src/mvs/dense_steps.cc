@@ -118,23 +118,18 @@ void DenseSteps::ComputeDepthMaps(int first, int end, MvsSummary& summary) {
   }
 }
 
-bool DenseSteps::FilterDepthMaps(int first, int end, MvsSummary& summary) {
-  for (int r = first; r < end; ++r) {
-    for (const int v : neighbours_[r]) {
-      if (!Done(kRaw, v)) {
-        spdlog::info("mvs: the multi-view check waits for {}'s depth map (another --image-range)",
-                     input.views[v].name);
-        return false;
-      }
-    }
-  }
+bool DenseSteps::FilterDepthMaps(MvsSummary& summary) {
   LruCache<DepthMap> raw([&](int v) { return LoadMap(layout.RawDepth(input.views[v].name)); },
                          static_cast<std::size_t>(2 * o_.neighbours + 2));
-  Progress progress(tool_.progress, "mvs", "multi-view check", static_cast<std::size_t>(end - first));
-  for (int r = first; r < end; ++r) {
+  Progress progress(tool_.progress, "mvs", "multi-view check", references.size());
+  bool all = true;
+  for (std::size_t r = 0; r < references.size(); ++r) {
     const int view = references[r];
     const DenseView& v = input.views[view];
-    if (Done(kFiltered, view) && Done(kRaw, view)) {
+    bool ready = Done(kRaw, view);
+    for (const int n : neighbours_[r]) ready = ready && Done(kRaw, n);
+    if (!ready || Done(kFiltered, view)) {
+      all = all && ready;  // a map whose inputs are missing waits for another --image-range
       progress.Advance();
       continue;
     }
@@ -158,7 +153,11 @@ bool DenseSteps::FilterDepthMaps(int first, int end, MvsSummary& summary) {
     Record(kFiltered, view, path);
     progress.Advance();
   }
-  return true;
+  if (!all) {
+    spdlog::info("mvs: the multi-view check of some maps waits for their neighbours' depth maps "
+                 "(other --image-range runs)");
+  }
+  return all;
 }
 
 bool DenseSteps::Fuse(MvsSummary& summary) {

@@ -24,10 +24,11 @@ class DenseSteps {
 
   // Chooses the neighbours and writes the workspace's model and configuration files.
   void Begin(StageRunId run, const std::string& inputs_digest);
-  // Steps 2 to 4 of mvs.h for the references [first, end); filtering and fusion return false
-  // when maps they need (other image ranges') are missing.
+  // Step 2 of mvs.h for the references [first, end).
   void ComputeDepthMaps(int first, int end, MvsSummary& summary);
-  bool FilterDepthMaps(int first, int end, MvsSummary& summary);
+  // Steps 3 and 4 for every reference whose inputs exist; false when some maps (of other image
+  // ranges) are still missing.
+  bool FilterDepthMaps(MvsSummary& summary);
   bool Fuse(MvsSummary& summary);
 
  private:

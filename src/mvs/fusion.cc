@@ -117,6 +117,10 @@ PointCloud FuseDepthMaps(const std::vector<DenseView>& views, const std::vector<
       if (ref_taken[k]) continue;
       ref_taken[k] = true;
       const Pixel seed = PixelPoint(view, ref->map, k);
+      if (seed.normal.isZero()) {  // an isolated depth: no neighbour to orient it by
+        ++s.dropped;
+        continue;
+      }
       Cluster cluster;
       cluster.Add(seed, view, *ref, k, f.images);
       for (const auto& [j, neighbour] : neighbours) {

@@ -27,10 +27,10 @@ void StereoOptions::Register(OptionRegistry& r) {
   r.Add("max-disparities", &max_disparities,
         "stereo engine: the widest disparity search (pixels, a multiple of 16 is used)")
       .Range(16, 4096);
-  r.Add("match-scale", &match_scale,
-        "stereo engine: SGBM matches images scaled by this (0.5: half size, whose windows see "
-        "twice as far), the refinement then works at full size")
-      .Range(0.125, 1);
+  r.Add("match-width", &match_width,
+        "stereo engine: SGBM matches the rectified images scaled down to at most this width "
+        "(pixels), where its windows see faint texture; the refinement then works at full size")
+      .Range(64, 100000);
   r.Add("contrast-window", &contrast_window,
         "stereo engine: window (pixels) of the local contrast normalisation SGBM matches on, so "
         "that faint texture counts (0: the plain grey levels)")

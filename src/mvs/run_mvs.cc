@@ -93,7 +93,7 @@ MvsSummary RunMvs(const MvsOptions& o, const ToolContext& tool) {
   RecordStageRun(project.Db(), tool.run, digest, [&](StageRunId run) {
     steps.Begin(run, digest);
     steps.ComputeDepthMaps(first, end, summary);
-    const bool filtered = steps.FilterDepthMaps(first, end, summary);
+    const bool filtered = steps.FilterDepthMaps(summary);
     summary.fused = filtered && steps.Fuse(summary);
     std::string message = fmt::format("{} engine, {} depth maps ({} computed, {} reused)",
                                       summary.engine, summary.views, summary.computed,

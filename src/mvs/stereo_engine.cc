@@ -44,7 +44,9 @@ Grid RectifiedGrid(const StereoGeometry& g, const Camera& pinhole) {
   return grid;
 }
 
-// One image resampled onto the grid (grey, float), straight from the distorted original.
+// One image resampled onto the grid (grey, float), straight from the distorted original, by
+// cubic interpolation (linear smooths by an amount that depends on the sub-pixel position, which
+// biases the disparities: on an exact plane, 0.15 % of the depth against 0.055 %).
 cv::Mat Rectify(const std::vector<float>& grey, const Camera& camera, const StereoGeometry& g,
                 const Grid& grid, bool left) {
   cv::Mat map_x(grid.rows, grid.cols, CV_32F), map_y(grid.rows, grid.cols, CV_32F);
@@ -59,7 +61,7 @@ cv::Mat Rectify(const std::vector<float>& grey, const Camera& camera, const Ster
   });
   const cv::Mat in(camera.height, camera.width, CV_32F, const_cast<float*>(grey.data()));
   cv::Mat out;
-  cv::remap(in, out, map_x, map_y, cv::INTER_LINEAR, cv::BORDER_CONSTANT, cv::Scalar(0));
+  cv::remap(in, out, map_x, map_y, cv::INTER_CUBIC, cv::BORDER_CONSTANT, cv::Scalar(0));
   return out;
 }
 
@@ -234,7 +236,7 @@ DepthMap StereoDepthMap(const StereoPair& pair, const StereoOptions& o) {
   const Grid grid = RectifiedGrid(g, left.camera);
   const cv::Mat l = Rectify(GreyOf(*pair.left_image), left.source_camera, g, grid, true);
   const cv::Mat r = Rectify(GreyOf(*pair.right_image), pair.right->source_camera, g, grid, false);
-  const double scale = o.match_scale;
+  const double scale = std::min(1.0, static_cast<double>(o.match_width) / l.cols);
   cv::Mat disparity, confidence;
   if (scale < 1) {
     cv::Mat ls, rs, coarse;

@@ -7,6 +7,7 @@
 
 #include "benthic/core/error.h"
 #include "benthic/core/logging.h"
+#include "benthic/image/image_probe.h"
 #include "benthic/model/colmap_model.h"
 
 namespace fs = std::filesystem;
@@ -44,6 +45,15 @@ std::map<ImageId, std::string> SourcePaths(const Project& project, const Reconst
         corrected != colour.end() ? corrected->second : project.ImagePath(row->second);
     if (!fs::is_regular_file(path)) {
       throw BadInput(path + ": image " + image.name + " of the sparse model is missing");
+    }
+    const ImageInfo info = ProbeImage(path);
+    const Camera& camera = model.cameras.at(image.camera_id);
+    if (info.width != camera.width || info.height != camera.height) {
+      throw BadInput(path + ": the image is " + std::to_string(info.width) + " x " +
+                     std::to_string(info.height) + " pixels but its camera (" + image.name +
+                     " in the sparse model) is " + std::to_string(camera.width) + " x " +
+                     std::to_string(camera.height) + ": the image was replaced after the model "
+                     "was made");
     }
     paths.emplace(id, path);
   }

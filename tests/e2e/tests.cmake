@@ -19,3 +19,6 @@ add_dependencies(test_e2e_eval_cli benthic-eval benthic-synth)
 benthic_test(e2e sfm_cli DEPS benthic::sfm benthic::eval benthic::image)
 add_dependencies(test_e2e_sfm_cli benthic-synth benthic-init benthic-colour benthic-features
                  benthic-match benthic-sfm)
+benthic_test(e2e mvs_cli DEPS benthic::mvs benthic::image benthic::geometry nlohmann_json::nlohmann_json)
+add_dependencies(test_e2e_mvs_cli benthic-synth benthic-init benthic-colour benthic-features
+                 benthic-match benthic-sfm benthic-mvs benthic-eval)

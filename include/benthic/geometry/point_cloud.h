@@ -5,8 +5,8 @@
 // PLY: the element `vertex` with `x y z` (written as float, read as any type), and, each only
 // when present: `nx ny nz` (float), `red green blue` (uchar 0..255; float 0..1 is read too),
 // `scale` (float, metres: the sample's footprint on the surface; MVE's name `value` is read
-// too), `confidence` (float) and, for a cloud with views, `views` (ushort: how many images see
-// the point; written for viewers and scripts, not read back: the visibility file says which).
+// too), `confidence` (float) and, for a cloud with views, `views` (uchar: how many images see
+// the point, 255 for 255 or more; COLMAP's reader takes no other integer type; written for viewers and scripts, not read back: the visibility file says which).
 // Other elements and properties are ignored on reading.
 //
 // Visibility file (COLMAP's fused.ply.vis), little-endian binary: uint64 number of points, then

@@ -10,7 +10,7 @@
 // confidences; its scale is the mean footprint of its pixels (depth / focal length: the size of
 // one pixel on the surface), what floating-scale meshing needs; its views are the images of its
 // pixels' maps (a stereo map's partner image too). Points seen by fewer than `min_views` images
-// are dropped.
+// are dropped, as are pixels without a normal (isolated depths).
 //
 // Memory: the depth maps and images come from a loader and only the most recently used
 // `cache_views` stay in memory, so memory does not grow with the survey; what grows is one bit
@@ -50,7 +50,7 @@ using ViewLoader = std::function<std::shared_ptr<const LoadedView>(int view)>;
 struct FusionSummary {
   std::size_t pixels = 0;   // pixels with a depth, over every map
   std::size_t points = 0;
-  std::size_t dropped = 0;  // points seen by fewer than min_views images
+  std::size_t dropped = 0;  // points seen by fewer than min_views images, or without a normal
 };
 
 PointCloud FuseDepthMaps(const std::vector<DenseView>& views, const std::vector<FusionView>& order,

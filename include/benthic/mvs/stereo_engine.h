@@ -25,7 +25,7 @@ struct StereoOptions {
   int speckle_window = 100;      // regions of fewer pixels that differ from their
   double speckle_range = 2;      //   surroundings by more than this (pixels) are removed
   int max_disparities = 512;     // the widest disparity search (pixels)
-  double match_scale = 0.5;      // SGBM runs on images this many times the size (1: full size)
+  int match_width = 800;         // SGBM runs on images scaled to at most this width (pixels)
   int contrast_window = 15;      // local contrast normalisation before SGBM (pixels; 0: off)
   int refine_radius = 5;         // sub-pixel refinement window radius (0: SGBM's own parabola)
   double min_ncc = 0.3;          // refined windows correlating less are dropped

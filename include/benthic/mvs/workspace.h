@@ -39,7 +39,8 @@ struct DenseInput {
 };
 
 // Reads <project>/sparse/ and maps its images onto the project. BadInput naming what is wrong:
-// no sparse model, a model image that is not in the project's database or whose file is missing.
+// no sparse model, a model image that is not in the project's database, whose file is missing or
+// unreadable, or whose size is not its camera's (each image's header is read).
 DenseInput ReadDenseInput(const Project& project);
 
 // The camera without its distortion.

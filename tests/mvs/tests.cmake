@@ -1,0 +1,1 @@
+benthic_test(mvs stereo_engine DEPS benthic::mvs)
