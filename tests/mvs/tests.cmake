@@ -1,0 +1,1 @@
+benthic_test(mvs patchmatch DEPS benthic::mvs)
