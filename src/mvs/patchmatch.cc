@@ -30,6 +30,9 @@ void CheckView(const MvsView* view, const std::string& role) {
   Ensure(view->grey.size() == static_cast<std::size_t>(view->width) * view->height,
          what + " has " + std::to_string(view->grey.size()) + " grey values for " +
              std::to_string(view->width) + " x " + std::to_string(view->height) + " pixels");
+  Ensure(std::all_of(view->grey.begin(), view->grey.end(),
+                     [](float g) { return g >= 0 && g <= 1; }),
+         what + " has grey values outside [0, 1]");
 }
 
 void CheckProblem(const PatchMatchProblem& p) {
@@ -95,7 +98,7 @@ void Search(pm::PlaneField* planes, const pm::PlaneCost& cost, const PatchMatchP
 }
 
 DepthMap ToDepthMap(const pm::PlaneField& planes, const PatchMatchProblem& p,
-                    const PatchMatchOptions& o) {
+                    double max_cost) {
   DepthMap map;
   map.width = planes.width;
   map.height = planes.height;
@@ -108,7 +111,7 @@ DepthMap ToDepthMap(const pm::PlaneField& planes, const PatchMatchProblem& p,
   map.confidence.assign(planes.Size(), 0.f);
   for (std::size_t i = 0; i < planes.Size(); ++i) {
     const float cost = planes.cost[i];
-    if (!(cost <= o.max_cost)) continue;
+    if (!(cost <= max_cost)) continue;
     map.depth[i] = planes.depth[i];
     map.normals[3 * i] = planes.nx[i];
     map.normals[3 * i + 1] = planes.ny[i];
@@ -184,7 +187,8 @@ DepthMap EstimatePatchMatch(const PatchMatchProblem& problem, const PatchMatchOp
     const int iterations = upsampled && level == 0 ? options.fine_iterations : options.iterations;
     Search(&planes, cost, problem, options, 0, level, 0, iterations);
   }
-  return ToDepthMap(planes, problem, options);
+  pm::EvaluatePlanes(&planes, pm::PlaneCost(pyramid[0], poses, options, {}));  // exact costs
+  return ToDepthMap(planes, problem, options.max_cost);
 }
 
 DepthMap RefineGeometric(const PatchMatchProblem& problem, const DepthMap& photometric,
@@ -202,7 +206,8 @@ DepthMap RefineGeometric(const PatchMatchProblem& problem, const DepthMap& photo
   const int settled = LevelCount(problem, options.levels) > 1 ? options.fine_iterations
                                                               : options.iterations;
   Search(&planes, cost, problem, options, 1, 0, settled, options.geometric_iterations);
-  return ToDepthMap(planes, problem, options);
+  pm::EvaluatePlanes(&planes, cost);  // exact costs
+  return ToDepthMap(planes, problem, options.geometric_max_cost);
 }
 
 }  // namespace benthic

@@ -35,8 +35,7 @@ void PatchMatchOptions::Register(OptionRegistry& r) {
         "patchmatch: a plane's cost is the mean of its best this many source views' costs")
       .Range(1, 32);
   r.Add("pm-max-cost", &max_cost,
-        "patchmatch: pixels whose final cost (1 - NCC, plus the geometric term) is higher get no "
-        "depth")
+        "patchmatch: photometric pass: pixels whose cost (1 - NCC) is higher get no depth")
       .Above(0)
       .AtMost(2);
   r.Add("pm-depth-perturbation", &depth_perturbation,
@@ -66,6 +65,10 @@ void PatchMatchOptions::Register(OptionRegistry& r) {
   r.Add("pm-geometric-max-error", &geometric_max_error,
         "patchmatch: geometric pass: the reprojection error is truncated here (pixels)")
       .Positive();
+  r.Add("pm-geometric-max-cost", &geometric_max_cost,
+        "patchmatch: geometric pass: pixels whose combined cost (1 - NCC plus the geometric "
+        "term) is higher get no depth")
+      .Above(0);
   r.Add("pm-seed", &seed, "patchmatch: seed of the random planes; the result depends only on it");
 }
 

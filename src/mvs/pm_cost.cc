@@ -11,7 +11,6 @@ namespace benthic::pm {
 namespace {
 
 constexpr float kMinVariance = 1e-6f;  // weighted grey variance below which NCC is noise
-constexpr int kMaxViews = 32;
 constexpr int kSampleBlock = 8;  // windows are padded to whole 8-float vectors
 constexpr float kNoView = 1e30f;  // a view that does not see the window's centre
 
@@ -24,7 +23,6 @@ PlaneCost::PlaneCost(const Level& level, const std::vector<Rigid3d>& src_from_re
                      const std::vector<const DepthMap*>& source_maps)
     : reference_(&level.reference.image),
       camera_(level.reference.camera),
-      colour_factor_(static_cast<float>(-0.5 / (options.sigma_colour * options.sigma_colour))),
       top_views_(std::min<int>(options.top_views, static_cast<int>(level.sources.size()))),
       geometric_(!source_maps.empty()),
       geometric_weight_(static_cast<float>(options.geometric_weight)),
@@ -38,6 +36,11 @@ PlaneCost::PlaneCost(const Level& level, const std::vector<Rigid3d>& src_from_re
     views_.push_back(MakeSourceTerms(level.reference, level.sources[v], src_from_ref[v]));
     tables_.push_back(MakeBilinearTable(level.sources[v].image));
     if (geometric_) views_.back().depth = source_maps[v];
+  }
+  // Grey values are in [0, 1], so a squared difference is too: the colour weight as a table.
+  const double colour_factor = -0.5 / (options.sigma_colour * options.sigma_colour);
+  for (int i = 0; i <= kColourSteps; ++i) {
+    colour_weight_[i] = static_cast<float>(std::exp(colour_factor * i / kColourSteps));
   }
   const int r = options.window_radius, step = options.window_step;
   const double spatial_factor = -0.5 / (options.sigma_spatial * options.sigma_spatial);
@@ -73,7 +76,8 @@ void PlaneCost::Prepare(int x, int y, RefWindow* window) const {
     const int xi = Clamp(x + offset_x_[i], 0, w - 1), yi = Clamp(y + offset_y_[i], 0, h - 1);
     value[i] = pixels[static_cast<std::size_t>(yi) * w + xi];
     const float d = value[i] - centre;
-    weight[i] = spatial_[i] * std::exp(colour_factor_ * d * d);
+    const float d2 = d * d < 1.f ? d * d : 1.f;
+    weight[i] = spatial_[i] * colour_weight_[static_cast<int>(d2 * kColourSteps + 0.5f)];
     sum += weight[i];
   }
   float mean = 0;
@@ -91,33 +95,79 @@ void PlaneCost::Prepare(int x, int y, RefWindow* window) const {
   window->textured = variance > kMinVariance;
 }
 
+namespace {
+
+// View costs kept in ascending order, with their views.
+struct SortedCosts {
+  int count = 0;
+  float cost[kMaxViews];
+  int view[kMaxViews];
+
+  void Insert(float c, int v) {
+    int i = count++;
+    for (; i > 0 && cost[i - 1] > c; --i) {
+      cost[i] = cost[i - 1];
+      view[i] = view[i - 1];
+    }
+    cost[i] = c;
+    view[i] = v;
+  }
+  float Sum(int k) const {
+    float sum = 0;
+    for (int i = 0; i < k; ++i) sum += cost[i];
+    return sum;
+  }
+};
+
+}  // namespace
+
 float PlaneCost::Evaluate(const RefWindow& window, float depth, const Eigen::Vector3f& normal,
                           float bound) const {
   if (!window.textured) return kNoCost;
-  float costs[kMaxViews];  // of the views that see the centre so far, ascending
-  int valid = 0;
+  SortedCosts seen;  // the views that see the centre so far
   const int n = static_cast<int>(views_.size());
   for (int v = 0; v < n; ++v) {
     const float c = ViewCost(window, v, depth, normal);
-    if (c < kNoView) {
-      int i = valid++;
-      for (; i > 0 && costs[i - 1] > c; --i) costs[i] = costs[i - 1];
-      costs[i] = c;
-    }
+    if (c < kNoView) seen.Insert(c, v);
     // Each view still to come costs at least 0, so at least `need` of these are in the best
     // top_views: their sum over top_views bounds the plane's cost from below.
     const int need = top_views_ - (n - 1 - v);
-    if (need > 0 && valid >= need && v + 1 < n) {
-      float sum = 0;
-      for (int i = 0; i < need; ++i) sum += costs[i];
-      if (sum >= bound * static_cast<float>(top_views_)) return bound;
+    if (need > 0 && seen.count >= need && v + 1 < n &&
+        seen.Sum(need) >= bound * static_cast<float>(top_views_)) {
+      return bound;
     }
   }
-  if (valid == 0) return kNoCost;
-  const int k = std::min(top_views_, valid);
+  if (seen.count == 0) return kNoCost;
+  const int k = std::min(top_views_, seen.count);
+  return seen.Sum(k) / static_cast<float>(k);
+}
+
+float PlaneCost::EvaluateAll(const RefWindow& window, float depth, const Eigen::Vector3f& normal,
+                             ViewSet* best) const {
+  best->count = 0;
+  if (!window.textured) return kNoCost;
+  SortedCosts seen;
+  for (int v = 0; v < static_cast<int>(views_.size()); ++v) {
+    const float c = ViewCost(window, v, depth, normal);
+    if (c < kNoView) seen.Insert(c, v);
+  }
+  if (seen.count == 0) return kNoCost;
+  best->count = std::min(top_views_, seen.count);
+  for (int i = 0; i < best->count; ++i) best->index[i] = seen.view[i];
+  return seen.Sum(best->count) / static_cast<float>(best->count);
+}
+
+float PlaneCost::EvaluateOn(const RefWindow& window, float depth, const Eigen::Vector3f& normal,
+                            const ViewSet& views, float bound) const {
+  if (!window.textured || views.count == 0) return kNoCost;
+  const float limit = bound * static_cast<float>(views.count);
   float sum = 0;
-  for (int i = 0; i < k; ++i) sum += costs[i];
-  return sum / static_cast<float>(k);
+  for (int i = 0; i < views.count; ++i) {
+    const float c = ViewCost(window, views.index[i], depth, normal);
+    sum += c < kNoView ? c : kNoCost;
+    if (sum >= limit && i + 1 < views.count) return bound;
+  }
+  return sum / static_cast<float>(views.count);
 }
 
 float PlaneCost::ViewCost(const RefWindow& window, int index, float depth,

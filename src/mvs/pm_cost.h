@@ -23,6 +23,7 @@ namespace benthic::pm {
 inline constexpr int kMaxWindowRadius = 10;
 inline constexpr int kMaxSamples = 448;  // (2 kMaxWindowRadius + 1)^2 = 441, padded to 8
 inline constexpr float kNoCost = 2;  // no view, or no texture: worse than any NCC cost
+inline constexpr int kMaxViews = 32;
 
 // The reference side of the NCC at one pixel: weights normalised to sum 1, and those weights
 // times the grey value's difference to the weighted mean.
@@ -32,6 +33,12 @@ struct RefWindow {
   float variance = 0;
   alignas(32) float weight[kMaxSamples];
   alignas(32) float centred[kMaxSamples];
+};
+
+// Some of the source views, by index.
+struct ViewSet {
+  int count = 0;
+  int index[kMaxViews];
 };
 
 class PlaneCost {
@@ -52,6 +59,14 @@ class PlaneCost {
   // still to come can only lower the cost so far by so much).
   float Evaluate(const RefWindow& window, float depth, const Eigen::Vector3f& normal,
                  float bound = kNoCost) const;
+  // Evaluate's cost without a bound, and the views it averages (the plane's best ones) in `best`.
+  float EvaluateAll(const RefWindow& window, float depth, const Eigen::Vector3f& normal,
+                    ViewSet* best) const;
+  // The mean cost over `views` alone, a view there that does not see the plane counting kNoCost:
+  // never below the plane's cost, so a candidate that beats a plane on the plane's best views
+  // beats it. May stop early and return `bound`, like Evaluate.
+  float EvaluateOn(const RefWindow& window, float depth, const Eigen::Vector3f& normal,
+                   const ViewSet& views, float bound) const;
 
  private:
   float ViewCost(const RefWindow& window, int view, float depth,
@@ -69,7 +84,8 @@ class PlaneCost {
   std::vector<int> offset_x_, offset_y_;    // per sample
   std::vector<float> step_x_, step_y_;      // the same, as floats
   std::vector<float> spatial_;              // the spatial half of the bilateral weight
-  float colour_factor_;                     // -1 / (2 sigma_colour^2)
+  static constexpr int kColourSteps = 4096;
+  float colour_weight_[kColourSteps + 1];   // exp(-d^2 / (2 sigma_colour^2)) at d^2 = i / steps
   int top_views_;
   bool geometric_;
   float geometric_weight_, geometric_max_error_;

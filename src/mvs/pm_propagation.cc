@@ -52,7 +52,9 @@ class PixelSearch {
       : planes_(planes), cost_(cost), s_(settings), window_(window),
         ray_(cost.Camera().Ray(window.x, window.y)),
         index_(static_cast<std::size_t>(window.y) * planes.width + window.x),
-        best_{planes.depth[index_], planes.cost[index_], planes.Normal(index_)} {}
+        best_{planes.depth[index_], 0, planes.Normal(index_)} {
+    best_.cost = cost.EvaluateAll(window, best_.depth, best_.normal, &views_);
+  }
 
   const Candidate& Best() const { return best_; }
 
@@ -60,7 +62,8 @@ class PixelSearch {
     if (!(depth >= s_.depth_min && depth <= s_.depth_max) || !Faces(normal, ray_, s_.min_cos)) {
       return;
     }
-    const float c = cost_.Evaluate(window_, depth, normal, best_.cost);
+    const float c = views_.count > 0 ? cost_.EvaluateOn(window_, depth, normal, views_, best_.cost)
+                                     : cost_.Evaluate(window_, depth, normal, best_.cost);
     if (c < best_.cost) best_ = {depth, c, normal};
   }
 
@@ -114,6 +117,7 @@ class PixelSearch {
   const RefWindow& window_;
   const Eigen::Vector3f ray_;
   const std::size_t index_;
+  ViewSet views_;  // the best views of the pixel's plane: candidates are judged on them
   Candidate best_;
 };
 

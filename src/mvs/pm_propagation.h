@@ -7,8 +7,12 @@
 //     neighbour with the lowest cost, re-read on this pixel's ray;
 //   - refinement: a random plane, then the best plane with its depth and its normal perturbed,
 //     together and one at a time;
-// and keeps the cheapest. It reads only planes of the other colour, and draws from its own
-// random stream, so the result does not depend on the thread count.
+// and keeps the cheapest. Candidates are judged on the views the pixel's plane is best seen in
+// (its `top_views` cheapest, re-chosen at every visit), which never favours a worse candidate
+// (PlaneCost::EvaluateOn) and saves the other views' costs; the stored costs are then upper
+// bounds, made exact by EvaluatePlanes at the end. A sweep reads only planes of the other
+// colour, and each pixel draws from its own random stream, so the result does not depend on the
+// thread count.
 #include <Eigen/Core>
 #include <cstdint>
 #include <vector>

@@ -127,6 +127,18 @@ TEST(PatchMatch, StepKeepsBothPlanesAwayFromTheEdge) {
   }
 }
 
+TEST(PatchMatch, NoiseAndExposureDifferencesAreTolerated) {
+  PlaneScene scene = SmallScene(SlantedPlane());
+  scene.Degrade(0.01, 5);  // gains 0.85 to 1.3, offsets of +-0.025, noise of 1 %
+  const DepthMap map = EstimatePatchMatch(scene.problem, PatchMatchOptions());
+  const Score s = Evaluate(map, scene, kBorder);
+  Print("noisy", s);
+  EXPECT_GE(s.completeness, 0.9);
+  EXPECT_LE(s.median_error, 0.002);
+  EXPECT_LE(s.median_normal_deg, 5);
+  EXPECT_GE(s.within_1pct, 0.9);
+}
+
 TEST(PatchMatch, OutputIsWellFormed) {
   PlaneScene scene = SmallScene(SlantedPlane());
   scene.views[0].name = "left/0001.png";
@@ -206,6 +218,19 @@ TEST(PatchMatch, GeometricPassKeepsAccuracyAndRemovesOutliers) {
   EXPECT_GE(fixed.within_1pct, 0.99);
   EXPECT_GE(fixed.completeness, 0.9);
   EXPECT_LE(fixed.median_error, 0.002);
+
+  // The same block wrong in one source's map: that view pays the reprojection error there, and
+  // the best three views are the others.
+  DepthMap wrong_source = maps[1];
+  for (int y = 24; y < 44; ++y) {
+    for (int x = 30; x < 54; ++x) wrong_source.depth[static_cast<std::size_t>(y) * 96 + x] *= 1.12f;
+  }
+  const std::vector<const DepthMap*> one_wrong = {&wrong_source, &maps[2], &maps[3], &maps[4]};
+  const Score unharmed = Evaluate(RefineGeometric(scene.problem, maps[0], one_wrong, o), scene, kBorder);
+  Print("geometric, one source map with a wrong block", unharmed);
+  EXPECT_GE(unharmed.completeness, before.completeness - 0.01);
+  EXPECT_LE(unharmed.median_error, std::max(0.002, 1.1 * before.median_error));
+  EXPECT_GE(unharmed.within_1pct, 0.99);
 }
 
 TEST(PatchMatch, GeometricPassUsesTheSourcesWithMaps) {
@@ -273,6 +298,11 @@ TEST(PatchMatch, MalformedProblemsAreInternalErrors) {
   EXPECT_THROW(EstimatePatchMatch(p, o), InternalError);
   wrong = scene.views[2];
   wrong.width = 95;  // the camera says 96
+  EXPECT_THROW(EstimatePatchMatch(p, o), InternalError);
+  wrong = scene.views[2];
+  wrong.grey[100] = 1.5f;
+  EXPECT_THROW(EstimatePatchMatch(p, o), InternalError);
+  wrong.grey[100] = NAN;
   EXPECT_THROW(EstimatePatchMatch(p, o), InternalError);
   wrong = scene.views[2];
   wrong.camera.model = CameraModel::kOpenCv;

@@ -4,6 +4,7 @@
 // where the ray through its centre first meets a plane, so the true depth and normal of every
 // reference pixel are known exactly.
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -165,6 +166,20 @@ struct PlaneScene {
     problem.depth_min = static_cast<float>(0.8 * low);
     problem.depth_max = static_cast<float>(1.25 * high);
     Wire(0);
+  }
+
+  // Every view but the reference with its own exposure (grey * gain + offset, clamped to
+  // [0, 1]) and Gaussian noise of `sigma`.
+  void Degrade(double sigma, unsigned seed) {
+    std::mt19937 rng(seed);
+    std::normal_distribution<double> noise(0, sigma);
+    for (std::size_t v = 0; v < views.size(); ++v) {
+      const double gain = v == 0 ? 1 : 0.7 + 0.15 * static_cast<double>(v);
+      const double offset = v == 0 ? 0 : 0.05 * (static_cast<double>(v % 2) - 0.5);
+      for (float& g : views[v].grey) {
+        g = static_cast<float>(std::clamp(g * gain + offset + noise(rng), 0.0, 1.0));
+      }
+    }
   }
 
   // The problem with view `reference` as the reference and all others as sources.

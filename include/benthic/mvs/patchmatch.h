@@ -50,15 +50,16 @@ struct PatchMatchOptions {
   double sigma_spatial = 5;       // bilateral weight: spatial sigma, pixels
   double sigma_colour = 0.1;      // bilateral weight: grey-value sigma (images in [0, 1])
   int top_views = 3;              // a plane's cost: the mean of its best this many view costs
-  double max_cost = 0.5;          // output: pixels whose final cost is higher get no depth
+  double max_cost = 0.5;          // photometric output: pixels whose cost is higher get no depth
   double depth_perturbation = 0.04;  // refinement: relative depth change, halved per iteration
   double normal_perturbation_deg = 20;  // refinement: normal change, halved per iteration
   double max_incidence_deg = 80;  // planes seen more obliquely than this are not tried
   int seed_radius = 1;            // a sparse point seeds the planes this many pixels around it
   bool geometric = true;          // the caller runs the geometric-consistency pass after this one
-  int geometric_iterations = 2;   // red-black iterations of the geometric pass
+  int geometric_iterations = 1;   // red-black iterations of the geometric pass
   double geometric_weight = 0.3;  // cost per pixel of forward-backward reprojection error
   double geometric_max_error = 3; // that error is truncated here, pixels
+  double geometric_max_cost = 0.8;  // geometric output: pixels whose combined cost is higher get no depth
   int seed = 0;                   // of the random planes (the result depends only on it)
 
   void Register(OptionRegistry& registry);  // names start with pm-; every check is a range
