@@ -17,3 +17,8 @@ benthic_warnings(bench_eval)
 add_executable(bench_sfm sfm/bench_sfm.cc)
 target_link_libraries(bench_sfm PRIVATE benthic::eval benthic::camera)
 benthic_warnings(bench_sfm)
+
+add_executable(bench_patchmatch mvs/bench_patchmatch.cc)
+target_link_libraries(bench_patchmatch PRIVATE benthic::mvs benthic::model benthic::camera
+                      benthic::image opencv_core opencv_imgcodecs opencv_calib3d)
+benthic_warnings(bench_patchmatch)

@@ -38,8 +38,13 @@ void CheckView(const MvsView* view, const std::string& role) {
 void CheckProblem(const PatchMatchProblem& p) {
   CheckView(p.reference, "reference view");
   const std::string name = NameOf(*p.reference);
-  Ensure(!p.sources.empty(), "PatchMatch: reference " + name + " has no source views");
-  for (const MvsView* source : p.sources) CheckView(source, "source view of " + name);
+  Ensure(!p.sources.empty() && p.sources.size() <= static_cast<std::size_t>(pm::kMaxViews),
+         "PatchMatch: reference " + name + " has " + std::to_string(p.sources.size()) +
+             " source views; give 1 to " + std::to_string(pm::kMaxViews));
+  for (const MvsView* source : p.sources) {
+    CheckView(source, "source view of " + name);
+    Ensure(source != p.reference, "PatchMatch: reference " + name + " is among its sources");
+  }
   Ensure(std::isfinite(p.depth_min) && std::isfinite(p.depth_max) && p.depth_min > 0 &&
              p.depth_max > p.depth_min,
          "PatchMatch: reference " + name + " has the empty depth range [" +
@@ -186,8 +191,8 @@ DepthMap EstimatePatchMatch(const PatchMatchProblem& problem, const PatchMatchOp
     const bool upsampled = level < count - 1;
     const int iterations = upsampled && level == 0 ? options.fine_iterations : options.iterations;
     Search(&planes, cost, problem, options, 0, level, 0, iterations);
+    if (level == 0) pm::EvaluatePlanes(&planes, cost);  // the sweeps leave upper bounds
   }
-  pm::EvaluatePlanes(&planes, pm::PlaneCost(pyramid[0], poses, options, {}));  // exact costs
   return ToDepthMap(planes, problem, options.max_cost);
 }
 
@@ -206,7 +211,7 @@ DepthMap RefineGeometric(const PatchMatchProblem& problem, const DepthMap& photo
   const int settled = LevelCount(problem, options.levels) > 1 ? options.fine_iterations
                                                               : options.iterations;
   Search(&planes, cost, problem, options, 1, 0, settled, options.geometric_iterations);
-  pm::EvaluatePlanes(&planes, cost);  // exact costs
+  pm::EvaluatePlanes(&planes, cost);  // the sweeps leave upper bounds
   return ToDepthMap(planes, problem, options.geometric_max_cost);
 }
 

@@ -37,6 +37,10 @@ PlaneCost::PlaneCost(const Level& level, const std::vector<Rigid3d>& src_from_re
     tables_.push_back(MakeBilinearTable(level.sources[v].image));
     if (geometric_) views_.back().depth = source_maps[v];
   }
+  MakeWindow(options);
+}
+
+void PlaneCost::MakeWindow(const PatchMatchOptions& options) {
   // Grey values are in [0, 1], so a squared difference is too: the colour weight as a table.
   const double colour_factor = -0.5 / (options.sigma_colour * options.sigma_colour);
   for (int i = 0; i <= kColourSteps; ++i) {
@@ -44,22 +48,19 @@ PlaneCost::PlaneCost(const Level& level, const std::vector<Rigid3d>& src_from_re
   }
   const int r = options.window_radius, step = options.window_step;
   const double spatial_factor = -0.5 / (options.sigma_spatial * options.sigma_spatial);
+  const auto add = [this](int dx, int dy, float spatial) {
+    offset_x_.push_back(dx);
+    offset_y_.push_back(dy);
+    step_x_.push_back(static_cast<float>(dx));
+    step_y_.push_back(static_cast<float>(dy));
+    spatial_.push_back(spatial);
+  };
   for (int dy = -r; dy <= r; dy += step) {
     for (int dx = -r; dx <= r; dx += step) {
-      offset_x_.push_back(dx);
-      offset_y_.push_back(dy);
-      step_x_.push_back(static_cast<float>(dx));
-      step_y_.push_back(static_cast<float>(dy));
-      spatial_.push_back(static_cast<float>(std::exp(spatial_factor * (dx * dx + dy * dy))));
+      add(dx, dy, static_cast<float>(std::exp(spatial_factor * (dx * dx + dy * dy))));
     }
   }
-  while (offset_x_.size() % kSampleBlock != 0) {  // padding of weight 0: whole vectors only
-    offset_x_.push_back(0);
-    offset_y_.push_back(0);
-    step_x_.push_back(0);
-    step_y_.push_back(0);
-    spatial_.push_back(0);
-  }
+  while (offset_x_.size() % kSampleBlock != 0) add(0, 0, 0);  // weight 0: whole vectors only
   count_ = static_cast<int>(offset_x_.size());
 }
 

@@ -69,6 +69,7 @@ class PlaneCost {
                    const ViewSet& views, float bound) const;
 
  private:
+  void MakeWindow(const PatchMatchOptions& options);  // the samples and their weights
   float ViewCost(const RefWindow& window, int view, float depth,
                  const Eigen::Vector3f& normal) const;
   float Ncc(const RefWindow& window, const BilinearTable& image, const float* centre,

@@ -281,6 +281,9 @@ TEST(PatchMatch, MalformedProblemsAreInternalErrors) {
   p.sources.clear();
   EXPECT_THROW(EstimatePatchMatch(p, o), InternalError);
   p = scene.problem;
+  p.sources[2] = p.reference;
+  EXPECT_THROW(EstimatePatchMatch(p, o), InternalError);
+  p = scene.problem;
   p.reference = nullptr;
   EXPECT_THROW(EstimatePatchMatch(p, o), InternalError);
   p = scene.problem;

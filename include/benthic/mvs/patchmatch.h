@@ -5,11 +5,11 @@
 //   1. pyramid     (pm_pyramid):     the views downscaled by 2 per level, cameras scaled with
 //                                    them; the planes of a coarse level carried to the next
 //   2. views       (pm_views):       each source's homography terms relative to the reference,
-//                                    the bilinear sampler of the cost's inner loop
+//                                    the bilinear patches the cost's inner loop samples
 //   3. cost        (pm_cost):        1 - bilaterally weighted NCC over a window, through the
-//                                    homography the plane induces in each source; the best
-//                                    `top_views` views' mean; the geometric term of the
-//                                    refinement pass
+//                                    homography the plane induces in each source; the mean of
+//                                    the best `top_views` views that see it; the geometric term
+//                                    of the refinement pass
 //   4. propagation (pm_propagation): random and seeded planes; red-black sweeps of propagation
 //                                    from near and far neighbours and random refinement,
 //                                    parallel over the pixels of one colour (oneTBB)
@@ -17,7 +17,9 @@
 //
 // The result is deterministic for a given `seed`, whatever the thread count: every pixel draws
 // from its own random stream (seeded by the seed, the level, the iteration and the pixel), and a
-// sweep reads only the other colour's planes.
+// sweep reads only the other colour's planes. (On one machine: the cost's inner loop has an
+// AVX2 version chosen at run time, whose sums round differently from the SSE2 one.)
+// docs/mvs-patchmatch.md describes the algorithm, its options and what was measured.
 #include <Eigen/Core>
 #include <string>
 #include <vector>
@@ -59,7 +61,7 @@ struct PatchMatchOptions {
   int geometric_iterations = 1;   // red-black iterations of the geometric pass
   double geometric_weight = 0.3;  // cost per pixel of forward-backward reprojection error
   double geometric_max_error = 3; // that error is truncated here, pixels
-  double geometric_max_cost = 0.8;  // geometric output: pixels whose combined cost is higher get no depth
+  double geometric_max_cost = 0.8;  // geometric output: the same, on the combined cost
   int seed = 0;                   // of the random planes (the result depends only on it)
 
   void Register(OptionRegistry& registry);  // names start with pm-; every check is a range
@@ -70,7 +72,7 @@ struct PatchMatchOptions {
 
 struct PatchMatchProblem {
   const MvsView* reference = nullptr;
-  std::vector<const MvsView*> sources;   // chosen by the caller; the rig partner first
+  std::vector<const MvsView*> sources;   // 1 to 32, chosen by the caller; the rig partner first
   std::vector<Eigen::Vector3d> seeds;    // sparse points (world) seen by the reference
   float depth_min = 0, depth_max = 0;    // the depths searched, 0 < depth_min < depth_max
 };
@@ -78,8 +80,9 @@ struct PatchMatchProblem {
 // The photometric pass: per pixel of the reference, the depth (along the optical axis), the
 // normal (camera coordinates, unit, facing the camera) and a confidence, 1 - cost clamped to
 // [0, 1]; NaN depth and normal (confidence 0) where the cost is above max_cost. Throws
-// InternalError for a malformed problem (no reference or sources, an empty depth range, a view
-// that is not PINHOLE or whose image does not have its size) and BadInput for bad options.
+// InternalError for a malformed problem (no reference, no or more than 32 sources, an empty
+// depth range, a view that is not PINHOLE, whose image does not have its size or has grey values
+// outside [0, 1]) and BadInput naming the option for bad options.
 DepthMap EstimatePatchMatch(const PatchMatchProblem& problem, const PatchMatchOptions& options);
 
 // The geometric-consistency pass (as in COLMAP's geometric stage, Schönberger et al. 2016): from
@@ -87,9 +90,10 @@ DepthMap EstimatePatchMatch(const PatchMatchProblem& problem, const PatchMatchOp
 // each view's cost raised by geometric_weight times its forward-backward reprojection error
 // through that source's depth map (truncated at geometric_max_error; a source without a map, or
 // without a depth there, counts as truncated). `source_maps` follows problem.sources (nullptr
-// where a source has no map); each map has its source's size. Pixels whose combined cost is
-// above max_cost get no depth. Throws as EstimatePatchMatch does, and InternalError when the
-// maps do not match the problem.
+// where a source has no map); each map has its source's size. Pixels of `photometric` without a
+// depth start from random planes. Pixels whose combined cost is above geometric_max_cost get no
+// depth; the confidence is 1 - combined cost, clamped. Throws as EstimatePatchMatch does, and
+// InternalError when the maps do not match the problem.
 DepthMap RefineGeometric(const PatchMatchProblem& problem, const DepthMap& photometric,
                          const std::vector<const DepthMap*>& source_maps,
                          const PatchMatchOptions& options);
