@@ -21,3 +21,8 @@ benthic_warnings(bench_sfm)
 add_executable(bench_mvs mvs/bench_mvs.cc)
 target_link_libraries(bench_mvs PRIVATE benthic::mvs)
 benthic_warnings(bench_mvs)
+
+add_executable(bench_patchmatch mvs/bench_patchmatch.cc)
+target_link_libraries(bench_patchmatch PRIVATE benthic::mvs benthic::model benthic::camera
+                      benthic::image opencv_core opencv_imgcodecs opencv_calib3d)
+benthic_warnings(bench_patchmatch)

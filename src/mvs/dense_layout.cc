@@ -15,6 +15,9 @@ DenseLayout::DenseLayout(std::string project_dir)
 std::string DenseLayout::Image(const std::string& name) const {
   return (fs::path(dir_) / "images" / name).string();
 }
+std::string DenseLayout::PhotometricDepth(const std::string& name) const {
+  return (fs::path(dir_) / "depth" / "photometric" / (name + ".depth")).string();
+}
 std::string DenseLayout::RawDepth(const std::string& name) const {
   return (fs::path(dir_) / "depth" / "raw" / (name + ".depth")).string();
 }

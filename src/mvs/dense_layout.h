@@ -14,6 +14,7 @@ class DenseLayout {
 
   const std::string& Dir() const { return dir_; }
   std::string Image(const std::string& name) const;         // images/<name>
+  std::string PhotometricDepth(const std::string& name) const;  // depth/photometric/<name>.depth
   std::string RawDepth(const std::string& name) const;      // depth/raw/<name>.depth
   std::string Depth(const std::string& name) const;         // depth/<name>.depth
   std::string ColmapDepth(const std::string& name) const;   // stereo/depth_maps/<name>.geometric.bin

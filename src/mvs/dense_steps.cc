@@ -1,5 +1,7 @@
 #include "dense_steps.h"
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 
 #include "benthic/core/error.h"
@@ -14,7 +16,8 @@ namespace fs = std::filesystem;
 namespace benthic {
 namespace {
 
-constexpr const char* kRaw = "depth-raw";
+constexpr const char* kPhotometric = "depth-photometric";  // PatchMatch's first pass
+constexpr const char* kRaw = "depth-raw";  // the engine's map: stereo, or PatchMatch's geometric
 constexpr const char* kFiltered = "depth";
 // Options that choose which maps a run computes, not how: a map of another range is reused.
 const std::vector<std::string> kSelectionOptions = {"image-range"};
@@ -23,6 +26,17 @@ const std::vector<std::string> kSelectionOptions = {"image-range"};
 const std::string& Prepared(const std::string& path) {
   fs::create_directories(fs::path(path).parent_path());
   return path;
+}
+
+// A map of a view without any depth.
+DepthMap NoDepth(const DenseView& v) {
+  DepthMap map;
+  map.width = v.camera.width;
+  map.height = v.camera.height;
+  map.depth.assign(static_cast<std::size_t>(map.width) * map.height, std::nanf(""));
+  map.image_id = v.image_id;
+  map.image_name = v.name;
+  return map;
 }
 
 std::shared_ptr<const DepthMap> LoadMap(const std::string& path) {
@@ -38,14 +52,15 @@ void DenseSteps::Begin(StageRunId run, const std::string& inputs_digest) {
   run_ = run;
   digest_ = inputs_digest;
   for (StageRunRow& row : project_.Db().ReadStageRuns()) runs_[row.run_id] = std::move(row);
-  for (const char* variant : {kRaw, kFiltered}) {
+  for (const char* variant : {kPhotometric, kRaw, kFiltered}) {
     for (const ImageVariantRow& row : project_.Db().ReadImageVariants(variant)) {
       variants_[variant][row.image_id] = row;
     }
   }
   for (std::size_t r = 0; r < references.size(); ++r) position_[references[r]] = r;
   neighbours_.assign(references.size(), {});
-  std::vector<std::vector<int>> sources(references.size());
+  std::vector<std::vector<int>>& sources = sources_;
+  sources.assign(references.size(), {});
   for (std::size_t r = 0; r < references.size(); ++r) {
     // Enough candidates that `neighbours` of them are references (a stereo partner is not).
     sources[r] = SelectNeighbours(input, references[r], 2 * o_.neighbours + 1, o_.min_angle_deg);
@@ -79,19 +94,55 @@ void DenseSteps::Record(const char* variant, int view, const std::string& path) 
   variants_[variant][row.image_id] = row;
 }
 
+std::shared_ptr<const MvsView> DenseSteps::LoadView(int view) {
+  const DenseView& v = input.views[view];
+  auto loaded = std::make_shared<MvsView>();
+  const RgbImage undistorted = UndistortImage(ReadViewImage(v), v.source_camera, v.camera);
+  loaded->camera = v.camera;
+  loaded->cam_from_world = v.cam_from_world;
+  loaded->width = v.camera.width;
+  loaded->height = v.camera.height;
+  loaded->grey = GreyOf(undistorted);
+  for (float& g : loaded->grey) g = std::clamp(g, 0.0f, 1.0f);
+  loaded->image_id = v.image_id;
+  loaded->name = v.name;
+  return loaded;
+}
+
+DepthRange DenseSteps::RangeOf(int view) const {
+  const DepthRange range = ViewDepthRange(input.views[view], o_.range_margin, fallback);
+  if (!range.from_points) {
+    spdlog::warn("mvs: {} sees too few sparse points; searching the survey's depths {:.3f} to "
+                 "{:.3f} m", input.views[view].name, range.min, range.max);
+  }
+  return range;
+}
+
+// PatchMatch's problem for the reference at position r, holding its views.
+struct DenseSteps::Problem {
+  std::vector<std::shared_ptr<const MvsView>> held;
+  PatchMatchProblem problem;
+};
+
+DenseSteps::Problem DenseSteps::ProblemOf(std::size_t r, LruCache<MvsView>& views) {
+  Problem p;
+  const int view = references[r];
+  p.held.push_back(views.Get(view));
+  for (const int s : sources_[r]) p.held.push_back(views.Get(s));
+  p.problem.reference = p.held[0].get();
+  for (std::size_t k = 1; k < p.held.size(); ++k) p.problem.sources.push_back(p.held[k].get());
+  p.problem.seeds = input.views[view].points;
+  const DepthRange range = RangeOf(view);
+  p.problem.depth_min = static_cast<float>(range.min);
+  p.problem.depth_max = static_cast<float>(range.max);
+  return p;
+}
+
 DepthMap DenseSteps::ComputeOne(int view) {
   const DenseView& ref = input.views[view];
   const RgbImage image = ReadViewImage(ref);
   WriteRgb8(Prepared(layout.Image(ref.name)), UndistortImage(image, ref.source_camera, ref.camera));
-  const DepthRange range = ViewDepthRange(ref, o_.range_margin, fallback);
-  if (!range.from_points) {
-    spdlog::warn("mvs: {} sees too few sparse points; searching the survey's depths {:.3f} to "
-                 "{:.3f} m", ref.name, range.min, range.max);
-  }
-  if (engine != "stereo") {
-    throw BadInput(input.sparse_dir + ": a mono model needs the patchmatch engine, which this "
-                   "build does not have yet");
-  }
+  const DepthRange range = RangeOf(view);
   const DenseView& partner = input.views[ref.partner];
   const RgbImage right = ReadViewImage(partner);
   WriteRgb8(Prepared(layout.Image(partner.name)), UndistortImage(right, partner.source_camera, partner.camera));
@@ -99,15 +150,32 @@ DepthMap DenseSteps::ComputeOne(int view) {
 }
 
 void DenseSteps::ComputeDepthMaps(int first, int end, MvsSummary& summary) {
-  Progress progress(tool_.progress, "mvs", "depth maps", static_cast<std::size_t>(end - first));
+  const bool stereo = engine == "stereo";
+  const char* variant = stereo ? kRaw : kPhotometric;
+  LruCache<MvsView> views([&](int v) { return LoadView(v); },
+                          static_cast<std::size_t>(2 * o_.neighbours + 2));
+  Progress progress(tool_.progress, "mvs", stereo ? "depth maps" : "depth maps (photometric)",
+                    static_cast<std::size_t>(end - first));
   for (int r = first; r < end; ++r) {
     const int view = references[r];
-    if (Done(kRaw, view)) {
+    if (Done(variant, view)) {
       ++summary.reused;
     } else {
-      const std::string path = layout.RawDepth(input.views[view].name);
-      WriteDepthMap(Prepared(path), ComputeOne(view));
-      Record(kRaw, view, path);
+      const DenseView& v = input.views[view];
+      const std::string path = stereo ? layout.RawDepth(v.name) : layout.PhotometricDepth(v.name);
+      DepthMap map;
+      if (stereo) {
+        map = ComputeOne(view);
+      } else if (sources_[r].empty()) {
+        spdlog::warn("mvs: {} shares no sparse point with another image: it gets no depth map", v.name);
+        map = NoDepth(v);
+      } else {
+        const Problem p = ProblemOf(static_cast<std::size_t>(r), views);
+        WriteRgb8(Prepared(layout.Image(v.name)), UndistortImage(ReadViewImage(v), v.source_camera, v.camera));
+        map = EstimatePatchMatch(p.problem, o_.patchmatch);
+      }
+      WriteDepthMap(Prepared(path), map);
+      Record(variant, view, path);
       ++summary.computed;
     }
     progress.Advance();
@@ -116,6 +184,43 @@ void DenseSteps::ComputeDepthMaps(int first, int end, MvsSummary& summary) {
     spdlog::info("mvs: {} depth map(s) of an earlier run with the same options and inputs reused "
                  "(--force redoes them)", summary.reused);
   }
+}
+
+bool DenseSteps::GeometricPass() {
+  if (engine == "stereo") return true;
+  LruCache<MvsView> views([&](int v) { return LoadView(v); },
+                          static_cast<std::size_t>(2 * o_.neighbours + 2));
+  LruCache<DepthMap> maps([&](int v) { return LoadMap(layout.PhotometricDepth(input.views[v].name)); },
+                          static_cast<std::size_t>(2 * o_.neighbours + 2));
+  Progress progress(tool_.progress, "mvs", "depth maps (geometric)", references.size());
+  bool all = true;
+  for (std::size_t r = 0; r < references.size(); ++r) {
+    const int view = references[r];
+    bool ready = Done(kPhotometric, view);
+    for (const int s : sources_[r]) ready = ready && Done(kPhotometric, s);
+    all = all && ready;
+    if (!ready || Done(kRaw, view)) {
+      progress.Advance();
+      continue;
+    }
+    const DepthMap photometric = *maps.Get(view);
+    DepthMap map = photometric;
+    if (o_.patchmatch.geometric && !sources_[r].empty()) {
+      const Problem p = ProblemOf(r, views);
+      std::vector<std::shared_ptr<const DepthMap>> held;
+      std::vector<const DepthMap*> source_maps;
+      for (const int s : sources_[r]) {
+        held.push_back(maps.Get(s));
+        source_maps.push_back(held.back().get());
+      }
+      map = RefineGeometric(p.problem, photometric, source_maps, o_.patchmatch);
+    }
+    const std::string path = layout.RawDepth(input.views[view].name);
+    WriteDepthMap(Prepared(path), map);
+    Record(kRaw, view, path);
+    progress.Advance();
+  }
+  return all;
 }
 
 bool DenseSteps::FilterDepthMaps(MvsSummary& summary) {

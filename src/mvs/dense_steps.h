@@ -2,13 +2,16 @@
 // The steps of one benthic-mvs run (mvs.h) over the state they share: the input, the reference
 // views and their neighbours, and which depth maps are done.
 #include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "benthic/core/project.h"
 #include "benthic/core/tool.h"
 #include "benthic/mvs/mvs.h"
+#include "benthic/mvs/patchmatch.h"
 #include "dense_layout.h"
+#include "lru_cache.h"
 
 namespace benthic {
 
@@ -24,8 +27,11 @@ class DenseSteps {
 
   // Chooses the neighbours and writes the workspace's model and configuration files.
   void Begin(StageRunId run, const std::string& inputs_digest);
-  // Step 2 of mvs.h for the references [first, end).
+  // Step 2 of mvs.h for the references [first, end): the stereo maps, or PatchMatch's
+  // photometric pass; then PatchMatch's geometric pass for every reference whose sources'
+  // photometric maps exist (false when some do not yet).
   void ComputeDepthMaps(int first, int end, MvsSummary& summary);
+  bool GeometricPass();
   // Steps 3 and 4 for every reference whose inputs exist; false when some maps (of other image
   // ranges) are still missing.
   bool FilterDepthMaps(MvsSummary& summary);
@@ -35,6 +41,10 @@ class DenseSteps {
   bool Done(const char* variant, int view) const;
   void Record(const char* variant, int view, const std::string& path);
   DepthMap ComputeOne(int view);
+  struct Problem;
+  Problem ProblemOf(std::size_t r, LruCache<MvsView>& views);
+  DepthRange RangeOf(int view) const;
+  std::shared_ptr<const MvsView> LoadView(int view);
 
   Project& project_;
   const MvsOptions& o_;
@@ -44,6 +54,7 @@ class DenseSteps {
   std::map<StageRunId, StageRunRow> runs_;
   std::map<std::string, std::map<ImageId, ImageVariantRow>> variants_;
   std::vector<std::vector<int>> neighbours_;  // per reference position: reference views
+  std::vector<std::vector<int>> sources_;     // per reference position: any views, partner first
   std::map<int, std::size_t> position_;       // view -> its position in references
 };
 

@@ -44,9 +44,10 @@ void StereoOptions::Register(OptionRegistry& r) {
 }
 
 void MvsOptions::Register(OptionRegistry& r) {
-  r.AddChoice("engine", &engine, {"auto", "stereo"},
-              "stereo: each frame's own pair, rectified, by semi-global matching; auto: stereo "
-              "for a stereo model");
+  r.AddChoice("engine", &engine, {"auto", "stereo", "patchmatch"},
+              "stereo: each frame's own pair, rectified, by semi-global matching; patchmatch: "
+              "every image by multi-view PatchMatch against its neighbours (mono models, or all "
+              "views of a stereo one); auto: stereo for a stereo model, else patchmatch");
   r.Add("image-range", &image_range,
         "FIRST:END: compute only these reference views' depth maps (0-based, END excluded), to "
         "share a survey between runs; filtering and fusion run once all maps exist");
@@ -61,6 +62,7 @@ void MvsOptions::Register(OptionRegistry& r) {
         "farther)")
       .Range(0, 0.9);
   stereo.Register(r);
+  patchmatch.Register(r);
   r.Add("min-consistent", &filter.min_consistent,
         "neighbouring depth maps that must agree with a depth for it to be kept (0: none)")
       .Range(0, 64);
@@ -80,5 +82,7 @@ void MvsOptions::Register(OptionRegistry& r) {
         "fusion: the largest angle (degrees) between the normals of pixels merged into a point")
       .Range(0, 180);
 }
+
+void MvsOptions::Check() const { patchmatch.Check(); }
 
 }  // namespace benthic

@@ -24,6 +24,7 @@
 #include "benthic/core/tool.h"
 #include "benthic/mvs/depth_filter.h"
 #include "benthic/mvs/fusion.h"
+#include "benthic/mvs/patchmatch.h"
 #include "benthic/mvs/stereo_engine.h"
 
 namespace benthic {
@@ -35,10 +36,12 @@ struct MvsOptions {
   double min_angle_deg = 2;     // neighbours' triangulation angle that counts fully
   double range_margin = 0.2;    // the depth range's widening beyond the sparse points
   StereoOptions stereo;
+  PatchMatchOptions patchmatch;
   DepthFilterOptions filter;
   FusionOptions fusion;
 
   void Register(OptionRegistry& registry);
+  void Check() const;  // PatchMatch's options that contradict each other
 };
 
 struct MvsSummary {
