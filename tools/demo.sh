@@ -5,7 +5,8 @@
 # Today's main job is what exists of the pipeline: benthic-synth renders a small tank survey
 # with exact ground truth, benthic-init makes a project of it, benthic-colour corrects its
 # colours, benthic-features and benthic-match find and match features, benthic-sfm builds a
-# metric sparse model with the stereo rig, and benthic-eval measures its points against the
+# metric sparse model with the stereo rig, benthic-mvs makes dense depth maps and fuses them into
+# an oriented cloud, and benthic-eval measures the sparse points and the dense cloud against the
 # ground-truth mesh with the scale held (the model is metric). The real colmap program then reads
 # benthic's model (model_analyzer), showing that COLMAP reads our format.
 set -euo pipefail
@@ -53,6 +54,18 @@ echo "   ICP with the scale held: the stereo model is metric)"
   --out "$out/eval-sfm" --force --init poses --label "benthic-sfm stereo"
 cat "$out/eval-sfm/table.md"
 
+echo
+echo "== benthic-mvs: a depth map per frame from its rectified pair, checked and fused (dense/)"
+"$bin/benthic-mvs" --project "$project" --force
+
+echo
+echo "== benthic-eval: the dense cloud against the ground-truth mesh (F-scores also over the part"
+echo "   of the surface the survey's cameras saw)"
+"$bin/benthic-eval" --model "$project/dense/fused.ply" --gt "$survey/gt/mesh.ply" \
+  --out "$out/eval-mvs" --force --init poses --model-poses "$project/dense/sparse/images.txt" \
+  --gt-visible --label "benthic-mvs stereo"
+cat "$out/eval-mvs/table.md"
+
 if command -v colmap >/dev/null; then
   echo
   echo "== colmap model_analyzer on benthic's model (COLMAP reads our format)"
@@ -82,6 +95,8 @@ Results:
   colour-corrected  $project/images/colour/
   database          $db  (COLMAP 3.8 schema + benthic's rig, frames, stage_runs)
   sparse model      $sparse/  (COLMAP text model + rig.txt + statistics.json: docs/sfm.md)
-  evaluation        $out/eval-sfm  (metrics.json, table.md, errors.ply, histogram.svg, heatmap.png)
+  dense cloud       $project/dense/fused.ply  (COLMAP's dense workspace layout: docs/mvs.md)
+  evaluation        $out/eval-sfm, $out/eval-mvs  (metrics.json, table.md, errors.ply,
+                    histogram.svg, heatmap.png)
 Look inside:        sqlite3 $db '.tables'
 TXT

@@ -139,6 +139,32 @@ TEST_F(MvsCli, FusedCloudLiesOnTheTrueSurface) {
   EXPECT_LT(m["model_to_gt"]["mean"].get<double>(), 0.015) << m.dump(2);
 }
 
+TEST_F(MvsCli, PatchMatchEngineMatchesTheTrueDepthsOfEveryImage) {
+  const std::string p = Copy(sparse_, "p");
+  const CommandResult r = RunCommand(Stage("benthic-mvs", p, "--engine patchmatch"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("patchmatch engine): 16 depth maps, 16 computed"), std::string::npos) << r.err;
+  const DenseInput input = ReadDenseInput(Project::Open(p));
+  std::size_t truth = 0, estimated = 0;
+  double worst_median = 0;
+  for (const DenseView& v : input.views) {
+    if (!v.left) continue;  // the truth is the left images'
+    const std::string frame = fs::path(v.name).stem().string();
+    const DepthAccuracy a = CompareWithTrueDepth(
+        ReadDepthMap(p + "/dense/depth/" + v.name + ".depth"), v.camera,
+        ReadDepthImage(survey_ + "/gt/depth/" + frame + ".tif"), v.source_camera);
+    truth += a.true_pixels;
+    estimated += a.estimated;
+    worst_median = std::max(worst_median, a.median_relative);
+  }
+  // Measured at quarter size: completeness 0.69 (after the multi-view check; the plain tank
+  // floor is most of the rest). The full-size figures are in benchmarks/mvs/RESULTS.md.
+  EXPECT_GT(static_cast<double>(estimated) / truth, 0.6);
+  EXPECT_LT(worst_median, 0.006);
+  PointCloud cloud = ReadPointCloud(p + "/dense/fused.ply");
+  EXPECT_GT(cloud.size(), 50000u);
+}
+
 TEST_F(MvsCli, ColmapFusesTheDepthMapsAndMeshesTheCloud) {
   if (Colmap().empty()) GTEST_SKIP() << "colmap is not installed: skipping";
   const std::string fused = scratch_ / "colmap-fused.ply";
