@@ -290,8 +290,10 @@ bool DenseSteps::Fuse(MvsSummary& summary) {
     }
     return std::shared_ptr<const LoadedView>(loaded);
   };
+  FusionOptions fusion = o_.fusion;
+  fusion.depth_tolerance = o_.filter.depth_tolerance;  // one --depth-tolerance for both
   PointCloud cloud =
-      FuseDepthMaps(input.views, order, load, o_.fusion, tool_.progress, &summary.fusion);
+      FuseDepthMaps(input.views, order, load, fusion, tool_.progress, &summary.fusion);
   WritePointCloud(layout.Fused(), cloud, {"benthic-mvs " + engine + " engine"});
   WriteVisibility(layout.FusedVisibility(), cloud);
   return true;

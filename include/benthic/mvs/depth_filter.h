@@ -21,7 +21,7 @@ namespace benthic {
 
 struct DepthFilterOptions {
   int min_consistent = 1;         // neighbour maps that must agree with a pixel (0: none)
-  double depth_tolerance = 0.01;  // relative depth difference of agreeing maps
+  double depth_tolerance = 0.005;  // relative depth difference of agreeing maps
   bool keep_unseen = true;        // keep pixels no neighbour map sees
   double max_depth = 0;           // metres; deeper pixels are dropped (0: no limit)
   int median_radius = 0;          // median filter radius over the kept depths (0: off)
