@@ -1,9 +1,10 @@
 // bench_mvs: the figures of benchmarks/mvs/run.sh that need benthic's own code.
 //
 //   bench_mvs depth PROJECT SURVEY [raw|filtered]
-//     every depth map of PROJECT/dense/depth (or depth/raw) against SURVEY/gt/depth: pixels
-//     pooled over the maps; prints one line of JSON (completeness, median relative error, share
-//     within 1 % of the depth) and a line per map with --per-map.
+//     every left depth map of PROJECT/dense/depth (or depth/raw) against SURVEY/gt/depth;
+//     prints one line of JSON: completeness and the share within 1 % of the depth over the
+//     pixels of all maps, and the mean of the maps' median relative errors; with --per-map, a
+//     line per map and a picture of each map's errors in PROJECT/dense/errors-*.png.
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -78,10 +79,10 @@ int Depth(const std::string& project_dir, const std::string& survey, const std::
     }
   }
   if (maps == 0) throw BadInput(project_dir + ": no depth maps in dense/depth");
-  std::printf("{\"maps\":%zu,\"kind\":\"%s\",\"completeness\":%.4f,\"median_relative\":%.6f,"
+  std::printf("{\"maps\":%zu,\"kind\":\"%s\",\"completeness\":%.4f,\"mean_of_medians\":%.6f,"
               "\"within_1_percent\":%.4f}\n", maps, kind.c_str(),
-              static_cast<double>(estimated) / truth, sum_median / maps,
-              static_cast<double>(within) / estimated);
+              truth > 0 ? static_cast<double>(estimated) / truth : 0.0, sum_median / maps,
+              estimated > 0 ? static_cast<double>(within) / estimated : 0.0);
   return 0;
 }
 
@@ -100,5 +101,8 @@ int main(int argc, char** argv) {
   } catch (const BadInput& e) {
     std::fprintf(stderr, "bench_mvs: %s\n", e.what());
     return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "bench_mvs: %s\n", e.what());
+    return 1;
   }
 }

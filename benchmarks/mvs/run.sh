@@ -7,8 +7,9 @@
 #   ONLY="tank-highend" benchmarks/mvs/run.sh   (only these surveys)
 #   FRAMES=12 benchmarks/mvs/run.sh      (stereo frames per survey; 12 by default)
 #   ENGINES="stereo" benchmarks/mvs/run.sh      (only these engines; default "stereo patchmatch")
-#   BENTHIC_PEERS=/opt/peers benchmarks/mvs/run.sh   (also OpenMVS's DensifyPointCloud and MVE's
-#                                         dmrecon, from $BENTHIC_PEERS/bin, the user's own builds)
+#   BENTHIC_PEERS=/opt/peers benchmarks/mvs/run.sh   (also OpenMVS's InterfaceCOLMAP and
+#                                         DensifyPointCloud from $BENTHIC_PEERS/bin, the user's
+#                                         own build; MVE is not run: it cannot import COLMAP)
 #
 # For each survey (benthic-synth, full size, fixed seed): colour correction, features, stereo
 # matching (sequential, overlap 5) and benthic-sfm (stereo; the low-cost rig with its given,
@@ -47,7 +48,8 @@ prepare() {
   local sfm=()
   while [[ $1 != -- ]]; do sfm+=("$1"); shift; done; shift
   local s="$out/$name" p="$out/$name-project"
-  [[ -d "$s" ]] || "$bin/benthic-synth" "$@" --frames "$frames" --out "$s" "${quiet[@]}"
+  if [[ -f "$s/frames.txt" && $(cat "$s/frames.txt") != "$frames" ]]; then rm -rf "$s" "$p"; fi
+  [[ -d "$s" ]] || { "$bin/benthic-synth" "$@" --frames "$frames" --out "$s" "${quiet[@]}" && echo "$frames" >"$s/frames.txt"; }
   if [[ ! -f "$p/sparse/images.txt" ]]; then
     rm -rf "$p"
     "$bin/benthic-init" --project "$p" --left "$s/left" --right "$s/right" \
@@ -74,30 +76,24 @@ peer_densify() {  # SURVEY ENGINE-LABEL: OpenMVS and MVE on benthic's undistorte
     return
   fi
   if [[ -x "$peers/bin/InterfaceCOLMAP" && -x "$peers/bin/DensifyPointCloud" ]]; then
-    local w="$out/$s-openmvs"
-    rm -rf "$w"; mkdir -p "$w"
-    "$peers/bin/InterfaceCOLMAP" -i "$p/dense" -o "$w/scene.mvs" --image-folder "$p/dense/images" \
-      -w "$w" >"$w/interface.log" 2>&1
+    # A clean copy of the undistorted workspace: the images and the model only, so that OpenMVS
+    # imports neither benthic's fused cloud nor its depth maps and starts from nothing of ours.
+    local w="$out/$s-openmvs" clean="$out/$s-openmvs/workspace"
+    rm -rf "$w"; mkdir -p "$clean/stereo"
+    cp -r "$p/dense/images" "$p/dense/sparse" "$clean/"
+    cp "$p/dense/stereo/fusion.cfg" "$p/dense/stereo/patch-match.cfg" "$clean/stereo/"
+    "$peers/bin/InterfaceCOLMAP" -i "$clean" -o "$w/scene.mvs" -w "$w" >"$w/interface.log" 2>&1
     local t
     t=$(measure "$w/densify.log" "$peers/bin/DensifyPointCloud" "$w/scene.mvs" -w "$w" \
-        --resolution-level 0 --max-threads $threads --process-priority 0)
+        --resolution-level 0 --max-threads $threads --process-priority 0) || t="failed"
     echo "  OpenMVS DensifyPointCloud: wall/cpu s, peak GB: $t"
-    score "$s-openmvs" "$s" "$w/scene_dense.ply" "OpenMVS $s"
+    [[ $t != failed ]] && score "$s-openmvs" "$s" "$w/scene_dense.ply" "OpenMVS $s"
   else
     echo "  OpenMVS: skipped (no InterfaceCOLMAP and DensifyPointCloud in $peers/bin)"
   fi
-  if [[ -x "$peers/bin/makescene" && -x "$peers/bin/dmrecon" && -x "$peers/bin/scene2pset" ]]; then
-    local m="$out/$s-mve"
-    rm -rf "$m"
-    "$peers/bin/makescene" "$p/dense" "$m" >"$out/$s-mve.log" 2>&1
-    local t
-    t=$(measure "$out/$s-dmrecon.log" "$peers/bin/dmrecon" -s0 "$m")
-    echo "  MVE dmrecon -s0: wall/cpu s, peak GB: $t"
-    "$peers/bin/scene2pset" -F0 "$m" "$m/pset.ply" >>"$out/$s-mve.log" 2>&1
-    score "$s-mve" "$s" "$m/pset.ply" "MVE $s"
-  else
-    echo "  MVE: skipped (no makescene, dmrecon and scene2pset in $peers/bin)"
-  fi
+  # MVE's makescene imports Bundler, NVM and Photosynther scenes, not a COLMAP model: its row
+  # needs a converter that is not written yet.
+  echo "  MVE: not run (makescene cannot import a COLMAP workspace; no converter yet)"
 }
 
 run_survey() {  # NAME
@@ -128,4 +124,4 @@ for name in ${ONLY:-tank-highend tank-lowcost transect-highend}; do
   run_survey "$name"
 done
 echo
-echo "table columns (fused cloud): $(head -n 1 "$out"/eval-*/table.md | head -n 1)"
+echo "table columns (fused cloud): $(head -qn 1 "$out"/eval-*/table.md | head -n 1)"

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <tuple>
 
 #include "benthic/core/error.h"
 #include "benthic/core/logging.h"
@@ -51,12 +52,7 @@ DenseSteps::DenseSteps(Project& project, const MvsOptions& options, const ToolCo
 void DenseSteps::Begin(StageRunId run, const std::string& inputs_digest) {
   run_ = run;
   digest_ = inputs_digest;
-  for (StageRunRow& row : project_.Db().ReadStageRuns()) runs_[row.run_id] = std::move(row);
-  for (const char* variant : {kPhotometric, kRaw, kFiltered}) {
-    for (const ImageVariantRow& row : project_.Db().ReadImageVariants(variant)) {
-      variants_[variant][row.image_id] = row;
-    }
-  }
+  Refresh();
   for (std::size_t r = 0; r < references.size(); ++r) position_[references[r]] = r;
   neighbours_.assign(references.size(), {});
   std::vector<std::vector<int>>& sources = sources_;
@@ -74,6 +70,17 @@ void DenseSteps::Begin(StageRunId run, const std::string& inputs_digest) {
   WriteDenseModel(layout, input, references, sources);
 }
 
+void DenseSteps::Refresh() {
+  runs_.clear();
+  variants_.clear();
+  for (StageRunRow& row : project_.Db().ReadStageRuns()) runs_[row.run_id] = std::move(row);
+  for (const char* variant : {kPhotometric, kRaw, kFiltered}) {
+    for (const ImageVariantRow& row : project_.Db().ReadImageVariants(variant)) {
+      variants_[variant][row.image_id] = row;
+    }
+  }
+}
+
 bool DenseSteps::Done(const char* variant, int view) const {
   const DenseView& v = input.views[view];
   const auto rows = variants_.find(variant);
@@ -82,7 +89,10 @@ bool DenseSteps::Done(const char* variant, int view) const {
   if (row == rows->second.end()) return false;
   if (!fs::is_regular_file(fs::path(project_.Dir()) / row->second.path)) return false;
   if (row->second.run_id == run_) return true;
-  if (tool_.common.force) return false;
+  // --force redoes this run's own range of first-pass maps, and every later step; the maps of
+  // other ranges stay theirs (a forced shard does not undo the others).
+  const bool first_pass = std::string(variant) == (engine == "stereo" ? kRaw : kPhotometric);
+  if (tool_.common.force && (!first_pass || in_range_.count(view) > 0)) return false;
   const auto earlier = runs_.find(row->second.run_id);
   return earlier != runs_.end() &&
          SameWork(earlier->second, tool_.run.options_json, digest_, kSelectionOptions);
@@ -150,6 +160,7 @@ DepthMap DenseSteps::ComputeOne(int view) {
 }
 
 void DenseSteps::ComputeDepthMaps(int first, int end, MvsSummary& summary) {
+  for (int r = first; r < end; ++r) in_range_.insert(references[r]);
   const bool stereo = engine == "stereo";
   const char* variant = stereo ? kRaw : kPhotometric;
   LruCache<MvsView> views([&](int v) { return LoadView(v); },
@@ -166,13 +177,17 @@ void DenseSteps::ComputeDepthMaps(int first, int end, MvsSummary& summary) {
       DepthMap map;
       if (stereo) {
         map = ComputeOne(view);
-      } else if (sources_[r].empty()) {
-        spdlog::warn("mvs: {} shares no sparse point with another image: it gets no depth map", v.name);
-        map = NoDepth(v);
       } else {
-        const Problem p = ProblemOf(static_cast<std::size_t>(r), views);
-        WriteRgb8(Prepared(layout.Image(v.name)), UndistortImage(ReadViewImage(v), v.source_camera, v.camera));
-        map = EstimatePatchMatch(p.problem, o_.patchmatch);
+        WriteRgb8(Prepared(layout.Image(v.name)),
+                  UndistortImage(ReadViewImage(v), v.source_camera, v.camera));
+        if (sources_[r].empty()) {
+          spdlog::warn("mvs: {} shares no sparse point with another image: it gets no depth map",
+                       v.name);
+          map = NoDepth(v);
+        } else {
+          map = EstimatePatchMatch(ProblemOf(static_cast<std::size_t>(r), views).problem,
+                                   o_.patchmatch);
+        }
       }
       WriteDepthMap(Prepared(path), map);
       Record(variant, view, path);
@@ -188,6 +203,7 @@ void DenseSteps::ComputeDepthMaps(int first, int end, MvsSummary& summary) {
 
 bool DenseSteps::GeometricPass() {
   if (engine == "stereo") return true;
+  Refresh();  // maps that other runs (other --image-range) recorded meanwhile
   LruCache<MvsView> views([&](int v) { return LoadView(v); },
                           static_cast<std::size_t>(2 * o_.neighbours + 2));
   LruCache<DepthMap> maps([&](int v) { return LoadMap(layout.PhotometricDepth(input.views[v].name)); },
@@ -224,6 +240,7 @@ bool DenseSteps::GeometricPass() {
 }
 
 bool DenseSteps::FilterDepthMaps(MvsSummary& summary) {
+  Refresh();
   LruCache<DepthMap> raw([&](int v) { return LoadMap(layout.RawDepth(input.views[v].name)); },
                          static_cast<std::size_t>(2 * o_.neighbours + 2));
   Progress progress(tool_.progress, "mvs", "multi-view check", references.size());
@@ -266,6 +283,7 @@ bool DenseSteps::FilterDepthMaps(MvsSummary& summary) {
 }
 
 bool DenseSteps::Fuse(MvsSummary& summary) {
+  Refresh();
   for (const int view : references) {
     if (!Done(kFiltered, view)) return false;
   }
@@ -281,8 +299,18 @@ bool DenseSteps::Fuse(MvsSummary& summary) {
   }
   const ViewLoader load = [&](int v) {
     auto loaded = std::make_shared<LoadedView>();
-    loaded->map = ReadDepthMap(layout.Depth(input.views[v].name));
-    const Image image = ReadImage(layout.Image(input.views[v].name));
+    const DenseView& view = input.views[v];
+    loaded->map = ReadDepthMap(layout.Depth(view.name));
+    const Image image = ReadImage(layout.Image(view.name));
+    for (const auto& [what, w, h] : {std::tuple{layout.Depth(view.name), loaded->map.width, loaded->map.height},
+                                     std::tuple{layout.Image(view.name), image.Width(), image.Height()}}) {
+      if (w != view.camera.width || h != view.camera.height) {
+        throw BadInput(what + ": " + std::to_string(w) + " x " + std::to_string(h) + " pixels, "
+                       "not its undistorted camera's " + std::to_string(view.camera.width) + " x " +
+                       std::to_string(view.camera.height) + " (replaced after benthic-mvs wrote "
+                       "it?): rerun with --force");
+      }
+    }
     loaded->image = {image.Width(), image.Height(), {}};
     loaded->image.pixels.resize(3 * static_cast<std::size_t>(image.Width()) * image.Height());
     for (std::size_t i = 0; i < loaded->image.pixels.size(); ++i) {

@@ -2,6 +2,7 @@
 // The steps of one benthic-mvs run (mvs.h) over the state they share: the input, the reference
 // views and their neighbours, and which depth maps are done.
 #include <map>
+#include <set>
 #include <memory>
 #include <string>
 #include <vector>
@@ -38,6 +39,7 @@ class DenseSteps {
   bool Fuse(MvsSummary& summary);
 
  private:
+  void Refresh();  // the runs and maps recorded in the database
   bool Done(const char* variant, int view) const;
   void Record(const char* variant, int view, const std::string& path);
   DepthMap ComputeOne(int view);
@@ -56,6 +58,7 @@ class DenseSteps {
   std::vector<std::vector<int>> neighbours_;  // per reference position: reference views
   std::vector<std::vector<int>> sources_;     // per reference position: any views, partner first
   std::map<int, std::size_t> position_;       // view -> its position in references
+  std::set<int> in_range_;                    // the views of this run's --image-range
 };
 
 }  // namespace benthic

@@ -1,5 +1,9 @@
 #include "benthic/mvs/mvs.h"
 
+#include <string>
+
+#include "benthic/core/error.h"
+
 namespace benthic {
 
 void StereoOptions::Register(OptionRegistry& r) {
@@ -52,8 +56,9 @@ void MvsOptions::Register(OptionRegistry& r) {
         "FIRST:END: compute only these reference views' depth maps (0-based, END excluded), to "
         "share a survey between runs; filtering and fusion run once all maps exist");
   r.Add("neighbours", &neighbours,
-        "views each depth map is checked against and fused with (the most shared sparse points)")
-      .Range(1, 64);
+        "views each depth map is checked against and fused with (the most shared sparse points), "
+        "and PatchMatch's source views")
+      .Range(1, 32);
   r.Add("min-angle", &min_angle_deg,
         "triangulation angle (degrees) from which a neighbour's shared points count fully")
       .Positive();
@@ -83,6 +88,14 @@ void MvsOptions::Register(OptionRegistry& r) {
       .Range(0, 180);
 }
 
-void MvsOptions::Check() const { patchmatch.Check(); }
+void MvsOptions::Check() const {
+  if (stereo.block_size % 2 == 0) {
+    throw BadInput("--block-size " + std::to_string(stereo.block_size) + ": must be odd");
+  }
+  if (!(stereo.p2 > stereo.p1)) {
+    throw BadInput("--sgbm-p2 must be more than --sgbm-p1 (SGBM's larger-jump penalty)");
+  }
+  patchmatch.Check();
+}
 
 }  // namespace benthic

@@ -63,10 +63,14 @@ std::pair<int, int> ParseRange(const std::string& range, int count) {
 
 std::string DigestOf(const DenseInput& input) {
   Digest digest;
-  std::error_code error;
-  for (const auto& entry : fs::directory_iterator(input.sparse_dir, error)) {
-    if (entry.is_regular_file()) digest.UpdateFileStamp(entry.path().string());
+  for (const char* file : {"cameras", "images", "points3D"}) {  // text or binary, as read
+    for (const char* ext : {".txt", ".bin"}) {
+      const fs::path path = fs::path(input.sparse_dir) / (std::string(file) + ext);
+      if (fs::exists(path)) digest.UpdateFileStamp(path.string());
+    }
   }
+  const fs::path rig = fs::path(input.sparse_dir) / "rig.txt";
+  if (fs::exists(rig)) digest.UpdateFileStamp(rig.string());
   for (const DenseView& v : input.views) digest.Update(v.name).UpdateFileStamp(v.source_path);
   return digest.Hex();
 }

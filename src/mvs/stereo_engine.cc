@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 
 #include "benthic/camera/stereo_geometry.h"
@@ -47,9 +48,12 @@ Grid RectifiedGrid(const StereoGeometry& g, const Camera& pinhole) {
 // One image resampled onto the grid (grey, float), straight from the distorted original, by
 // cubic interpolation (linear smooths by an amount that depends on the sub-pixel position, which
 // biases the disparities: on an exact plane, 0.15 % of the depth against 0.055 %).
+// `inside` marks the grid pixels that come from within the image (the rest is black padding,
+// where no match is true).
 cv::Mat Rectify(const std::vector<float>& grey, const Camera& camera, const StereoGeometry& g,
-                const Grid& grid, bool left) {
+                const Grid& grid, bool left, cv::Mat& inside) {
   cv::Mat map_x(grid.rows, grid.cols, CV_32F), map_y(grid.rows, grid.cols, CV_32F);
+  inside = cv::Mat(grid.rows, grid.cols, CV_8U);
   tbb::parallel_for(0, grid.rows, [&](int i) {
     for (int j = 0; j < grid.cols; ++j) {
       const double row = grid.row0 + i, column = grid.col0 + j;
@@ -57,6 +61,8 @@ cv::Mat Rectify(const std::vector<float>& grey, const Camera& camera, const Ster
           OpenCvFromColmapPixel(left ? g.LeftPixel(row, column) : g.RightPixel(row, column));
       map_x.at<float>(i, j) = static_cast<float>(p.x());
       map_y.at<float>(i, j) = static_cast<float>(p.y());
+      inside.at<std::uint8_t>(i, j) = p.x() >= 1 && p.y() >= 1 && p.x() <= camera.width - 2 &&
+                                      p.y() <= camera.height - 2;
     }
   });
   const cv::Mat in(camera.height, camera.width, CV_32F, const_cast<float*>(grey.data()));
@@ -212,6 +218,22 @@ void Refine(const cv::Mat& left, const cv::Mat& right, const StereoOptions& o, f
   });
 }
 
+// Drops the disparities whose left pixel or matched right pixel lies in the padding outside an
+// image: a match with black is no match.
+void DropOutside(const cv::Mat& left_inside, const cv::Mat& right_inside, cv::Mat& disparity) {
+  tbb::parallel_for(0, disparity.rows, [&](int i) {
+    for (int j = 0; j < disparity.cols; ++j) {
+      float& d = disparity.at<float>(i, j);
+      if (!std::isfinite(d)) continue;
+      const int jr = static_cast<int>(std::lround(j - d));
+      if (!left_inside.at<std::uint8_t>(i, j) || jr < 0 || jr >= disparity.cols ||
+          !right_inside.at<std::uint8_t>(i, jr)) {
+        d = kNan;
+      }
+    }
+  });
+}
+
 // Bilinear where the four neighbours agree within a pixel, else the nearest one.
 float SampleDisparity(const cv::Mat& disparity, double gi, double gj) {
   const int i = static_cast<int>(std::floor(gi)), j = static_cast<int>(std::floor(gj));
@@ -234,8 +256,10 @@ DepthMap StereoDepthMap(const StereoPair& pair, const StereoOptions& o) {
   const Rigid3d right_from_left = pair.right->cam_from_world * left.cam_from_world.Inverse();
   const StereoGeometry g({left.source_camera, pair.right->source_camera, right_from_left});
   const Grid grid = RectifiedGrid(g, left.camera);
-  const cv::Mat l = Rectify(GreyOf(*pair.left_image), left.source_camera, g, grid, true);
-  const cv::Mat r = Rectify(GreyOf(*pair.right_image), pair.right->source_camera, g, grid, false);
+  cv::Mat l_inside, r_inside;
+  const cv::Mat l = Rectify(GreyOf(*pair.left_image), left.source_camera, g, grid, true, l_inside);
+  const cv::Mat r =
+      Rectify(GreyOf(*pair.right_image), pair.right->source_camera, g, grid, false, r_inside);
   const double scale = std::min(1.0, static_cast<double>(o.match_width) / l.cols);
   cv::Mat disparity, confidence;
   if (scale < 1) {
@@ -249,6 +273,7 @@ DepthMap StereoDepthMap(const StereoPair& pair, const StereoOptions& o) {
     disparity = Match(l, r, DisparitySearch(g, pair.range, o, left.name, 1.0), o);
   }
   Refine(l, r, o, static_cast<float>(1.0 / scale), disparity, confidence);
+  DropOutside(l_inside, r_inside, disparity);
 
   DepthMap map;
   map.width = left.camera.width;

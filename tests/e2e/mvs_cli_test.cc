@@ -239,11 +239,26 @@ TEST_F(MvsCli, BadInputIsRefusedAndNothingIsLost) {
            {"--image-range 0:9", "--image-range 0:9"},
            {"--image-range x", "--image-range x"},
            {"--depth-tolerance nan", "depth-tolerance"},
-           {"--neighbours 0", "neighbours"}}) {
+           {"--neighbours 0", "neighbours"},
+           {"--neighbours 33", "neighbours"},
+           {"--block-size 6", "--block-size 6: must be odd"},
+           {"--sgbm-p1 40 --sgbm-p2 32", "--sgbm-p2 must be more than --sgbm-p1"}}) {
     const CommandResult r = RunCommand(Stage("benthic-mvs", p, c.options + " --force"));
     EXPECT_EQ(r.exit_code, 2) << c.options << "\n" << r.err;
     EXPECT_NE(r.err.find(c.message), std::string::npos) << c.options << "\n" << r.err;
   }
+  EXPECT_TRUE(Bytes(p + "/dense/fused.ply") == before);
+  // A workspace image replaced behind benthic's back: fusion names it. (The copy's first run
+  // redoes its maps: a copy's files are new.)
+  ASSERT_EQ(RunCommand(Stage("benthic-mvs", p)).exit_code, 0);
+  const std::string fused_before_replacing = Bytes(p + "/dense/fused.ply");
+  const std::string workspace_image = p + "/dense/images/left/0000.png";
+  WriteTestImage(workspace_image, 100, 80);
+  CommandResult replaced = RunCommand(Stage("benthic-mvs", p));
+  EXPECT_EQ(replaced.exit_code, 2) << replaced.err;
+  EXPECT_NE(replaced.err.find(workspace_image + ": 100 x 80 pixels"), std::string::npos)
+      << replaced.err;
+  EXPECT_TRUE(Bytes(p + "/dense/fused.ply") == fused_before_replacing);
   // No model.
   const std::string q = Copy(sparse_, "q");
   fs::remove_all(q + "/sparse");
@@ -253,6 +268,7 @@ TEST_F(MvsCli, BadInputIsRefusedAndNothingIsLost) {
   // An image replaced by one of another size, and a missing one: named.
   const Project project = Project::Open(p);
   const std::string colour = project.VariantPaths("colour").begin()->second;
+  const std::string fused = Bytes(p + "/dense/fused.ply");
   WriteTestImage(colour, 100, 80);
   r = RunCommand(Stage("benthic-mvs", p, "--force"));
   EXPECT_EQ(r.exit_code, 2) << r.err;
@@ -261,7 +277,7 @@ TEST_F(MvsCli, BadInputIsRefusedAndNothingIsLost) {
   r = RunCommand(Stage("benthic-mvs", p, "--force"));
   EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_NE(r.err.find(colour), std::string::npos) << r.err;
-  EXPECT_TRUE(Bytes(p + "/dense/fused.ply") == before);
+  EXPECT_TRUE(Bytes(p + "/dense/fused.ply") == fused);
 }
 
 }  // namespace
