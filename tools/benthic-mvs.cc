@@ -12,8 +12,10 @@ int main(int argc, char** argv) {
       "then fused into one oriented point cloud with a per-point scale. Everything goes to "
       "<project>/dense/ in COLMAP's dense workspace layout (images/, sparse/, stereo/depth_maps, "
       "stereo/normal_maps, fused.ply, fused.ply.vis), plus benthic's own depth maps in depth/. "
-      "A killed run resumes; --force redoes every map.\n"
-      "  benthic-mvs --project P [--engine stereo] [--image-range FIRST:END]"};
+      "A killed run resumes; --force redoes the maps. The stereo engine (the default for a stereo "
+      "model) matches each frame's own rectified pair; patchmatch runs multi-view PatchMatch on "
+      "every image.\n"
+      "  benthic-mvs --project P [--engine stereo|patchmatch] [--image-range FIRST:END]"};
   return benthic::RunTool(argc, argv, info, options, [&](benthic::ToolContext& context) {
     const benthic::MvsSummary s = benthic::RunMvs(options, context);
     spdlog::info("mvs ({} engine): {} depth maps, {} computed, {} reused", s.engine, s.views,
