@@ -28,22 +28,19 @@ namespace {
 // truth has a depth and the map none, black where the truth has none.
 void WriteErrorPicture(const std::string& path, const DepthMap& map, const Camera& pinhole,
                        const DepthMap& truth, const Camera& source) {
+  const DepthMap resampled = TrueDepthInView(pinhole, truth, source);
   std::vector<std::uint8_t> rgb(3 * static_cast<std::size_t>(map.width) * map.height, 0);
-  for (int y = 0; y < map.height; ++y) {
-    for (int x = 0; x < map.width; ++x) {
-      const Eigen::Vector2d p = ImageFromCamera(source, CameraRayFromImage(pinhole, {x + 0.5, y + 0.5}));
-      const int u = static_cast<int>(std::floor(p.x())), v = static_cast<int>(std::floor(p.y()));
-      if (u < 0 || v < 0 || u >= truth.width || v >= truth.height) continue;
-      const float t = truth.depth[static_cast<std::size_t>(v) * truth.width + u];
-      const float e = map.depth[static_cast<std::size_t>(y) * map.width + x];
-      std::uint8_t* out = &rgb[3 * (static_cast<std::size_t>(y) * map.width + x)];
-      if (!std::isfinite(t)) continue;
-      const double r = std::abs(e - t) / t;
-      const std::uint8_t c[3] = {static_cast<std::uint8_t>(!std::isfinite(e) ? 0 : r <= 0.01 ? 0 : 255),
-                                 static_cast<std::uint8_t>(!std::isfinite(e) ? 0 : r <= 0.05 ? 200 : 0),
-                                 static_cast<std::uint8_t>(!std::isfinite(e) ? 255 : 0)};
-      out[0] = c[0], out[1] = c[1], out[2] = c[2];
+  for (std::size_t k = 0; k < map.depth.size(); ++k) {
+    const float t = resampled.depth[k], e = map.depth[k];
+    if (!std::isfinite(t)) continue;
+    std::uint8_t* out = &rgb[3 * k];
+    if (!std::isfinite(e)) {
+      out[2] = 255;
+      continue;
     }
+    const double r = std::abs(e - t) / t;
+    out[0] = r <= 0.01 ? 0 : 255;
+    out[1] = r <= 0.05 ? 200 : 0;
   }
   WriteImage8(path, rgb.data(), map.width, map.height, 3);
 }

@@ -22,6 +22,10 @@ RgbImage ReadViewImage(const DenseView& view) {
                    " x " + std::to_string(view.source_camera.height) +
                    ": the image was replaced after the model was made");
   }
+  return RgbOf(image);
+}
+
+RgbImage RgbOf(const Image& image) {
   RgbImage rgb{image.Width(), image.Height(), {}};
   const int c = image.Channels();
   const std::size_t n = static_cast<std::size_t>(rgb.width) * rgb.height;

@@ -106,8 +106,12 @@ void DenseSteps::Record(const char* variant, int view, const std::string& path) 
 
 std::shared_ptr<const MvsView> DenseSteps::LoadView(int view) {
   const DenseView& v = input.views[view];
+  return ViewFrom(v, UndistortImage(ReadViewImage(v), v.source_camera, v.camera));
+}
+
+std::shared_ptr<const MvsView> DenseSteps::ViewFrom(const DenseView& v,
+                                                    const RgbImage& undistorted) {
   auto loaded = std::make_shared<MvsView>();
-  const RgbImage undistorted = UndistortImage(ReadViewImage(v), v.source_camera, v.camera);
   loaded->camera = v.camera;
   loaded->cam_from_world = v.cam_from_world;
   loaded->width = v.camera.width;
@@ -134,10 +138,11 @@ struct DenseSteps::Problem {
   PatchMatchProblem problem;
 };
 
-DenseSteps::Problem DenseSteps::ProblemOf(std::size_t r, LruCache<MvsView>& views) {
+DenseSteps::Problem DenseSteps::ProblemOf(std::size_t r, LruCache<MvsView>& views,
+                                          std::shared_ptr<const MvsView> reference) {
   Problem p;
   const int view = references[r];
-  p.held.push_back(views.Get(view));
+  p.held.push_back(reference ? std::move(reference) : views.Get(view));
   for (const int s : sources_[r]) p.held.push_back(views.Get(s));
   p.problem.reference = p.held[0].get();
   for (std::size_t k = 1; k < p.held.size(); ++k) p.problem.sources.push_back(p.held[k].get());
@@ -178,15 +183,16 @@ void DenseSteps::ComputeDepthMaps(int first, int end, MvsSummary& summary) {
       if (stereo) {
         map = ComputeOne(view);
       } else {
-        WriteRgb8(Prepared(layout.Image(v.name)),
-                  UndistortImage(ReadViewImage(v), v.source_camera, v.camera));
+        // The reference is undistorted once: for the workspace and for the problem.
+        const RgbImage undistorted = UndistortImage(ReadViewImage(v), v.source_camera, v.camera);
+        WriteRgb8(Prepared(layout.Image(v.name)), undistorted);
         if (sources_[r].empty()) {
           spdlog::warn("mvs: {} shares no sparse point with another image: it gets no depth map",
                        v.name);
           map = NoDepth(v);
         } else {
-          map = EstimatePatchMatch(ProblemOf(static_cast<std::size_t>(r), views).problem,
-                                   o_.patchmatch);
+          const Problem p = ProblemOf(static_cast<std::size_t>(r), views, ViewFrom(v, undistorted));
+          map = EstimatePatchMatch(p.problem, o_.patchmatch);
         }
       }
       WriteDepthMap(Prepared(path), map);
@@ -311,11 +317,7 @@ bool DenseSteps::Fuse(MvsSummary& summary) {
                        "it?): rerun with --force");
       }
     }
-    loaded->image = {image.Width(), image.Height(), {}};
-    loaded->image.pixels.resize(3 * static_cast<std::size_t>(image.Width()) * image.Height());
-    for (std::size_t i = 0; i < loaded->image.pixels.size(); ++i) {
-      loaded->image.pixels[i] = image.Pixels()[(i / 3) * image.Channels() + (image.Channels() >= 3 ? i % 3 : 0)];
-    }
+    loaded->image = RgbOf(image);
     return std::shared_ptr<const LoadedView>(loaded);
   };
   FusionOptions fusion = o_.fusion;

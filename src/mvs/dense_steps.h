@@ -44,9 +44,12 @@ class DenseSteps {
   void Record(const char* variant, int view, const std::string& path);
   DepthMap ComputeOne(int view);
   struct Problem;
-  Problem ProblemOf(std::size_t r, LruCache<MvsView>& views);
+  // The reference from `views` unless given.
+  Problem ProblemOf(std::size_t r, LruCache<MvsView>& views,
+                    std::shared_ptr<const MvsView> reference = nullptr);
   DepthRange RangeOf(int view) const;
   std::shared_ptr<const MvsView> LoadView(int view);
+  static std::shared_ptr<const MvsView> ViewFrom(const DenseView& v, const RgbImage& undistorted);
 
   Project& project_;
   const MvsOptions& o_;

@@ -10,12 +10,16 @@
 namespace benthic {
 
 struct DenseView;
+class Image;
 
 struct RgbImage {
   int width = 0;
   int height = 0;
   std::vector<float> pixels;  // R G B per pixel, [0, 1], rows top to bottom
 };
+
+// An image's pixels as RGB (a grey image's level in all three; a fourth channel dropped).
+RgbImage RgbOf(const Image& image);
 
 // Reads a view's image (DenseView::source_path) as RGB (a grey image's level in all three).
 // BadInput naming the file when it cannot be decoded or its size is not its camera's.

@@ -21,6 +21,10 @@ struct DepthAccuracy {
   double mean_relative = 0;
 };
 
+// The true depths resampled into the undistorted `pinhole` camera (nearest pixel of `truth`, an
+// image of `source`; NaN where the ray leaves it or the truth has none).
+DepthMap TrueDepthInView(const Camera& pinhole, const DepthMap& truth, const Camera& source);
+
 // `estimate` is in `pinhole` (the undistorted camera), `truth` in `source` (the original).
 // Pixels within `border` of the edge of the undistorted image are left out.
 DepthAccuracy CompareWithTrueDepth(const DepthMap& estimate, const Camera& pinhole,
