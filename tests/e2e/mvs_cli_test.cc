@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -92,15 +93,19 @@ TEST_F(MvsCli, DepthMapsMatchTheTrueDepths) {
     estimated += a.estimated;
     worst_median = std::max(worst_median, a.median_relative);
     within += static_cast<std::size_t>(a.within_1_percent * a.estimated);
+    std::printf("stereo %s: completeness %.3f, median %.4f %%, within 1 %% %.3f\n", v.name.c_str(),
+                a.completeness, 100 * a.median_relative, a.within_1_percent);
     EXPECT_GT(a.within_1_percent, 0.5) << v.name;
     ++maps;
   }
   EXPECT_EQ(maps, 8u);
+  std::printf("stereo, all maps: completeness %.3f, within 1 %% %.3f\n",
+              static_cast<double>(estimated) / truth, static_cast<double>(within) / estimated);
   // Quarter size (f = 350 px, disparities near 55 px at 1.6 m, so 1 % of the depth is half a
-  // pixel): measured a median error of 0.2 to 0.4 % of the depth per map, 64 to 88 % of each
-  // map within 1 % (the end frames, over the nearly plain tank floor, are the worst), 89 % of
-  // all, completeness 0.62 (a strip of each left image is outside the right one's view). The
-  // full-size figures are in benchmarks/mvs/RESULTS.md.
+  // pixel): measured (the lines printed above) a median error of 0.12 to 0.42 % of the depth
+  // per map, 65 to 97 % of each map within 1 % (the end frames, over the nearly plain tank
+  // floor, are the worst), 89 % of all, completeness 0.58 (a strip of each left image is outside
+  // the right one's view). The full-size figures are in benchmarks/mvs/RESULTS.md.
   EXPECT_LT(worst_median, 0.006);
   EXPECT_GT(static_cast<double>(within) / estimated, 0.8);
   EXPECT_GT(static_cast<double>(estimated) / truth, 0.5);
@@ -111,7 +116,9 @@ TEST_F(MvsCli, DepthMapsMatchTheTrueDepths) {
       ReadColmapDepthMap(dense_ + "/dense/stereo/depth_maps/" + first.name + ".geometric.bin");
   ASSERT_EQ(theirs.depth.size(), ours.depth.size());
   for (std::size_t k = 0; k < ours.depth.size(); k += 97) {
-    if (std::isfinite(ours.depth[k])) EXPECT_FLOAT_EQ(theirs.depth[k], ours.depth[k]);
+    if (std::isfinite(ours.depth[k])) {
+      EXPECT_FLOAT_EQ(theirs.depth[k], ours.depth[k]);
+    }
   }
 }
 
@@ -133,7 +140,9 @@ TEST_F(MvsCli, FusedCloudLiesOnTheTrueSurface) {
         Quote(dense_ + "/dense/sparse/images.txt") + " --gt-visible --out " + Quote(out));
   std::ifstream in(out + "/metrics.json");
   const nlohmann::json m = nlohmann::json::parse(in);
-  // Measured: median 1.9 mm, mean 9.6 mm (a few far outliers over the plain floor), with
+  std::printf("fused: median %.4f m, mean %.4f m\n", m["model_to_gt"]["median"].get<double>(),
+              m["model_to_gt"]["mean"].get<double>());
+  // Measured: median 2.6 mm, mean 10.8 mm (a few far outliers over the plain floor), with
   // 4.6 mm pixels at 1.6 m.
   EXPECT_LT(m["model_to_gt"]["median"].get<double>(), 0.003) << m.dump(2);
   EXPECT_LT(m["model_to_gt"]["mean"].get<double>(), 0.015) << m.dump(2);
@@ -157,8 +166,10 @@ TEST_F(MvsCli, PatchMatchEngineMatchesTheTrueDepthsOfEveryImage) {
     estimated += a.estimated;
     worst_median = std::max(worst_median, a.median_relative);
   }
-  // Measured at quarter size: completeness 0.69 (after the multi-view check; the plain tank
-  // floor is most of the rest). The full-size figures are in benchmarks/mvs/RESULTS.md.
+  std::printf("patchmatch: completeness %.3f, worst median %.4f %%\n",
+              static_cast<double>(estimated) / truth, 100 * worst_median);
+  // Measured at quarter size: completeness 0.64, worst median error 0.32 % (after the
+  // multi-view check; the plain tank floor is most of what is missing). The full-size figures are in benchmarks/mvs/RESULTS.md.
   EXPECT_GT(static_cast<double>(estimated) / truth, 0.6);
   EXPECT_LT(worst_median, 0.006);
   PointCloud cloud = ReadPointCloud(p + "/dense/fused.ply");
