@@ -75,6 +75,7 @@ TriangleMesh ReadMeshPly(const std::string& path) {
       mesh.normals.push_back(n.cast<float>());
     }
     mesh.colours = ColourColumns(*vertex, path);
+    mesh.confidences = FloatColumn(*vertex, "confidence", path);
   }
   if (const PlyElement* face = ply.Find("face")) ReadFaces(*face, path, mesh);
   CheckTriangleMesh(mesh, path);
@@ -91,6 +92,7 @@ void WriteMeshPly(const std::string& path, const TriangleMesh& mesh,
   AddVector3(vertex, "x", "y", "z", PlyType::kFloat32, mesh.vertices);
   if (mesh.HasNormals()) AddVector3(vertex, "nx", "ny", "nz", PlyType::kFloat32, mesh.normals);
   if (mesh.HasColour()) AddColours(vertex, mesh.colours);
+  if (mesh.HasConfidences()) AddFloatColumn(vertex, "confidence", mesh.confidences);
   PlyElement& face = ply.elements.emplace_back();
   face.name = "face";
   face.count = mesh.faces.size();

@@ -1,5 +1,5 @@
-// Triangle meshes in PLY and OBJ/MTL: round trips with normals, colours, texture coordinates and
-// materials; polygons as fans; bad files refused naming the file and line.
+// Triangle meshes in PLY and OBJ/MTL: round trips with normals, colours, confidences, texture
+// coordinates and materials; polygons as fans; bad files refused naming the file and line.
 #include "benthic/geometry/triangle_mesh.h"
 
 #include <gmock/gmock.h>
@@ -25,6 +25,7 @@ TriangleMesh Square() {
   m.vertices = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0.5}, {0, 1, 0}};
   m.normals.assign(4, Eigen::Vector3f(0, 0, 1));
   m.colours = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {1, 1, 1}};
+  m.confidences = {0.25f, 1.5f, 0, 7};
   m.faces = {{0, 1, 2}, {0, 2, 3}};
   m.uvs = {{0, 0}, {1, 0}, {1, 1}, {0, 0}, {1, 1}, {0, 1}};
   m.face_materials = {0, 1};
@@ -40,6 +41,7 @@ TEST(TriangleMesh, PlyRoundTripKeepsEveryPerVertexAndPerCornerProperty) {
   EXPECT_EQ(r.vertices, m.vertices);
   EXPECT_EQ(r.normals, m.normals);
   EXPECT_EQ(r.colours, m.colours);
+  EXPECT_EQ(r.confidences, m.confidences);
   EXPECT_EQ(r.faces, m.faces);
   EXPECT_EQ(r.uvs, m.uvs);
 }

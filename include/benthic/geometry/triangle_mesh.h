@@ -4,7 +4,8 @@
 // is a point cloud as far as the readers go (benthic-eval measures both).
 //
 // PLY: the element `vertex` with `x y z` (written as float), optional `nx ny nz` (float) and
-// `red green blue` (uchar; float 0..1 is read too); the element `face` with the list
+// `red green blue` (uchar; float 0..1 is read too), optional `confidence` (float: how well the
+// samples support the vertex, as a mesher defines it); the element `face` with the list
 // `vertex_indices` (`vertex_index` is read too; written as uchar-counted int) and, when the mesh
 // has texture coordinates, the list `texcoord` (u v per corner, float: MeshLab's layout).
 // Polygons are read as fans of triangles. Other elements and properties are ignored.
@@ -24,6 +25,7 @@ struct TriangleMesh {
   std::vector<Eigen::Vector3d> vertices;  // metres
   std::vector<Eigen::Vector3f> normals;   // per vertex, unit; empty when none
   std::vector<Eigen::Vector3f> colours;   // per vertex, 0..1 (an 8-bit value / 255); empty
+  std::vector<float> confidences;          // per vertex; empty when none
   std::vector<Eigen::Vector3i> faces;     // triangles, indices into vertices; empty: a cloud
   // Texture coordinates per face corner (3 per face, in the face's order; u right, v up as OBJ
   // has them) and the material of each face (an index into materials). Empty when untextured.
@@ -34,6 +36,9 @@ struct TriangleMesh {
   bool IsMesh() const { return !faces.empty(); }
   bool HasNormals() const { return !normals.empty() && normals.size() == vertices.size(); }
   bool HasColour() const { return !colours.empty() && colours.size() == vertices.size(); }
+  bool HasConfidences() const {
+    return !confidences.empty() && confidences.size() == vertices.size();
+  }
   bool HasUvs() const { return !uvs.empty() && uvs.size() == 3 * faces.size(); }
 };
 
