@@ -17,8 +17,6 @@ namespace fs = std::filesystem;
 namespace benthic {
 namespace {
 
-std::string ErrnoText() { return std::strerror(errno); }
-
 void SyncPath(const std::string& path, int flags) {
   const int fd = ::open(path.c_str(), flags);
   if (fd < 0) return;  // syncing is best effort on file systems that refuse it
@@ -70,42 +68,54 @@ void RemoveStaleTemporaries(const std::string& path) {
 }
 
 void CommitTemporary(const std::string& temporary, const std::string& path) {
-  SyncPath(temporary, O_RDONLY);
+  // A late write error (a full disk, a network file system) surfaces at fsync.
+  const int fd = ::open(temporary.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd >= 0) {
+    const bool synced = ::fsync(fd) == 0 || errno == EINVAL || errno == EROFS;
+    const int error_number = errno;
+    ::close(fd);
+    if (!synced) {
+      ::unlink(temporary.c_str());
+      ThrowFileError(path + ": cannot write", error_number);
+    }
+  }
   if (std::rename(temporary.c_str(), path.c_str()) != 0) {
-    const std::string reason = ErrnoText();
+    const int error_number = errno;
     ::unlink(temporary.c_str());
-    throw BadInput(path + ": cannot replace the file: " + reason);
+    ThrowFileError(path + ": cannot replace the file", error_number);
   }
   const fs::path dir = fs::path(path).parent_path();
   SyncPath(dir.empty() ? "." : dir.string(), O_RDONLY | O_DIRECTORY);
 }
 
+namespace {
+
+// Closes `fd`, removes `temporary` and throws the class of `error_number`.
+[[noreturn]] void Abandon(int fd, const std::string& temporary, const std::string& path,
+                          int error_number) {
+  ::close(fd);
+  ::unlink(temporary.c_str());
+  ThrowFileError(path + ": cannot write", error_number);
+}
+
+}  // namespace
+
 void WriteFileAtomic(const std::string& path, std::string_view contents) {
   const std::string temporary = TemporaryPathFor(path);
   const int fd = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd < 0) throw BadInput(path + ": cannot write: " + ErrnoText());
+  if (fd < 0) ThrowFileError(path + ": cannot write", errno);
   std::size_t written = 0;
   while (written < contents.size()) {
     const ssize_t n = ::write(fd, contents.data() + written, contents.size() - written);
-    if (n < 0) {
-      const std::string reason = ErrnoText();
-      ::close(fd);
-      ::unlink(temporary.c_str());
-      throw BadInput(path + ": cannot write: " + reason);
-    }
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) Abandon(fd, temporary, path, n < 0 ? errno : ENOSPC);
     written += static_cast<std::size_t>(n);
   }
-  // A late write error (a full disk, a network file system) surfaces at fsync or close.
-  if (::fsync(fd) != 0 && errno != EINVAL) {
-    const std::string reason = ErrnoText();
-    ::close(fd);
-    ::unlink(temporary.c_str());
-    throw BadInput(path + ": cannot write: " + reason);
-  }
+  if (::fsync(fd) != 0 && errno != EINVAL) Abandon(fd, temporary, path, errno);
   if (::close(fd) != 0) {
-    const std::string reason = ErrnoText();
+    const int error_number = errno;
     ::unlink(temporary.c_str());
-    throw BadInput(path + ": cannot write: " + reason);
+    ThrowFileError(path + ": cannot write", error_number);
   }
   CommitTemporary(temporary, path);
 }
@@ -123,9 +133,7 @@ void CheckDirectoryCanBeWritten(const std::string& dir) {
   // access(W_OK) says yes to root even where writing fails: try a real file instead.
   const std::string probe = TemporaryPathFor((existing / "write-probe").string());
   const int fd = ::open(probe.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
-  if (fd < 0) {
-    throw BadInput(dir + ": cannot write there (" + existing.string() + ": " + ErrnoText() + ")");
-  }
+  if (fd < 0) ThrowFileError(dir + ": cannot write there (" + existing.string() + ")", errno);
   ::close(fd);
   ::unlink(probe.c_str());
 }

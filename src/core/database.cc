@@ -22,10 +22,15 @@ bool TableExists(sqlite3* db, const std::string& path, const std::string& table)
 
 sqlite3* OpenHandle(const std::string& path, int flags) {
   sqlite3* handle = nullptr;
-  if (sqlite3_open_v2(path.c_str(), &handle, flags, nullptr) != SQLITE_OK) {
+  const int rc = sqlite3_open_v2(path.c_str(), &handle, flags, nullptr);
+  if (rc != SQLITE_OK) {
     const std::string reason = handle ? sqlite3_errmsg(handle) : "out of memory";
     sqlite3_close(handle);
-    throw BadInput(path + ": cannot open the database: " + reason);
+    const std::string message = path + ": cannot open the database: " + reason;
+    if ((rc & 0xff) == SQLITE_CANTOPEN || (rc & 0xff) == SQLITE_PERM || rc == SQLITE_NOMEM) {
+      throw EnvironmentError(message);
+    }
+    throw BadInput(message);
   }
   sqlite3_busy_timeout(handle, 10000);
   sqlite3_extended_result_codes(handle, 1);
@@ -153,12 +158,8 @@ int Database::FormatVersion() const {
 }
 
 void Database::Execute(const std::string& sql) const {
-  char* error = nullptr;
-  if (sqlite3_exec(handle_, sql.c_str(), nullptr, nullptr, &error) != SQLITE_OK) {
-    const std::string reason = error ? error : sqlite3_errmsg(handle_);
-    sqlite3_free(error);
-    throw InternalError(path_ + ": SQLite: " + reason);
-  }
+  const int rc = sqlite3_exec(handle_, sql.c_str(), nullptr, nullptr, nullptr);
+  if (rc != SQLITE_OK) internal::ThrowSqliteError(handle_, rc, path_, "SQLite");
 }
 
 Database::Transaction::Transaction(Database& db) : db_(&db) { db.Execute("BEGIN IMMEDIATE"); }

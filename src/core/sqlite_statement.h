@@ -13,13 +13,39 @@
 
 namespace benthic::internal {
 
+// Throws the error class (core/error.h) of SQLite's result `rc` on `db`, naming the database at
+// `path`: EnvironmentError for a full disk, an I/O error, a read-only or unopenable file, no
+// permission, a lock another process holds; BadInput for a corrupt file or not a database;
+// InternalError (a bug: a bad statement, a broken constraint) for the rest. `doing` says what
+// failed ("SQLite", "SQL error ... in: <sql>").
+[[noreturn]] inline void ThrowSqliteError(sqlite3* db, int rc, const std::string& path,
+                                          const std::string& doing) {
+  const std::string reason = db ? sqlite3_errmsg(db) : sqlite3_errstr(rc);
+  switch (rc & 0xff) {
+    case SQLITE_FULL:
+    case SQLITE_IOERR:
+    case SQLITE_READONLY:
+    case SQLITE_CANTOPEN:
+    case SQLITE_PERM:
+    case SQLITE_NOMEM:
+    case SQLITE_BUSY:
+    case SQLITE_LOCKED:
+      throw EnvironmentError(path + ": " + reason);
+    case SQLITE_CORRUPT:
+    case SQLITE_NOTADB:
+      throw BadInput(path + ": the database is damaged (" + reason + "): restore it from a "
+                     "backup, or make the project again with benthic-init");
+    default:
+      throw InternalError(path + ": " + doing + ": " + reason);
+  }
+}
+
 // One prepared statement; finalized on destruction.
 class Statement {
  public:
   Statement(sqlite3* db, const std::string& sql, const std::string& path) : db_(db), path_(path) {
-    if (sqlite3_prepare_v2(db, sql.c_str(), -1, &stmt_, nullptr) != SQLITE_OK) {
-      throw InternalError(path + ": SQL error: " + sqlite3_errmsg(db) + " in: " + sql);
-    }
+    const int rc = sqlite3_prepare_v2(db, sql.c_str(), -1, &stmt_, nullptr);
+    if (rc != SQLITE_OK) ThrowSqliteError(db, rc, path, "SQL error in: " + sql);
   }
   ~Statement() { sqlite3_finalize(stmt_); }
   Statement(const Statement&) = delete;
@@ -45,7 +71,7 @@ class Statement {
     const int rc = sqlite3_step(stmt_);
     if (rc == SQLITE_ROW) return true;
     if (rc == SQLITE_DONE) return false;
-    throw InternalError(path_ + ": SQLite: " + sqlite3_errmsg(db_));
+    ThrowSqliteError(db_, rc, path_, "SQLite");
   }
   void Run() {
     while (Step()) {
@@ -73,7 +99,7 @@ class Statement {
 
  private:
   Statement& Check(int rc) {
-    if (rc != SQLITE_OK) throw InternalError(path_ + ": SQLite bind: " + sqlite3_errmsg(db_));
+    if (rc != SQLITE_OK) ThrowSqliteError(db_, rc, path_, "SQLite bind");
     return *this;
   }
   sqlite3* db_;

@@ -1,7 +1,9 @@
 #include "benthic/core/tool.h"
 
 #include <CLI/CLI.hpp>
+#include <csignal>
 #include <cstdio>
+#include <new>
 #include <iostream>
 
 #include "benthic/core/error.h"
@@ -93,6 +95,9 @@ int Fail(const ToolInfo& info, int code, const std::string& message) {
 int RunToolWithRegistry(int argc, char** argv, const ToolInfo& info, OptionRegistry& registry,
                         CommonOptions& common, const std::function<void()>& check,
                         const std::function<void(ToolContext&)>& run) {
+  // A file size limit (ulimit -f) then fails the write with EFBIG, which the writers report,
+  // instead of killing the process.
+  std::signal(SIGXFSZ, SIG_IGN);
   CLI::App app(info.summary, info.executable);
   app.set_version_flag("--version", std::string(info.executable) + " " + kVersion);
   app.get_formatter()->column_width(34);
@@ -135,8 +140,13 @@ int RunToolWithRegistry(int argc, char** argv, const ToolInfo& info, OptionRegis
     return kExitSuccess;
   } catch (const BadInput& e) {
     return Fail(info, kExitBadInput, e.what());
+  } catch (const EnvironmentError& e) {
+    return Fail(info, kExitFailure, e.what());
   } catch (const InternalError& e) {
     return Fail(info, kExitFailure, std::string("internal error: ") + e.what());
+  } catch (const std::bad_alloc&) {
+    return Fail(info, kExitFailure, "out of memory (the inputs need more memory than this "
+                                    "machine gave; try fewer --threads or smaller inputs)");
   } catch (const std::exception& e) {
     return Fail(info, kExitFailure, e.what());
   }

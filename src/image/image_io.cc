@@ -1,8 +1,10 @@
 #include "benthic/image/image_io.h"
 
+#include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 
-#include <filesystem>
+#include <string_view>
+#include <vector>
 
 #include "benthic/core/atomic_file.h"
 #include "benthic/core/error.h"
@@ -43,13 +45,20 @@ void WriteAtomically(const std::string& path, OIIO::ImageSpec spec, OIIO::TypeDe
   const std::string format = out->format_name();
   if (defaults) defaults(format, spec, defaults_argument);
   if (format == "tiff" && !spec.find_attribute("DateTime")) spec.attribute("DateTime", "");
-  const std::string temporary = TemporaryPathFor(path);
-  if (!out->open(temporary, spec) || !out->write_image(pixel_type, pixels) || !out->close()) {
-    std::error_code ec;
-    std::filesystem::remove(temporary, ec);
-    throw BadInput(path + ": cannot write the image (" + out->geterror() + ")");
+  // The codecs write into memory, and WriteFileAtomic checks every write to the disk: libpng
+  // and libtiff ignore a full disk (a truncated file, reported as success), libjpeg ends the
+  // process on it.
+  std::vector<unsigned char> bytes;
+  OIIO::Filesystem::IOVecOutput memory(bytes);
+  void* proxy = &memory;
+  spec.attribute("oiio:ioproxy", OIIO::TypeDesc::PTR, &proxy);
+  Ensure(out->supports("ioproxy"), path + ": OpenImageIO's " + format + " writer cannot write "
+                                   "into memory");
+  if (!out->open(path, spec) || !out->write_image(pixel_type, pixels) || !out->close()) {
+    throw InternalError(path + ": cannot encode the image (" + out->geterror() + ")");
   }
-  CommitTemporary(temporary, path);
+  WriteFileAtomic(path, std::string_view(reinterpret_cast<const char*>(bytes.data()),
+                                         bytes.size()));
 }
 
 void WriteImage8(const std::string& path, const std::uint8_t* pixels, int width, int height,

@@ -1,6 +1,7 @@
 #pragma once
 // The one place images are written (internal to the image module): OpenImageIO picks the format
-// from the extension, the file is written beside the target and renamed into place, and a TIFF
+// from the extension and encodes into memory, WriteFileAtomic (core/atomic_file.h) writes the
+// bytes beside the target, checking every write, and renames the file into place; a TIFF
 // gets an empty DateTime unless it has one (otherwise the writer stamps the current time, and
 // the same pixels would no longer give the same bytes).
 #include <OpenImageIO/imageio.h>

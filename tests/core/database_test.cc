@@ -360,6 +360,55 @@ TEST(Database, KeypointsAndDescriptorsRoundTrip) {
   EXPECT_FALSE(db.ReadDescriptors(ImageId(2)).has_value());
 }
 
+// A full disk (here a file size limit) is the machine's refusal, not a bug: EnvironmentError
+// naming the database; the transaction is rolled back and the database stays sound.
+TEST(Database, FullDiskIsAnEnvironmentError) {
+  ScratchDir dir;
+  Database db = Database::Create(dir / "db.db");
+  db.AddCamera(SampleCamera());
+  db.AddImage({ImageId(), "a.jpg", CameraId(1)});
+  Descriptors d;
+  d.rows = 4000;
+  d.cols = 128;
+  d.data.assign(static_cast<std::size_t>(d.rows) * d.cols, 7);
+  std::string message;
+  {
+    testing::FileSizeLimit limit(static_cast<long long>(std::filesystem::file_size(dir / "db.db")) + 8192);
+    try {
+      Database::Transaction transaction(db);
+      db.WriteDescriptors(ImageId(1), d);
+      transaction.Commit();
+    } catch (const EnvironmentError& e) {
+      message = e.what();
+    }
+  }
+  EXPECT_NE(message.find(dir / "db.db"), std::string::npos) << message;
+  EXPECT_FALSE(db.ReadDescriptors(ImageId(1)).has_value());
+  EXPECT_EQ(db.IntegrityCheck(), "ok");
+}
+
+// A damaged file is bad input (restore it), not an internal error.
+TEST(Database, DamagedFileIsBadInput) {
+  ScratchDir dir;
+  {
+    Database db = Database::Create(dir / "db.db");
+    Database::Transaction transaction(db);
+    db.AddCamera(SampleCamera());
+    for (int i = 0; i < 300; ++i) db.AddImage({ImageId(), "image_" + std::to_string(i), CameraId(1)});
+    transaction.Commit();
+  }
+  // Page 4 is the images table's root (the schema on page 1 stays readable): its header
+  // overwritten.
+  std::string bytes = ReadTextFile(dir / "db.db");
+  for (std::size_t i = 3 * 4096; i < 3 * 4096 + 64; ++i) bytes[i] = static_cast<char>(0x5a);
+  WriteTextFile(dir / "db.db", bytes);
+  const std::string message = BadInputMessage([&] {
+    Database db = Database::Open(dir / "db.db");
+    db.ReadImages();
+  });
+  EXPECT_NE(message.find("damaged"), std::string::npos) << message;
+}
+
 TEST(Database, BadKeypointShapeIsInternalError) {
   ScratchDir dir;
   Database db = Database::Create(dir / "db.db");

@@ -131,6 +131,41 @@ TEST_F(ColourCli, PerSurveyRerunOnlyWarnsAboutADoneImageThatNoLongerReads) {
   EXPECT_EQ(RunCommand(Colour(project_, "--stats per-survey --force")).exit_code, 2);
 }
 
+// The reproduction: a small tmpfs at images/colour/right fills up. The run fails (exit
+// 1, naming the file and the reason), records only complete copies, and once there is room a
+// rerun finishes the rest.
+TEST_F(ColourCli, FullDiskFailsRecordsOnlyCompleteCopiesAndARerunFinishes) {
+  const std::string right = project_ + "/images/colour/right";
+  SmallFilesystem small(right, 100 * 1024);  // about one corrected image
+  if (!small.Mounted()) GTEST_SKIP() << "cannot mount a tmpfs (not root): skipping";
+  const CommandResult r = RunCommand(Colour(project_, "--threads 1"));
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_NE(r.err.find(right), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("No space left on device"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("internal error"), std::string::npos) << r.err;
+  {
+    Database db = Database::Open(DatabasePathOf(project_));
+    EXPECT_EQ(db.ReadStageRuns().back().outcome, "failed");
+    int recorded_right = 0;
+    for (const auto& v : db.ReadImageVariants("colour")) {
+      EXPECT_FALSE(cv::imread(project_ + "/" + v.path).empty()) << v.path << " is not complete";
+      recorded_right += v.path.find("/right/") != std::string::npos;
+    }
+    EXPECT_LT(recorded_right, 3);
+  }
+  for (const auto& name : FileNames(right)) {
+    EXPECT_FALSE(cv::imread(right + "/" + name).empty()) << name << " is left truncated";
+  }
+  small.Unmount();
+  const CommandResult again = RunCommand(Colour(project_));
+  ASSERT_EQ(again.exit_code, 0) << again.err;
+  Database db = Database::Open(DatabasePathOf(project_));
+  ASSERT_EQ(db.ReadImageVariants("colour").size(), 6u);
+  for (const auto& v : db.ReadImageVariants("colour")) {
+    EXPECT_FALSE(cv::imread(project_ + "/" + v.path).empty()) << v.path;
+  }
+}
+
 TEST(ColourCliBadInput, GreyImagesAndEmptyProjects) {
   ScratchDir dir;
   // A mono project of grey images.

@@ -316,8 +316,9 @@ TEST_F(InitCli, ProjectThatCannotBeWritten) {
     fs::create_directories(dir_ / "locked");
     fs::permissions(dir_ / "locked", fs::perms::owner_read | fs::perms::owner_exec);
     const CommandResult locked = RunCommand(InitCommand(dir_ / "locked/p", survey_, calibration_));
-    EXPECT_EQ(locked.exit_code, 2);
+    EXPECT_EQ(locked.exit_code, 1);  // the machine refuses: an environment error
     EXPECT_NE(locked.err.find("cannot write"), std::string::npos) << locked.err;
+    EXPECT_EQ(locked.err.find("internal error"), std::string::npos) << locked.err;
     fs::permissions(dir_ / "locked", fs::perms::owner_all);
   }
 }

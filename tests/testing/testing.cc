@@ -1,11 +1,14 @@
 #include "testing/testing.h"
 
 #include <fcntl.h>
+#include <sys/mount.h>
+#include <sys/resource.h>
 #include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <opencv2/core.hpp>
@@ -117,6 +120,36 @@ std::string InitStereo(const std::string& project, const std::string& survey) {
 }
 
 std::string Colmap() { return BENTHIC_COLMAP; }
+
+FileSizeLimit::FileSizeLimit(long long bytes) {
+  old_handler_ = std::signal(SIGXFSZ, SIG_IGN);
+  rlimit limit{};
+  getrlimit(RLIMIT_FSIZE, &limit);
+  old_soft_ = static_cast<long long>(limit.rlim_cur);
+  limit.rlim_cur = static_cast<rlim_t>(bytes);
+  if (setrlimit(RLIMIT_FSIZE, &limit) != 0) throw std::runtime_error("setrlimit failed");
+}
+
+FileSizeLimit::~FileSizeLimit() {
+  rlimit limit{};
+  getrlimit(RLIMIT_FSIZE, &limit);
+  limit.rlim_cur = static_cast<rlim_t>(old_soft_);
+  setrlimit(RLIMIT_FSIZE, &limit);
+  std::signal(SIGXFSZ, old_handler_);
+}
+
+SmallFilesystem::SmallFilesystem(const std::string& dir, long long bytes) : dir_(dir) {
+  fs::create_directories(dir);
+  const std::string options = "size=" + std::to_string(bytes);
+  mounted_ = ::mount("tmpfs", dir.c_str(), "tmpfs", 0, options.c_str()) == 0;
+}
+
+void SmallFilesystem::Unmount() {
+  if (mounted_) ::umount2(dir_.c_str(), MNT_DETACH);
+  mounted_ = false;
+}
+
+SmallFilesystem::~SmallFilesystem() { Unmount(); }
 
 std::string Quote(const std::string& text) {
   std::string out = "'";

@@ -60,6 +60,38 @@ std::string BadInputMessage(const std::function<void()>& f);
 // Every file and folder below `dir`, relative to it.
 std::set<std::string> FileNames(const std::string& dir);
 
+// Fault injection for the disk-full cases.
+// While a FileSizeLimit lives, a write that would make any file of this process larger than
+// `bytes` fails with EFBIG (RLIMIT_FSIZE; SIGXFSZ is ignored meanwhile), as a full disk fails
+// it: every writer must report it.
+class FileSizeLimit {
+ public:
+  explicit FileSizeLimit(long long bytes);
+  ~FileSizeLimit();
+  FileSizeLimit(const FileSizeLimit&) = delete;
+  FileSizeLimit& operator=(const FileSizeLimit&) = delete;
+
+ private:
+  long long old_soft_ = 0;
+  void (*old_handler_)(int) = nullptr;
+};
+// A tmpfs of `bytes` mounted on the folder `dir` (made if missing) for as long as it lives: a
+// real small, then full, file system. Needs root (CAP_SYS_ADMIN); Mounted() says whether it
+// could be mounted, so tests skip without it.
+class SmallFilesystem {
+ public:
+  SmallFilesystem(const std::string& dir, long long bytes);
+  ~SmallFilesystem();
+  SmallFilesystem(const SmallFilesystem&) = delete;
+  SmallFilesystem& operator=(const SmallFilesystem&) = delete;
+  bool Mounted() const { return mounted_; }
+  void Unmount();
+
+ private:
+  std::string dir_;
+  bool mounted_ = false;
+};
+
 // Single-quotes for the shell.
 std::string Quote(const std::string& text);
 

@@ -7,8 +7,10 @@
 
 namespace benthic {
 
-// Writes `contents` to `path` atomically. Throws BadInput naming the path when the directory
-// is missing or not writable.
+// Writes `contents` to `path` atomically: every write, the fsync and the close are checked, and
+// only a complete file is renamed into place. Throws (ThrowFileError, core/error.h), naming the
+// path, BadInput when the folder is missing, EnvironmentError when the machine refuses (a full
+// disk, a file size limit, no permission, a read-only file system); the temporary is removed.
 void WriteFileAtomic(const std::string& path, std::string_view contents);
 
 // A temporary path next to `path` (same directory, so rename is atomic), unique to this process,
@@ -18,12 +20,13 @@ void WriteFileAtomic(const std::string& path, std::string_view contents);
 std::string TemporaryPathFor(const std::string& path);
 void RemoveStaleTemporaries(const std::string& path);
 
-// Flushes `temporary` to disk and renames it over `path`, then flushes the directory entry.
+// Flushes `temporary` to disk and renames it over `path`, then flushes the directory entry;
+// a failed flush or rename removes `temporary` and throws like WriteFileAtomic.
 void CommitTemporary(const std::string& temporary, const std::string& path);
 
-// Throws BadInput naming `dir` when it could not be created or written to: it exists and is not
-// a folder, a parent of it is a file, or the nearest existing folder refuses a new file. Creates
-// nothing (a probe file is made and removed).
+// Throws BadInput naming `dir` when it could not be created: it exists and is not a folder or a
+// parent of it is a file; EnvironmentError when the nearest existing folder refuses a new file
+// (no permission, a read-only file system). Creates nothing (a probe file is made and removed).
 void CheckDirectoryCanBeWritten(const std::string& dir);
 
 }  // namespace benthic
