@@ -14,7 +14,8 @@ constexpr int kSegments = 4;
 }  // namespace
 
 Eigen::Vector3f ErrorColour(double error, double clip) {
-  const double t = std::clamp(error / clip, 0.0, 1.0) * kSegments;
+  const double ratio = error / clip;  // NaN (no error known) as the top: callers grey it out
+  const double t = (std::isnan(ratio) ? 1.0 : std::clamp(ratio, 0.0, 1.0)) * kSegments;
   const int i = std::min(static_cast<int>(std::floor(t)), kSegments - 1);
   const float f = static_cast<float>(t - i);
   return (1 - f) * kRamp[i] + f * kRamp[i + 1];

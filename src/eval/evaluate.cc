@@ -244,20 +244,31 @@ VisibleGtResult VisibleFigures(const EvalOptions& o, const Inputs& in, const Mea
   return v;
 }
 
+// Every report is made in memory first, then written; metrics.json, which marks --out as
+// holding a run, comes last, so that a run that fails leaves no metrics.json to block a rerun
+// (and no folder it made).
 void WriteReports(const EvalOptions& o, const EvalResult& result, const Model& aligned,
                   const Measured& m) {
-  fs::create_directories(o.out);
   const fs::path out(o.out);
   const std::string metrics = MetricsJson(result);
   const std::vector<TableEntry> rows = {TableEntryOf(metrics, "this run")};
-  WriteFileAtomic((out / "metrics.json").string(), metrics);
-  WriteFileAtomic((out / "table.md").string(), TableMarkdown(rows));
-  WriteFileAtomic((out / "table.csv").string(), TableCsv(rows));
-  WriteErrorsPly((out / "errors.ply").string(), aligned, m.vertex_errors, o.clip);
-  WriteFileAtomic((out / "histogram.svg").string(),
-                  HistogramSvg(m.model_to_gt, o.clip, o.bins, result.label + ": model to ground truth"));
-  WriteHeatmap((out / "heatmap.png").string(),
-               RenderHeatmap(aligned, m.vertex_errors, o.clip, o.heatmap_size));
+  const std::string histogram =
+      HistogramSvg(m.model_to_gt, o.clip, o.bins, result.label + ": model to ground truth");
+  const Raster heatmap = RenderHeatmap(aligned, m.vertex_errors, o.clip, o.heatmap_size);
+  const bool made = !fs::exists(out);
+  fs::create_directories(out);
+  try {
+    WriteFileAtomic((out / "table.md").string(), TableMarkdown(rows));
+    WriteFileAtomic((out / "table.csv").string(), TableCsv(rows));
+    WriteErrorsPly((out / "errors.ply").string(), aligned, m.vertex_errors, o.clip);
+    WriteFileAtomic((out / "histogram.svg").string(), histogram);
+    WriteHeatmap((out / "heatmap.png").string(), heatmap);
+    WriteFileAtomic((out / "metrics.json").string(), metrics);
+  } catch (...) {
+    std::error_code ec;
+    if (made) fs::remove_all(out, ec);
+    throw;
+  }
 }
 
 EvalResult StartResult(const EvalOptions& o, const ToolContext& context, const Inputs& in) {

@@ -128,7 +128,15 @@ void WriteMarks(std::ostringstream& svg, const Plot& p, const std::vector<double
 std::string HistogramSvg(const std::vector<double>& errors, double clip, int bins,
                          const std::string& title) {
   std::vector<double> percent(bins + 1, 0);  // the last: at or above clip
-  for (double e : errors) percent[std::min(bins, static_cast<int>(e / clip * bins))] += 1;
+  for (double e : errors) {
+    // In double until it is known to fit: e / clip * bins overflows an int for an error a
+    // billion times the clip (a far point, a tiny --clip); NaN goes to the overflow bar.
+    const double position = e / clip * bins;
+    const int bin = position >= 0 && position < bins ? static_cast<int>(position)
+                    : position < 0                   ? 0
+                                                     : bins;
+    percent[bin] += 1;
+  }
   const double total = std::max<double>(1, static_cast<double>(errors.size()));
   for (double& c : percent) c = 100 * c / total;
   Plot plot;

@@ -315,6 +315,31 @@ TEST_F(EvalCli, TransformFileCropAndPhotometricDistance) {
   EXPECT_NEAR(crop["photometric"]["max"].get<double>(), 51 / 255.0, 1e-6);
 }
 
+// A point 1e9 m away measured with --crop none, and a clip far below every error, once crashed
+// the histogram and the colour scale (SIGSEGV) and left a partial --out.
+TEST_F(EvalCli, FarPointsAndTinyClipsAreReportedNotCrashed) {
+  const Model small = MakeTerrain(20);
+  WriteMeshPly(scratch_ / "gt.ply", small);
+  Model far;
+  far.vertices = small.vertices;
+  far.vertices.emplace_back(1e9, 0, 0);
+  WriteMeshPly(scratch_ / "far.ply", far);
+  const std::string common = " --gt " + Quote(scratch_ / "gt.ply") + " --icp=false --samples 500";
+  for (const char* clip : {"1e-10", "1e-9", "0.05"}) {
+    const std::string out = scratch_ / (std::string("out-") + clip);
+    const CommandResult r = RunCommand(Eval("--model " + Quote(scratch_ / "far.ply") + common +
+                                            " --crop none --clip " + clip + " --out " + Quote(out)));
+    ASSERT_EQ(r.exit_code, 0) << clip << ": " << r.err;
+    EXPECT_GT(ReadJson(out + "/metrics.json")["model_to_gt"]["max"].get<double>(), 9e8);
+    EXPECT_FALSE(cv::imread(out + "/heatmap.png").empty()) << clip;
+  }
+  const CommandResult inf = RunCommand(Eval("--model " + Quote(scratch_ / "far.ply") + common +
+                                            " --clip inf --out " + Quote(scratch_ / "inf")));
+  EXPECT_EQ(inf.exit_code, 2);
+  EXPECT_NE(inf.err.find("--clip"), std::string::npos) << inf.err;
+  EXPECT_FALSE(fs::exists(scratch_ / "inf"));
+}
+
 TEST_F(EvalCli, BadInputExitsTwoNamingTheFileAndWritesNothing) {
   const Model small = MakeTerrain(20);
   WriteMeshPly(scratch_ / "gt.ply", small);

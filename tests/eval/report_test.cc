@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
+#include <cmath>
+#include <limits>
 #include <regex>
 
 #include "benthic/eval/colour_map.h"
@@ -117,6 +119,50 @@ TEST(Report, HistogramBarsHoldTheSamples) {
   EXPECT_NEAR(heights.front() / heights.back(), 3.0, 1e-6);
   for (std::size_t i = 1; i + 1 < heights.size(); ++i) EXPECT_EQ(heights[i], 0);
   EXPECT_NE(svg.find("n = 400"), std::string::npos);
+}
+
+// The bar heights of a histogram's SVG, first to overflow.
+std::vector<double> BarHeights(const std::string& svg) {
+  const std::regex bar("<rect x=\"[0-9.e+-]+\" y=\"[0-9.e+-]+\" width=\"[0-9.e+-]+\" height=\"([0-9.e+-]+)\" fill");
+  std::vector<double> heights;
+  for (auto it = std::sregex_iterator(svg.begin(), svg.end(), bar); it != std::sregex_iterator(); ++it) {
+    heights.push_back(std::stod((*it)[1]));
+  }
+  return heights;
+}
+
+// Errors a billion times the clip (a tiny --clip, a far point) once overflowed the bar index
+// and crashed: they belong in the overflow bar.
+TEST(Report, HistogramOfErrorsFarBeyondTheClip) {
+  for (const double clip : {1e-10, 1e-9, 0.05}) {
+    SCOPED_TRACE(clip);
+    const std::vector<double> errors = {0.0, 0.002, 0.3, 1e9, 1e300,
+                                        std::numeric_limits<double>::infinity()};
+    const std::vector<double> heights = BarHeights(HistogramSvg(errors, clip, 50, "far"));
+    ASSERT_EQ(heights.size(), 51u);
+    EXPECT_GT(heights.front(), 0);
+    EXPECT_GT(heights.back(), 0);
+  }
+}
+
+TEST(Report, ErrorColourOfAnyError) {
+  const Eigen::Vector3f red(1, 0, 0), blue(0, 0, 1);
+  EXPECT_EQ(ErrorColour(1e9, 1e-10), red);
+  EXPECT_EQ(ErrorColour(std::numeric_limits<double>::infinity(), 0.05), red);
+  EXPECT_EQ(ErrorColour(std::nan(""), 0.05), red);  // never a crash; callers grey out NaN
+  EXPECT_EQ(ErrorColour(0, 1e-10), blue);
+  EXPECT_EQ(ErrorColour(-1, 0.05), blue);
+}
+
+TEST(Report, HeatmapOfACloudWithAFarPoint) {
+  Model m;
+  for (int i = 0; i < 20; ++i) m.vertices.emplace_back(0.01 * i, 0.02 * i, 0);
+  m.vertices.emplace_back(1e9, 0, 0);
+  std::vector<double> errors(m.vertices.size(), 0.001);
+  errors.back() = 1e9;
+  const Raster r = RenderHeatmap(m, errors, 1e-10, 200);
+  EXPECT_EQ(r.width, 200 + 130);
+  EXPECT_EQ(r.rgb.size(), 3u * r.width * r.height);
 }
 
 TEST(Report, HeatmapColoursTheSurfaceFromAbove) {

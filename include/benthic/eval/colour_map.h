@@ -7,7 +7,7 @@
 
 namespace benthic {
 
-// 0..1 RGB.
+// 0..1 RGB; any error (negative: blue, infinite or NaN: red) and any clip above 0.
 Eigen::Vector3f ErrorColour(double error, double clip);
 
 struct LegendStop {
