@@ -11,6 +11,7 @@
 #include "benthic/core/progress.h"
 #include "benthic/core/project.h"
 #include "benthic/core/stage_run.h"
+#include "benthic/core/tool.h"
 #include "benthic/image/image.h"
 
 namespace fs = std::filesystem;
@@ -91,8 +92,31 @@ std::string ColourInputsDigest(const Project& project) {
 
 namespace {
 
-// The images still to correct: all with --force, else those not recorded and present (a killed
-// run leaves these). Counts the others in summary.skipped.
+// The recorded copies that this run would write alike: present, and written by a run with the
+// same options from the same originals (a killed run's finished copies count).
+std::map<ImageId, std::string> DoneCopies(const Project& project, const RunInfo& run,
+                                          const std::string& digest) {
+  std::map<StageRunId, StageRunRow> runs;
+  for (StageRunRow& row : project.Db().ReadStageRuns()) runs[row.run_id] = std::move(row);
+  std::map<ImageId, std::string> done;
+  int other = 0;
+  for (const auto& v : project.Db().ReadImageVariants(kVariant)) {
+    const auto by = runs.find(v.run_id);
+    if (by != runs.end() && SameWork(by->second, run.options_json, digest, {})) {
+      done[v.image_id] = v.path;
+    } else {
+      ++other;
+    }
+  }
+  if (other > 0) {
+    spdlog::info("colour: {} copy(ies) made with other options or from other originals: "
+                 "correcting them again", other);
+  }
+  return done;
+}
+
+// The images still to correct: all with --force, else those without a done copy (a killed run
+// leaves these). Counts the others in summary.skipped.
 std::vector<ImageRow> ImagesToDo(const Project& project, const std::vector<ImageRow>& images,
                                  const std::map<ImageId, std::string>& done, bool force,
                                  ColourSummary& summary) {
@@ -154,9 +178,9 @@ ColourSummary CorrectColours(const ColourOptions& o, const ToolContext& context)
     throw BadInput(context.common.project + ": the project has no images (was benthic-init run?)");
   }
   ColourSummary summary;
-  RecordStageRun(db, context.run, ColourInputsDigest(project), [&](StageRunId run_id) {
-    std::map<ImageId, std::string> done;
-    for (const auto& v : db.ReadImageVariants(kVariant)) done[v.image_id] = v.path;
+  const std::string digest = ColourInputsDigest(project);
+  RecordStageRun(db, context.run, digest, [&](StageRunId run_id) {
+    const std::map<ImageId, std::string> done = DoneCopies(project, context.run, digest);
     const std::vector<ImageRow> todo = ImagesToDo(project, images, done, context.common.force, summary);
     db.ClearImageProblems(kStage);
 

@@ -201,4 +201,11 @@ std::vector<std::int64_t> Database::ReadTwoViewGeometryPairIds() const {
   return out;
 }
 
+void Database::ClearMatches() { Execute("DELETE FROM matches; DELETE FROM two_view_geometries"); }
+
+void Database::ClearFeatures() {
+  Execute("DELETE FROM keypoints; DELETE FROM descriptors");
+  ClearMatches();
+}
+
 }  // namespace benthic

@@ -3,6 +3,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "benthic/core/digest.h"
 #include "benthic/core/tool.h"
 #include "benthic/core/version.h"
 
@@ -67,14 +68,57 @@ bool IsUpToDate(const StageRunRow& last, const std::string& options_json,
   return last.outcome == "success" && SameWork(last, options_json, inputs_digest, {});
 }
 
+std::string WorkKey(const std::string& options_json, const std::string& inputs_digest,
+                    const std::string& benthic_version, const std::vector<std::string>& ignored) {
+  nlohmann::json options = StageOptions(options_json);
+  for (const std::string& name : ignored) {
+    if (options.is_object()) options.erase(name);
+  }
+  // nlohmann::json keeps object keys sorted: equal options give equal texts.
+  return nlohmann::json{{"options", options},
+                        {"inputs_digest", inputs_digest},
+                        {"benthic_version", benthic_version}}
+      .dump();
+}
+
 bool SameWork(const StageRunRow& earlier, const std::string& options_json,
               const std::string& inputs_digest, const std::vector<std::string>& ignored) {
-  nlohmann::json a = StageOptions(earlier.options_json), b = StageOptions(options_json);
-  for (const std::string& name : ignored) {
-    if (a.is_object()) a.erase(name);
-    if (b.is_object()) b.erase(name);
+  return WorkKey(earlier.options_json, earlier.inputs_digest, earlier.benthic_version, ignored) ==
+         WorkKey(options_json, inputs_digest, kVersion, ignored);
+}
+
+namespace {
+std::string WorkMetaKey(const std::string& stage) { return "work." + stage; }
+std::string InputsMetaKey(const std::string& stage) { return "work." + stage + ".inputs"; }
+}  // namespace
+
+bool KeepsWork(const Database& db, const std::string& stage, const std::string& options_json,
+               const std::string& inputs_digest, const std::vector<std::string>& ignored) {
+  return db.Meta(WorkMetaKey(stage)) == WorkKey(options_json, inputs_digest, kVersion, ignored);
+}
+
+void StoreWork(Database& db, const std::string& stage, const std::string& options_json,
+               const std::string& inputs_digest, const std::vector<std::string>& ignored) {
+  db.SetMeta(WorkMetaKey(stage), WorkKey(options_json, inputs_digest, kVersion, ignored));
+  db.SetMeta(InputsMetaKey(stage), inputs_digest);
+}
+
+std::optional<std::string> StoredWorkKey(const Database& db, const std::string& stage) {
+  return db.Meta(WorkMetaKey(stage));
+}
+
+std::optional<std::string> StoredWorkInputs(const Database& db, const std::string& stage) {
+  return db.Meta(InputsMetaKey(stage));
+}
+
+std::string FeaturesDigest(const Database& db) {
+  Digest digest;
+  digest.Update(StoredWorkKey(db, "features").value_or(""));
+  for (const auto& [id, rows] : db.ReadKeypointCounts()) {
+    digest.Update(id.value);
+    digest.Update(std::int64_t{rows});
   }
-  return earlier.inputs_digest == inputs_digest && earlier.benthic_version == kVersion && a == b;
+  return digest.Hex();
 }
 
 }  // namespace benthic

@@ -11,6 +11,7 @@
 #include "benthic/core/progress.h"
 #include "benthic/core/project.h"
 #include "benthic/core/stage_run.h"
+#include "benthic/core/tool.h"
 #include "benthic/features/features.h"
 
 namespace fs = std::filesystem;
@@ -48,6 +49,22 @@ std::string DigestOf(const std::map<ImageId, std::string>& paths) {
   return digest.Hex();
 }
 
+// The keypoints in the project count as done only when they were made with this run's options
+// from the same images (a killed run's finished images do): otherwise they, and the matches made
+// from them, are deleted, and every image is done again.
+void KeepOnlyTheSameWork(Database& db, const RunInfo& run, const std::string& digest) {
+  if (KeepsWork(db, kStage, run.options_json, digest, {})) return;
+  Database::Transaction transaction(db);
+  if (db.CountRows("keypoints") > 0) {
+    spdlog::info("features: the options or the images differ from those of the features in the "
+                 "project: extracting every image again (and deleting the matches made from "
+                 "them: rerun benthic-match)");
+    db.ClearFeatures();
+  }
+  StoreWork(db, kStage, run.options_json, digest, {});
+  transaction.Commit();
+}
+
 }  // namespace
 
 FeaturesSummary ExtractFeatures(const FeaturesOptions& o, const ToolContext& context) {
@@ -58,8 +75,10 @@ FeaturesSummary ExtractFeatures(const FeaturesOptions& o, const ToolContext& con
     throw BadInput(context.common.project + ": the project has no images (was benthic-init run?)");
   }
   const std::map<ImageId, std::string> paths = SourcePaths(project, images, o.images);
+  const std::string digest = DigestOf(paths);
   FeaturesSummary summary;
-  RecordStageRun(db, context.run, DigestOf(paths), [&](StageRunId) {
+  RecordStageRun(db, context.run, digest, [&](StageRunId) {
+    KeepOnlyTheSameWork(db, context.run, digest);
     std::vector<ImageRow> todo;
     const std::vector<ImageId> done_ids = db.ReadKeypointImageIds();
     const std::set<ImageId> done(done_ids.begin(), done_ids.end());

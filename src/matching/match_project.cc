@@ -1,11 +1,11 @@
 #include <set>
 
 #include "benthic/camera/rig.h"
-#include "benthic/core/digest.h"
 #include "benthic/core/error.h"
 #include "benthic/core/logging.h"
 #include "benthic/core/project.h"
 #include "benthic/core/stage_run.h"
+#include "benthic/core/tool.h"
 #include "benthic/matching/matching.h"
 #include "match_steps.h"
 
@@ -28,6 +28,26 @@ void CheckFeatures(const Project& project, const std::vector<ImageRow>& images) 
                  (missing.size() > 5 ? " ..." : "") + " ); run benthic-features first");
 }
 
+// Options that choose which pairs a run matches, not how: a pair matched by a run that chose
+// its pairs otherwise is the same.
+const std::vector<std::string> kSelectionOptions = {"pairs", "overlap", "retrieval-k", "words",
+                                                    "all-images"};
+
+// The pairs in the project count as done only when they were matched with this run's options
+// (less those that select pairs) from the features there now: otherwise every match is deleted
+// and every pair matched again (another --mono or --stereo, other features).
+void KeepOnlyTheSameWork(Database& db, const RunInfo& run, const std::string& digest) {
+  if (KeepsWork(db, "match", run.options_json, digest, kSelectionOptions)) return;
+  Database::Transaction transaction(db);
+  if (db.CountRows("two_view_geometries") > 0 || db.CountRows("matches") > 0) {
+    spdlog::info("match: the options or the features differ from those of the matches in the "
+                 "project: matching every pair again");
+    db.ClearMatches();
+  }
+  StoreWork(db, "match", run.options_json, digest, kSelectionOptions);
+  transaction.Commit();
+}
+
 // The matching units of each mode, in survey (frame) order.
 std::vector<std::vector<ImageId>> Units(const std::vector<FrameRow>& frames, bool stereo,
                                         bool all_images) {
@@ -42,14 +62,7 @@ std::vector<std::vector<ImageId>> Units(const std::vector<FrameRow>& frames, boo
 
 }  // namespace
 
-std::string MatchInputsDigest(const Database& db) {
-  Digest digest;
-  for (const auto& [id, rows] : db.ReadKeypointCounts()) {
-    digest.Update(id.value);
-    digest.Update(std::int64_t{rows});
-  }
-  return digest.Hex();
-}
+std::string MatchInputsDigest(const Database& db) { return FeaturesDigest(db); }
 
 MatchSummary MatchProject(const MatchOptions& o, const ToolContext& tool) {
   Project project = Project::Open(tool.common.project);
@@ -78,7 +91,9 @@ MatchSummary MatchProject(const MatchOptions& o, const ToolContext& tool) {
     const auto copy = colour.find(image.image_id);
     context.image_paths[image.image_id] = copy != colour.end() ? copy->second : project.ImagePath(image);
   }
-  RecordStageRun(db, tool.run, MatchInputsDigest(db), [&](StageRunId) {
+  const std::string digest = MatchInputsDigest(db);
+  RecordStageRun(db, tool.run, digest, [&](StageRunId) {
+    KeepOnlyTheSameWork(db, tool.run, digest);
     if (stereo) {
       std::map<RigId, StereoGeometry> rigs;
       for (const auto& [id, rig] : ReadStereoRigs(db)) rigs.emplace(id, StereoGeometry(rig));

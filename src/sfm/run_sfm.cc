@@ -31,6 +31,16 @@ std::string ModeOf(const SfmOptions& o, const Project& project) {
   return o.mode == "auto" ? project_mode : o.mode;
 }
 
+// The matches must have been made from the features in the project now (benthic-features may
+// have run since benthic-match; a database without a record of it, COLMAP's, is taken as it is).
+void CheckMatchesAreCurrent(const Database& db) {
+  const std::optional<std::string> matched_from = StoredWorkInputs(db, "match");
+  if (matched_from && db.CountRows("two_view_geometries") > 0 && *matched_from != FeaturesDigest(db)) {
+    throw BadInput(db.Path() + ": the matches were made from other features than those in the "
+                   "project (benthic-features ran after benthic-match): rerun benthic-match");
+  }
+}
+
 void CheckInput(const SfmInput& input, const std::string& db_path) {
   if (input.frames.size() < 2) {
     throw BadInput(db_path + ": structure from motion needs at least two " +
@@ -155,10 +165,8 @@ std::string SfmInputsDigest(const SfmOptions& o, const Project& project) {
   const Database& db = project.Db();
   Digest digest;
   digest.Update(o.import_colmap.empty() ? ModeOf(o, project) : "imported");
-  for (const auto& [id, rows] : db.ReadKeypointCounts()) {
-    digest.Update(id.value);
-    digest.Update(std::int64_t{rows});
-  }
+  digest.Update(FeaturesDigest(db));
+  digest.Update(StoredWorkKey(db, "match").value_or(""));  // the match run's options, inputs
   for (const std::int64_t pair : db.ReadTwoViewGeometryPairIds()) digest.Update(pair);
   if (!o.import_colmap.empty()) {
     std::error_code error;
@@ -185,6 +193,7 @@ SfmSummary RunSfm(const SfmOptions& o, const ToolContext& tool) {
     models.push_back(Import(db, o.import_colmap));
     summary.models = 1;
   } else {
+    CheckMatchesAreCurrent(db);
     input = ReadSfmInput(db, summary.mode == "stereo", o.correspondences);
     CheckInput(*input, db.Path());
     summary.input_frames = static_cast<int>(input->frames.size());

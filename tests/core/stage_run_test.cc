@@ -93,5 +93,48 @@ TEST(StageRun, SameWorkIgnoresTheNamedOptionsAndTheOutcome) {
   EXPECT_FALSE(IsUpToDate(killed, R"({"image-range":"0:4","window":5})", "d1"));
 }
 
+// A stage's results in the project are kept only for a run with the key that made them.
+TEST(StageRun, KeepsWorkOnlyForTheKeyStoredWithTheResults) {
+  ScratchDir dir;
+  Database db = Database::Create(dir / "database.db");
+  const std::string options = R"({"pairs":"sequential","ratio":0.8,"threads":2})";
+  EXPECT_FALSE(KeepsWork(db, "match", options, "d1", {"pairs"}));  // nothing stored: none kept
+  EXPECT_FALSE(StoredWorkInputs(db, "match").has_value());
+  StoreWork(db, "match", options, "d1", {"pairs"});
+  EXPECT_TRUE(KeepsWork(db, "match", options, "d1", {"pairs"}));
+  EXPECT_TRUE(KeepsWork(db, "match", R"({"pairs":"exhaustive","ratio":0.8,"threads":1})", "d1",
+                        {"pairs"}));
+  EXPECT_FALSE(KeepsWork(db, "match", R"({"pairs":"sequential","ratio":0.7})", "d1", {"pairs"}));
+  EXPECT_FALSE(KeepsWork(db, "match", options, "d2", {"pairs"}));
+  EXPECT_FALSE(KeepsWork(db, "features", options, "d1", {"pairs"}));
+  EXPECT_EQ(StoredWorkInputs(db, "match"), "d1");
+  EXPECT_EQ(StoredWorkKey(db, "match"), WorkKey(options, "d1", kVersion, {"pairs"}));
+  EXPECT_NE(WorkKey(options, "d1", kVersion, {}), WorkKey(options, "d1", "0.0.1", {}));
+}
+
+// The features digest changes with the features run that made them and with any image's count.
+TEST(StageRun, FeaturesDigestFollowsTheFeaturesRunAndTheCounts) {
+  ScratchDir dir;
+  Database db = Database::Create(dir / "database.db");
+  db.AddCamera({CameraId(), 1, 10, 10, {5, 5, 5, 5}, false});
+  db.AddImage({ImageId(), "a.png", CameraId(1)});
+  Keypoints k;
+  k.rows = 1;
+  k.cols = 2;
+  k.data = {1, 2};
+  db.WriteKeypoints(ImageId(1), k);
+  const std::string first = FeaturesDigest(db);
+  StoreWork(db, "features", R"({"max-features":100})", "d1", {});
+  const std::string stored = FeaturesDigest(db);
+  EXPECT_NE(stored, first);
+  StoreWork(db, "features", R"({"max-features":50})", "d1", {});
+  EXPECT_NE(FeaturesDigest(db), stored);
+  k.rows = 0;
+  k.data.clear();
+  const std::string fifty = FeaturesDigest(db);
+  db.WriteKeypoints(ImageId(1), k);
+  EXPECT_NE(FeaturesDigest(db), fifty);
+}
+
 }  // namespace
 }  // namespace benthic

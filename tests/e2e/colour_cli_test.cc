@@ -118,17 +118,22 @@ TEST_F(ColourCli, UnreadableImageStopsOrIsRecordedWithSkipBad) {
   EXPECT_EQ(db.ReadImageVariants("colour").size(), 5u);
 }
 
-TEST_F(ColourCli, PerSurveyRerunOnlyWarnsAboutADoneImageThatNoLongerReads) {
+// A copy is done only when a run with the same options made it from the same originals: a
+// changed original, or other options, redo the copies (an original damaged since is then a bad
+// image), where once the old copies were kept as done.
+TEST_F(ColourCli, ChangedOriginalsOrOptionsRedoTheCopies) {
   ASSERT_EQ(RunCommand(Colour(project_, "--stats per-survey")).exit_code, 0);
+  const CommandResult same = RunCommand(Colour(project_, "--stats per-survey"));
+  EXPECT_NE(same.err.find("0 corrected, 6 already done, 0 bad"), std::string::npos) << same.err;
+  const CommandResult other = RunCommand(Colour(project_, "--stats per-image"));
+  EXPECT_EQ(other.exit_code, 0) << other.err;
+  EXPECT_NE(other.err.find("6 corrected, 0 already done, 0 bad"), std::string::npos) << other.err;
   const std::string victim = survey_ + "/left/0002.png";
   const std::string bytes = ReadTextFile(victim);
   WriteTextFile(victim, bytes.substr(0, bytes.size() / 3));
-  const CommandResult r = RunCommand(Colour(project_, "--stats per-survey"));
-  EXPECT_EQ(r.exit_code, 0) << r.err;
+  const CommandResult r = RunCommand(Colour(project_, "--stats per-image"));
+  EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_NE(r.err.find(victim), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("0 corrected, 6 already done, 0 bad"), std::string::npos) << r.err;
-  // Redoing everything, the unreadable image is a problem again.
-  EXPECT_EQ(RunCommand(Colour(project_, "--stats per-survey --force")).exit_code, 2);
 }
 
 // The reproduction: a small tmpfs at images/colour/right fills up. The run fails (exit

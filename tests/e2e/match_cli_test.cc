@@ -135,6 +135,52 @@ TEST_F(MatchCli, RerunSkipsWhatIsDoneAndModesAndPairsChange) {
   EXPECT_EQ(Database::Open(DatabasePathOf(p)).CountRows("two_view_geometries"), 276);
 }
 
+// Every match's keypoint index is within its images' keypoints.
+void ExpectMatchesFitTheFeatures(const Database& db) {
+  for (const std::int64_t pair : db.ReadTwoViewGeometryPairIds()) {
+    const auto [a, b] = ImageIdsFromPairId(pair);
+    const int na = db.ReadKeypoints(a)->rows, nb = db.ReadKeypoints(b)->rows;
+    const TwoViewGeometryRow geometry = *db.ReadTwoViewGeometry(a, b);
+    for (const auto& [i, j] : geometry.inliers) {
+      ASSERT_TRUE(static_cast<int>(i) < na && static_cast<int>(j) < nb)
+          << a.value << " " << b.value << ": " << i << " of " << na << ", " << j << " of " << nb;
+    }
+  }
+}
+
+// The reproduction: after benthic-features --force with other options, benthic-match
+// said every pair was "already done" (matches of the old keypoints) and benthic-sfm could not
+// start a model; after a stereo match, --mono reused the stereo-verified pairs.
+TEST_F(MatchCli, MatchesOfOtherFeaturesOrAnotherModeAreNotDone) {
+  const std::string p = FreshProject("p");
+  const std::string sequential = "--pairs sequential --overlap 2";
+  ASSERT_EQ(RunCommand(Stage("benthic-features", p)).exit_code, 0);
+  ASSERT_EQ(RunCommand(Stage("benthic-match", p, sequential)).exit_code, 0);
+  // Other features: the old matches go with the old keypoints.
+  const CommandResult features = RunCommand(Stage("benthic-features", p, "--max-features 150"));
+  ASSERT_EQ(features.exit_code, 0) << features.err;
+  EXPECT_NE(features.err.find("extracting every image again"), std::string::npos) << features.err;
+  EXPECT_EQ(Database::Open(DatabasePathOf(p)).CountRows("two_view_geometries"), 0);
+  const CommandResult sfm = RunCommand(Stage("benthic-sfm", p));
+  EXPECT_EQ(sfm.exit_code, 2);
+  EXPECT_NE(sfm.err.find("run benthic-match"), std::string::npos) << sfm.err;
+  const CommandResult match = RunCommand(Stage("benthic-match", p, sequential));
+  ASSERT_EQ(match.exit_code, 0) << match.err;
+  EXPECT_NE(match.err.find("(0 already done)"), std::string::npos) << match.err;
+  ExpectMatchesFitTheFeatures(Database::Open(DatabasePathOf(p)));
+  // Another selection of pairs keeps the pairs done; another mode does not.
+  const CommandResult more = RunCommand(Stage("benthic-match", p, "--pairs sequential --overlap 3"));
+  EXPECT_NE(more.err.find("21 already done"), std::string::npos) << more.err;
+  const CommandResult mono = RunCommand(Stage("benthic-match", p, "--mono " + sequential));
+  ASSERT_EQ(mono.exit_code, 0) << mono.err;
+  EXPECT_NE(mono.err.find("matching every pair again"), std::string::npos) << mono.err;
+  EXPECT_NE(mono.err.find("(0 already done)"), std::string::npos) << mono.err;
+  // The same options again: every pair is done.
+  const CommandResult again = RunCommand(Stage("benthic-match", p, "--mono " + sequential));
+  EXPECT_EQ(again.err.find("matching every pair again"), std::string::npos) << again.err;
+  EXPECT_EQ(again.err.find("(0 already done)"), std::string::npos) << again.err;
+}
+
 TEST_F(MatchCli, RetrievalAndAllImages) {
   const std::string p = FreshProject("p");
   ASSERT_EQ(RunCommand(Stage("benthic-features", p)).exit_code, 0);

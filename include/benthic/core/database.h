@@ -15,7 +15,8 @@
 //       pair_id = 2147483647 * min(id1, id2) + max(id1, id2); matrices are float64 row-major.
 //
 // benthic's own tables (COLMAP ignores them):
-//   benthic_meta(key PRIMARY KEY, value)      format_version, mode (stereo|mono), image_root
+//   benthic_meta(key PRIMARY KEY, value)      format_version, mode (stereo|mono), image_root,
+//       work.<stage> and work.<stage>.inputs: what made a stage's results (core/stage_run.h)
 //   rigs(rig_id, name, baseline_m)            one rig per stereo camera
 //   rig_cameras(rig_id, camera_id, role, sensor_from_rig_qw..qz, sensor_from_rig_tx..tz)
 //       role "left" (the rig frame: identity) or "right" (OpenCV's R, T: right_from_left)
@@ -230,6 +231,10 @@ class Database {
   // Each keypoints row's image and number of keypoints, without reading the blobs.
   std::vector<std::pair<ImageId, int>> ReadKeypointCounts() const;
   std::vector<std::int64_t> ReadTwoViewGeometryPairIds() const;
+  // Deletes every matches and two_view_geometries row; ClearFeatures also every keypoints and
+  // descriptors row (and so the matches made from them).
+  void ClearMatches();
+  void ClearFeatures();
 
   void SetImageVariant(const ImageVariantRow& row);
   std::vector<ImageVariantRow> ReadImageVariants(const std::string& variant) const;

@@ -47,4 +47,33 @@ bool IsUpToDate(const StageRunRow& last, const std::string& options_json,
 bool SameWork(const StageRunRow& earlier, const std::string& options_json,
               const std::string& inputs_digest, const std::vector<std::string>& ignored);
 
+// The key of a stage's results: its stage options less `ignored`, the inputs digest and the
+// benthic version that made them, as one text (JSON). Two runs with equal keys make the same
+// results; SameWork compares the keys of two runs.
+std::string WorkKey(const std::string& options_json, const std::string& inputs_digest,
+                    const std::string& benthic_version, const std::vector<std::string>& ignored);
+
+// A stage that resumes or reuses results it finds in the project without a run id on each
+// (benthic-features' keypoints, benthic-match's pairs) keeps the key of what made them in
+// benthic_meta ("work.<stage>") and, when its own run's key differs (another option, a changed
+// input, another version), throws those results away instead of passing them on as done.
+// KeepsWork: true when the results of `stage` in the project were made with this run's key
+// (this benthic's version); a project without a stored key has none that count.
+bool KeepsWork(const Database& db, const std::string& stage, const std::string& options_json,
+               const std::string& inputs_digest, const std::vector<std::string>& ignored);
+// Stores this run's key as that of `stage`'s results (inside the caller's transaction that
+// clears the old ones).
+void StoreWork(Database& db, const std::string& stage, const std::string& options_json,
+               const std::string& inputs_digest, const std::vector<std::string>& ignored);
+// The key stored with `stage`'s results, and its inputs digest, if any: what a later stage
+// digests as its input, or compares with the current inputs of that stage (benthic-sfm: were the
+// matches made from the features there now?).
+std::optional<std::string> StoredWorkKey(const Database& db, const std::string& stage);
+std::optional<std::string> StoredWorkInputs(const Database& db, const std::string& stage);
+
+// The features in the project, what benthic-match consumes and benthic-sfm checks its matches
+// against: the key of the features run that made them ("work.features") and each image's
+// keypoint count.
+std::string FeaturesDigest(const Database& db);
+
 }  // namespace benthic

@@ -72,8 +72,8 @@ struct MatchSummary {
 
 MatchSummary MatchProject(const MatchOptions& options, const ToolContext& context);
 
-// What a match run consumes: each image's keypoint count (a rerun of benthic-features --force
-// changes them; core/stage_run.h).
+// What a match run consumes: the features in the project (core/stage_run.h's FeaturesDigest:
+// the features run that made them and each image's keypoint count).
 std::string MatchInputsDigest(const Database& db);
 
 }  // namespace benthic

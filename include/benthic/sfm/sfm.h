@@ -51,8 +51,8 @@ struct SfmSummary {
 
 SfmSummary RunSfm(const SfmOptions& options, const ToolContext& context);
 
-// What an sfm run consumes: the mode (stereo, mono or imported), each image's keypoint count,
-// the verified pairs, the files of the COLMAP model it imports (path, size, modification time)
+// What an sfm run consumes: the mode (stereo, mono or imported), the features (core/stage_run.h's
+// FeaturesDigest), the match run that made the verified pairs and the pairs, the files of the COLMAP model it imports (path, size, modification time)
 // and, with --colours, the images the points' colours come from (core/stage_run.h).
 std::string SfmInputsDigest(const SfmOptions& options, const Project& project);
 
