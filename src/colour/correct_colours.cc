@@ -23,8 +23,8 @@ constexpr const char* kStage = "colour";
 constexpr const char* kVariant = "colour";
 
 // Decodes an image that colour correction can use: RGB (or RGBA); throws BadInput otherwise.
-Image ReadColourImage(const std::string& path) {
-  Image image = ReadImage(path);
+Image ReadColourImage(const std::string& path, const ExpectedSize& size) {
+  Image image = ReadImage(path, &size);
   if (image.Channels() < 3) {
     throw BadInput(path + ": a grey image (" + std::to_string(image.Channels()) +
                    " channel); colour correction needs RGB images");
@@ -51,6 +51,7 @@ class Problems {
 // read are left out and reported in `unreadable` (image id -> message).
 std::map<CameraId, ChannelStats> SurveyStats(const Project& project,
                                              const std::vector<ImageRow>& images,
+                                             const std::map<ImageId, ExpectedSize>& sizes,
                                              const ColourOptions& o, ProgressSink& sink,
                                              std::map<ImageId, std::string>& unreadable) {
   std::map<CameraId, ChannelStats> stats;
@@ -60,7 +61,8 @@ std::map<CameraId, ChannelStats> SurveyStats(const Project& project,
   tbb::parallel_for(std::size_t{0}, images.size(), [&](std::size_t i) {
     try {
       ChannelStats one;
-      one.Add(ReadColourImage(project.ImagePath(images[i])), o.statistics);
+      one.Add(ReadColourImage(project.ImagePath(images[i]), sizes.at(images[i].image_id)),
+              o.statistics);
       std::lock_guard<std::mutex> lock(mutex);
       stats.at(images[i].camera_id).Merge(one);
     } catch (const BadInput& e) {
@@ -137,9 +139,9 @@ std::vector<ImageRow> ImagesToDo(const Project& project, const std::vector<Image
 
 // Reads, corrects and writes one image; returns its copy's path relative to the project.
 // `survey` is the image's camera's statistics with --stats per-survey, else unused.
-std::string CorrectOne(const Project& project, const ImageRow& row, const ColourOptions& o,
-                       const ChannelStats* survey) {
-  Image image = ReadColourImage(project.ImagePath(row));
+std::string CorrectOne(const Project& project, const ImageRow& row, const ExpectedSize& size,
+                       const ColourOptions& o, const ChannelStats* survey) {
+  Image image = ReadColourImage(project.ImagePath(row), size);
   ChannelStats own;
   if (o.stats == "per-image") own.Add(image, o.statistics);
   ApplyTransform(TransformFor(o.stats == "per-image" ? own : *survey, o), image);
@@ -177,6 +179,10 @@ ColourSummary CorrectColours(const ColourOptions& o, const ToolContext& context)
   if (images.empty()) {
     throw BadInput(context.common.project + ": the project has no images (was benthic-init run?)");
   }
+  std::map<ImageId, std::string> originals;
+  for (const ImageRow& image : images) originals[image.image_id] = project.ImagePath(image);
+  CheckImagesFitTheirCameras(db, originals);
+  const std::map<ImageId, ExpectedSize> sizes = CameraSizes(db);
   ColourSummary summary;
   const std::string digest = ColourInputsDigest(project);
   RecordStageRun(db, context.run, digest, [&](StageRunId run_id) {
@@ -189,7 +195,7 @@ ColourSummary CorrectColours(const ColourOptions& o, const ToolContext& context)
     std::map<ImageId, std::string> unreadable;
     std::map<CameraId, ChannelStats> survey;
     if (o.stats == "per-survey") {
-      survey = SurveyStats(project, images, o, context.progress, unreadable);
+      survey = SurveyStats(project, images, sizes, o, context.progress, unreadable);
       for (const auto& [id, message] : unreadable) {
         if (done.count(id) && !context.common.force) spdlog::warn("{} (left out of the statistics)", message);
       }
@@ -205,7 +211,8 @@ ColourSummary CorrectColours(const ColourOptions& o, const ToolContext& context)
         }
         const auto stats = survey.find(row.camera_id);
         const std::string relative =
-            CorrectOne(project, row, o, stats != survey.end() ? &stats->second : nullptr);
+            CorrectOne(project, row, sizes.at(row.image_id), o,
+                       stats != survey.end() ? &stats->second : nullptr);
         std::lock_guard<std::mutex> lock(db_mutex);
         db.SetImageVariant({row.image_id, kVariant, relative, run_id});
       } catch (const BadInput& e) {

@@ -13,6 +13,7 @@
 #include "benthic/core/stage_run.h"
 #include "benthic/core/tool.h"
 #include "benthic/features/features.h"
+#include "benthic/image/image_probe.h"
 
 namespace fs = std::filesystem;
 
@@ -75,6 +76,8 @@ FeaturesSummary ExtractFeatures(const FeaturesOptions& o, const ToolContext& con
     throw BadInput(context.common.project + ": the project has no images (was benthic-init run?)");
   }
   const std::map<ImageId, std::string> paths = SourcePaths(project, images, o.images);
+  CheckImagesFitTheirCameras(db, paths);
+  const std::map<ImageId, ExpectedSize> sizes = CameraSizes(db);
   const std::string digest = DigestOf(paths);
   FeaturesSummary summary;
   RecordStageRun(db, context.run, digest, [&](StageRunId) {
@@ -100,7 +103,7 @@ FeaturesSummary ExtractFeatures(const FeaturesOptions& o, const ToolContext& con
       const ImageRow& image = todo[i];
       const std::string& path = paths.at(image.image_id);
       try {
-        const FeatureSet features = ExtractSift(ReadGrey8(path), o.sift);
+        const FeatureSet features = ExtractSift(ReadGrey8(path, &sizes.at(image.image_id)), o.sift);
         std::lock_guard<std::mutex> lock(mutex);
         Database::Transaction transaction(db);
         db.WriteKeypoints(image.image_id, features.keypoints);

@@ -26,11 +26,15 @@ std::string Image::Metadata(const std::string& name) const {
 
 namespace {
 
-std::unique_ptr<OIIO::ImageInput> OpenImage(const std::string& path) {
+// Opens `path` and checks its header's size against `expected` (when given) before a pixel is
+// decoded.
+std::unique_ptr<OIIO::ImageInput> OpenImage(const std::string& path,
+                                            const ExpectedSize* expected) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) throw BadInput(path + ": no such image file");
   auto in = OIIO::ImageInput::open(path);
   if (!in) throw BadInput(path + ": not a readable image (" + OIIO::geterror() + ")");
+  if (expected) CheckImageSize(path, in->spec().width, in->spec().height, *expected);
   return in;
 }
 
@@ -44,8 +48,8 @@ void ReadAll(OIIO::ImageInput& in, const std::string& path, OIIO::TypeDesc type,
 
 }  // namespace
 
-GreyImage8 ReadGrey8(const std::string& path) {
-  auto in = OpenImage(path);
+GreyImage8 ReadGrey8(const std::string& path, const ExpectedSize* expected) {
+  auto in = OpenImage(path, expected);
   const OIIO::ImageSpec& spec = in->spec();
   const int channels = spec.nchannels;
   const std::size_t n = static_cast<std::size_t>(spec.width) * spec.height;
@@ -66,8 +70,8 @@ GreyImage8 ReadGrey8(const std::string& path) {
   return grey;
 }
 
-Image ReadImage(const std::string& path) {
-  auto in = OpenImage(path);
+Image ReadImage(const std::string& path, const ExpectedSize* expected) {
+  auto in = OpenImage(path, expected);
   Image image;
   image.format_->spec = in->spec();
   const OIIO::ImageSpec& spec = image.format_->spec;

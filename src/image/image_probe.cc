@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <vector>
 
+#include "benthic/core/database.h"
 #include "benthic/core/error.h"
 
 namespace benthic {
@@ -60,6 +61,45 @@ ImageInfo ProbeImage(const std::string& path, VerifyLevel level) {
   }
   in->close();
   return info;
+}
+
+void CheckImageSize(const std::string& path, int width, int height, const ExpectedSize& expected) {
+  if (width == expected.width && height == expected.height) return;
+  throw BadInput(path + ": the image is " + std::to_string(width) + " x " +
+                 std::to_string(height) + " pixels but " + expected.camera + " is " +
+                 std::to_string(expected.width) + " x " + std::to_string(expected.height) +
+                 ": the image was replaced after " + expected.since +
+                 "; put the original back, or make the project again");
+}
+
+std::map<ImageId, ExpectedSize> CameraSizes(const Database& db) {
+  std::map<CameraId, CameraRow> cameras;
+  for (CameraRow& row : db.ReadCameras()) cameras.emplace(row.camera_id, std::move(row));
+  std::map<ImageId, ExpectedSize> sizes;
+  for (const ImageRow& image : db.ReadImages()) {
+    const auto camera = cameras.find(image.camera_id);
+    if (camera == cameras.end()) continue;
+    ExpectedSize& size = sizes[image.image_id];
+    size.width = camera->second.width;
+    size.height = camera->second.height;
+    size.camera = "its camera (" + image.name + " in the project)";
+  }
+  return sizes;
+}
+
+void CheckImagesFitTheirCameras(const Database& db, const std::map<ImageId, std::string>& paths) {
+  const std::map<ImageId, ExpectedSize> sizes = CameraSizes(db);
+  for (const auto& [id, path] : paths) {
+    const auto size = sizes.find(id);
+    if (size == sizes.end()) continue;
+    ImageInfo info;
+    try {
+      info = ProbeImage(path);
+    } catch (const BadInput&) {
+      continue;  // unreadable: the stage reports it when it decodes the image
+    }
+    CheckImageSize(path, info.width, info.height, size->second);
+  }
 }
 
 }  // namespace benthic

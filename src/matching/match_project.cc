@@ -6,6 +6,7 @@
 #include "benthic/core/project.h"
 #include "benthic/core/stage_run.h"
 #include "benthic/core/tool.h"
+#include "benthic/image/image_probe.h"
 #include "benthic/matching/matching.h"
 #include "match_steps.h"
 
@@ -91,6 +92,7 @@ MatchSummary MatchProject(const MatchOptions& o, const ToolContext& tool) {
     const auto copy = colour.find(image.image_id);
     context.image_paths[image.image_id] = copy != colour.end() ? copy->second : project.ImagePath(image);
   }
+  if (stereo && o.photometric.enabled) CheckImagesFitTheirCameras(db, context.image_paths);
   const std::string digest = MatchInputsDigest(db);
   RecordStageRun(db, tool.run, digest, [&](StageRunId) {
     KeepOnlyTheSameWork(db, tool.run, digest);

@@ -14,15 +14,10 @@
 namespace benthic {
 
 RgbImage ReadViewImage(const DenseView& view) {
-  const Image image = ReadImage(view.source_path);
-  if (image.Width() != view.source_camera.width || image.Height() != view.source_camera.height) {
-    throw BadInput(view.source_path + ": the image is " + std::to_string(image.Width()) + " x " +
-                   std::to_string(image.Height()) + " pixels but its camera (" + view.name +
-                   " in the sparse model) is " + std::to_string(view.source_camera.width) +
-                   " x " + std::to_string(view.source_camera.height) +
-                   ": the image was replaced after the model was made");
-  }
-  return RgbOf(image);
+  const ExpectedSize size{view.source_camera.width, view.source_camera.height,
+                          "its camera (" + view.name + " in the sparse model)",
+                          "the model was made"};
+  return RgbOf(ReadImage(view.source_path, &size));
 }
 
 RgbImage RgbOf(const Image& image) {

@@ -48,13 +48,9 @@ std::map<ImageId, std::string> SourcePaths(const Project& project, const Reconst
     }
     const ImageInfo info = ProbeImage(path);
     const Camera& camera = model.cameras.at(image.camera_id);
-    if (info.width != camera.width || info.height != camera.height) {
-      throw BadInput(path + ": the image is " + std::to_string(info.width) + " x " +
-                     std::to_string(info.height) + " pixels but its camera (" + image.name +
-                     " in the sparse model) is " + std::to_string(camera.width) + " x " +
-                     std::to_string(camera.height) + ": the image was replaced after the model "
-                     "was made");
-    }
+    CheckImageSize(path, info.width, info.height,
+                   {camera.width, camera.height, "its camera (" + image.name + " in the sparse model)",
+                    "the model was made"});
     paths.emplace(id, path);
   }
   return paths;

@@ -12,6 +12,7 @@
 #include "benthic/core/logging.h"
 #include "benthic/core/project.h"
 #include "benthic/core/stage_run.h"
+#include "benthic/image/image_probe.h"
 #include "benthic/model/colmap_model.h"
 #include "benthic/sfm/import_model.h"
 #include "benthic/sfm/point_colours.h"
@@ -198,6 +199,7 @@ SfmSummary RunSfm(const SfmOptions& o, const ToolContext& tool) {
     CheckInput(*input, db.Path());
     summary.input_frames = static_cast<int>(input->frames.size());
   }
+  if (o.colours) CheckImagesFitTheirCameras(db, ColourSources(project));
   RecordStageRun(db, tool.run, SfmInputsDigest(o, project), [&](StageRunId) {
     if (input) models = Map(*input, o, tool, summary);
     if (o.colours) {

@@ -171,6 +171,28 @@ TEST_F(ColourCli, FullDiskFailsRecordsOnlyCompleteCopiesAndARerunFinishes) {
   }
 }
 
+// The reproduction: an image replaced after benthic-init by one of another size passed
+// colour and features with exit 0, keypoints outside the camera. Each refuses it by name before
+// recording a run.
+TEST(ColourCliBadInput, ImageReplacedByOneOfAnotherSize) {
+  ScratchDir dir;
+  for (int i = 0; i < 3; ++i) WriteTestImage(dir / ("images/" + std::to_string(i) + ".png"), 64, 48, i);
+  ASSERT_EQ(RunCommand(Quote(Tool("benthic-init")) + " --progress none --project " +
+                       Quote(dir / "p") + " --images " + Quote(dir / "images"))
+                .exit_code,
+            0);
+  WriteTestImage(dir / "images/1.png", 96, 48, 1);
+  for (const char* tool : {"benthic-colour", "benthic-features"}) {
+    const CommandResult r = RunCommand(Stage(tool, dir / "p"));
+    EXPECT_EQ(r.exit_code, 2) << tool;
+    EXPECT_NE(r.err.find(dir / "images/1.png: the image is 96 x 48 pixels but its camera"),
+              std::string::npos) << tool << ": " << r.err;
+  }
+  Database db = Database::Open(DatabasePathOf(dir / "p"));
+  EXPECT_EQ(db.ReadStageRuns().size(), 1u);  // benthic-init's only
+  EXPECT_EQ(db.CountRows("keypoints"), 0);
+}
+
 TEST(ColourCliBadInput, GreyImagesAndEmptyProjects) {
   ScratchDir dir;
   // A mono project of grey images.

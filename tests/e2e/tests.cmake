@@ -9,7 +9,7 @@ benthic_test(e2e synth_cli DEPS benthic::core)
 add_dependencies(test_e2e_synth_cli benthic-synth benthic-init)
 benthic_test(e2e colour_cli DEPS benthic::core opencv_core opencv_imgcodecs opencv_imgproc
              opencv_features2d)
-add_dependencies(test_e2e_colour_cli benthic-colour benthic-init benthic-synth)
+add_dependencies(test_e2e_colour_cli benthic-colour benthic-init benthic-synth benthic-features)
 benthic_test(e2e match_cli DEPS benthic::matching benthic::image)
 add_dependencies(test_e2e_match_cli benthic-synth benthic-init benthic-colour benthic-features
                  benthic-match)

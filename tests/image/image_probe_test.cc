@@ -8,7 +8,9 @@
 #include <opencv2/imgcodecs.hpp>
 #include <string>
 
+#include "benthic/core/database.h"
 #include "benthic/core/error.h"
+#include "benthic/image/image.h"
 #include "testing/testing.h"
 
 namespace benthic {
@@ -134,6 +136,34 @@ TEST(ProbeImage, TruncatedTiffFailsFullCheck) {
   WriteFirstHalf(dir / "whole.tif", dir / "half.tif");
   EXPECT_CONTAINS(BadInputMessage([&] { ProbeImage(dir / "half.tif", VerifyLevel::kFull); }),
                   dir / "half.tif");
+}
+
+// An image replaced after benthic-init by one of another size is refused by name, before any
+// pixel is decoded; an unreadable one is left for the decoder to report.
+TEST(CheckImagesFitTheirCameras, RefusesAnImageOfAnotherSize) {
+  ScratchDir dir;
+  Database db = Database::Create(dir / "database.db");
+  db.AddCamera({CameraId(), 4, 64, 48, {50, 50, 32, 24, 0, 0, 0, 0}, false});
+  db.AddImage({ImageId(), "a.png", CameraId(1)});
+  db.AddImage({ImageId(), "b.png", CameraId(1)});
+  db.AddImage({ImageId(), "c.png", CameraId(1)});
+  WriteTestImage(dir / "a.png", 64, 48);
+  WriteTestImage(dir / "b.png", 80, 48);
+  WriteTextFile(dir / "c.png", "not an image");
+  const std::map<ImageId, std::string> good = {{ImageId(1), dir / "a.png"},
+                                               {ImageId(3), dir / "c.png"}};
+  CheckImagesFitTheirCameras(db, good);
+  const std::string message = BadInputMessage([&] {
+    CheckImagesFitTheirCameras(db, {{ImageId(1), dir / "a.png"}, {ImageId(2), dir / "b.png"}});
+  });
+  EXPECT_CONTAINS(message, dir / "b.png: the image is 80 x 48 pixels but its camera (b.png in "
+                                 "the project) is 64 x 48: the image was replaced after "
+                                 "benthic-init");
+  // The decoders check the size they are given before decoding.
+  const ExpectedSize size = CameraSizes(db).at(ImageId(2));
+  EXPECT_CONTAINS(BadInputMessage([&] { ReadGrey8(dir / "b.png", &size); }), "80 x 48");
+  EXPECT_CONTAINS(BadInputMessage([&] { ReadImage(dir / "b.png", &size); }), "80 x 48");
+  EXPECT_EQ(ReadGrey8(dir / "a.png", &size).width, 64);
 }
 
 TEST(HasImageExtension, Cases) {

@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "benthic/image/image_probe.h"
+
 namespace benthic {
 
 class Image {
@@ -25,7 +27,7 @@ class Image {
   std::string Metadata(const std::string& name) const;
 
  private:
-  friend Image ReadImage(const std::string& path);
+  friend Image ReadImage(const std::string& path, const ExpectedSize* expected);
   friend void WriteImage(const std::string& path, const Image& image);
   struct Format;  // the OpenImageIO spec of the file it came from
   std::unique_ptr<Format> format_;
@@ -34,8 +36,9 @@ class Image {
 };
 
 // Decodes every pixel; throws BadInput naming `path` when the file is missing, not an image,
-// or damaged (a truncated JPEG, PNG or TIFF).
-Image ReadImage(const std::string& path);
+// damaged (a truncated JPEG, PNG or TIFF) or, with `expected`, not of that size (its camera's;
+// image_probe.h), which is checked before any pixel is decoded.
+Image ReadImage(const std::string& path, const ExpectedSize* expected = nullptr);
 // An 8-bit grey image, rows top to bottom (what feature detection reads).
 struct GreyImage8 {
   int width = 0;
@@ -44,7 +47,7 @@ struct GreyImage8 {
 };
 // Decodes an image to 8-bit grey: RGB(A) by the Rec. 601 luma (0.299 R + 0.587 G + 0.114 B),
 // grey images as they are, 16-bit data rounded to 8 bits. Throws BadInput like ReadImage.
-GreyImage8 ReadGrey8(const std::string& path);
+GreyImage8 ReadGrey8(const std::string& path, const ExpectedSize* expected = nullptr);
 
 // Writes with the pixel type and metadata it was read with, atomically; the format follows
 // `path`'s extension. JPEG output uses the quality recorded in the input when there is one.

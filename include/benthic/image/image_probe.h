@@ -1,9 +1,14 @@
 #pragma once
 // Reading image headers (and, on request, whole images) through OpenImageIO, to check the
 // inputs of a project before anything is written.
+#include <map>
 #include <string>
 
+#include "benthic/core/ids.h"
+
 namespace benthic {
+
+class Database;
 
 struct ImageInfo {
   int width = 0;
@@ -21,6 +26,28 @@ enum class VerifyLevel {
 // Throws BadInput naming `path` when it is missing, not an image OpenImageIO can read, or (kFull)
 // its pixels cannot all be decoded.
 ImageInfo ProbeImage(const std::string& path, VerifyLevel level = VerifyLevel::kHeader);
+
+// The size an image must have (its camera's), and how a message names that camera and what was
+// made from the image's size.
+struct ExpectedSize {
+  int width = 0;
+  int height = 0;
+  std::string camera = "its camera in the project";  // "its camera (left/0001.png in the model)"
+  std::string since = "benthic-init";                 // "the model was made"
+};
+
+// Throws BadInput naming `path` when `width` x `height` is not `expected`'s: "the image was
+// replaced after <since>".
+void CheckImageSize(const std::string& path, int width, int height, const ExpectedSize& expected);
+
+// The camera size of every image of the project, by id (from its cameras table).
+std::map<ImageId, ExpectedSize> CameraSizes(const Database& db);
+
+// Reads the header of each of `paths` (image id -> file: the originals or the copies a stage
+// reads) and throws BadInput naming the first that is not its camera's size: an image replaced
+// after benthic-init by one of another size, which would put keypoints outside the camera. An
+// unreadable header is left for the stage to report when it decodes the image.
+void CheckImagesFitTheirCameras(const Database& db, const std::map<ImageId, std::string>& paths);
 
 // True for the file name extensions benthic treats as images (case-insensitive):
 // .jpg .jpeg .png .tif .tiff .bmp .pgm .ppm .pnm .exr
