@@ -4,10 +4,12 @@
 #include <csignal>
 #include <cstdio>
 #include <new>
+#include <optional>
 #include <iostream>
 
 #include "benthic/core/error.h"
 #include "benthic/core/logging.h"
+#include "benthic/core/project_lock.h"
 #include "benthic/core/threads.h"
 #include "benthic/core/version.h"
 
@@ -131,6 +133,9 @@ int RunToolWithRegistry(int argc, char** argv, const ToolInfo& info, OptionRegis
     check();
     run_info.options_json = registry.ToJson();
 
+    // One writer at a time: held until the tool ends (a second run refuses, exit 2).
+    std::optional<ProjectLock> lock;
+    if (info.uses_project) lock.emplace(common.project, info.executable, info.creates_project);
     ThreadLimit threads(common.threads);
     const ProgressStyle style = ResolveProgressStyle(common.progress, stderr);
     auto sink = MakeProgressSink(style, style == ProgressStyle::kJsonLines ? stdout : stderr);

@@ -8,6 +8,7 @@
 
 #include "benthic/core/database.h"
 #include "benthic/core/project.h"
+#include "benthic/core/project_lock.h"
 #include "survey.h"
 
 namespace fs = std::filesystem;
@@ -219,6 +220,28 @@ TEST_F(InitCli, ExistingProjectNeedsForce) {
   const std::string before = ReadTextFile(DatabasePathOf(project_));
   ASSERT_EQ(Init("--force --translation-unit cm").exit_code, 0);
   EXPECT_DOUBLE_EQ(Database::Open(DatabasePathOf(project_)).ReadRigs()[0].baseline_m, 0.0012);
+}
+
+// Two runs at once: the second writer refuses (exit 2) and says who holds the project, where two
+// benthic-init runs on one folder both exited 0 and the second replaced the first.
+TEST_F(InitCli, ASecondWriterIsRefusedWhileTheFirstHoldsTheProject) {
+  ASSERT_EQ(Init().exit_code, 0);
+  const std::string before = ReadTextFile(DatabasePathOf(project_));
+  {
+    ProjectLock held(project_, "benthic-sfm", false);  // as a running benthic-sfm holds it
+    const CommandResult r = Init("--force");
+    EXPECT_EQ(r.exit_code, 2);
+    EXPECT_NE(r.err.find(project_ + ": the project is in use by benthic-sfm pid"),
+              std::string::npos) << r.err;
+    EXPECT_EQ(ReadTextFile(DatabasePathOf(project_)), before);
+    const CommandResult colour = RunCommand(Stage("benthic-colour", project_));
+    EXPECT_EQ(colour.exit_code, 2);
+    EXPECT_NE(colour.err.find("in use by benthic-sfm"), std::string::npos) << colour.err;
+  }
+  EXPECT_EQ(Init("--force").exit_code, 0);  // released: the next run goes ahead
+  // A new project's folder is locked too, and a failed run leaves none behind.
+  ExpectBadInput(InitCommand(dir_ / "new", survey_ + "/nothing", calibration_), "nothing");
+  EXPECT_FALSE(fs::exists(dir_ / "new"));
 }
 
 TEST_F(InitCli, NewerFormatVersionIsRefusedEvenWithForce) {

@@ -7,6 +7,7 @@
 
 #include "benthic/core/database.h"
 #include "benthic/core/project.h"
+#include "benthic/core/project_lock.h"
 #include "survey.h"
 
 namespace fs = std::filesystem;
@@ -67,8 +68,9 @@ TEST(InitKill, KilledAtAnyPointLeavesNoPartialProject) {
   ASSERT_EQ(rerun.exit_code, 0) << rerun.err;
   ExpectAbsentOrComplete(project, kFrames);
   ASSERT_TRUE(fs::exists(DatabasePathOf(project)));
-  for (const auto& entry : fs::directory_iterator(project)) {
-    EXPECT_EQ(entry.path().filename(), "database.db") << "left behind: " << entry.path();
+  for (const auto& entry : fs::directory_iterator(project)) {  // and the project's lock file
+    const std::string name = entry.path().filename().string();
+    EXPECT_TRUE(name == "database.db" || name == kProjectLockFileName) << "left behind: " << name;
   }
 }
 

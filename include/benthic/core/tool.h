@@ -1,7 +1,8 @@
 #pragma once
 // What every benthic executable shares: the common options, option parsing (flags, then the
-// YAML config, with flags winning), logging, the thread limit, the progress renderer, exit codes
-// and the record of the run in stage_runs.
+// YAML config, with flags winning), logging, the thread limit, the progress renderer, the
+// project's lock (core/project_lock.h: one writer at a time), exit codes and the record of the
+// run in stage_runs.
 //
 // A tool's main is a few lines:
 //
@@ -47,6 +48,7 @@ struct ToolInfo {
   std::string stage;       // "init": the name recorded in stage_runs
   std::string summary;     // one paragraph for --help
   bool uses_project = true;  // false: no --project option (benthic-synth writes --out)
+  bool creates_project = false;  // true: the project folder may not exist yet (benthic-init)
 };
 
 // What a run knows about itself: recorded in stage_runs.
