@@ -26,6 +26,14 @@ class BodyReader {
       : data_(data), pos_(offset), format_(format), path_(path) {}
 
   std::size_t Remaining() const { return data_.size() - std::min(pos_, data_.size()); }
+  // True when only whitespace (ascii) or nothing (binary) is left.
+  bool AtEnd() const {
+    if (format_ != PlyFormat::kAscii) return Remaining() == 0;
+    for (std::size_t i = pos_; i < data_.size(); ++i) {
+      if (!std::isspace(static_cast<unsigned char>(data_[i]))) return false;
+    }
+    return true;
+  }
 
   double Read(PlyType type, const char* where) {
     if (format_ == PlyFormat::kAscii) return ReadAscii(where);
@@ -86,12 +94,34 @@ class BodyReader {
 };
 
 void ParseFormat(std::istringstream& words, const std::string& path, PlyData& ply) {
-  std::string f;
-  words >> f;
+  std::string f, version;
+  words >> f >> version;
   if (f == "ascii") ply.format = PlyFormat::kAscii;
   else if (f == "binary_little_endian") ply.format = PlyFormat::kBinaryLittleEndian;
   else if (f == "binary_big_endian") ply.format = PlyFormat::kBinaryBigEndian;
   else throw BadInput(path + ": unknown PLY format '" + f + "'");
+  if (version != "1.0") {
+    throw BadInput(path + ": PLY format version '" + version + "': only 1.0 exists");
+  }
+}
+
+// An element line's count: a whole number, at least 0.
+std::size_t ParseCount(std::istringstream& words, const std::string& line,
+                       const std::string& path) {
+  std::string text;
+  words >> text;
+  std::size_t used = 0;
+  long long count = -1;
+  try {
+    count = std::stoll(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (text.empty() || used != text.size() || count < 0) {
+    throw BadInput(path + ": bad PLY element line '" + line + "' (the count must be a whole "
+                   "number)");
+  }
+  return static_cast<std::size_t>(count);
 }
 
 PlyProperty ParseProperty(std::istringstream& words, const std::string& line,
@@ -139,10 +169,8 @@ std::size_t ParseHeader(const std::string& data, const std::string& path, PlyDat
       ply.comments.push_back(text);
     } else if (key == "element") {
       PlyElement e;
-      long long count = -1;
-      words >> e.name >> count;
-      if (count < 0) throw BadInput(path + ": bad PLY element line '" + line + "'");
-      e.count = static_cast<std::size_t>(count);
+      words >> e.name;
+      e.count = ParseCount(words, line, path);
       ply.elements.push_back(e);
     } else if (key == "property") {
       if (ply.elements.empty()) throw BadInput(path + ": PLY property before any element");
@@ -153,13 +181,30 @@ std::size_t ParseHeader(const std::string& data, const std::string& path, PlyDat
   return newline == std::string::npos ? data.size() : newline + 1;
 }
 
+// The fewest bytes a row of `e` takes: its scalars and list counts (binary), or one character
+// and one separator for each of them (ascii).
+std::size_t MinRowBytes(const PlyElement& e, PlyFormat format) {
+  std::size_t bytes = 0;
+  for (const PlyProperty& p : e.properties) {
+    bytes += format == PlyFormat::kAscii ? 2 : SizeOf(p.IsList() ? *p.list_count : p.type);
+  }
+  return bytes;
+}
+
 // Reads the rows of one element; `where` names a row in messages ("a vertex").
-void ReadElement(PlyElement& e, BodyReader& body, const char* where) {
-  // No more rows than the bytes left could hold: a corrupt count ends early, not out of memory.
-  const std::size_t rows = std::min(e.count, body.Remaining());
+void ReadElement(PlyElement& e, BodyReader& body, PlyFormat format, const char* where) {
+  // A count the bytes left cannot hold is refused before anything is allocated for it (a
+  // header claiming 4e9 vertices ran out of memory).
+  const std::size_t min_row = MinRowBytes(e, format);
+  if (min_row > 0 && e.count > (body.Remaining() + 1) / min_row) {
+    throw BadInput("the header declares " + std::to_string(e.count) + " of element '" + e.name +
+                   "', at least " + std::to_string(min_row) + " bytes each, but only " +
+                   std::to_string(body.Remaining()) + " bytes follow (truncated, or a wrong "
+                   "count)");
+  }
   for (PlyProperty& p : e.properties) {
-    if (!p.IsList()) p.values.reserve(rows);
-    else p.list_sizes.reserve(rows);
+    if (!p.IsList()) p.values.reserve(e.count);
+    else p.list_sizes.reserve(e.count);
   }
   for (std::size_t i = 0; i < e.count; ++i) {
     for (PlyProperty& p : e.properties) {
@@ -195,12 +240,16 @@ PlyData ReadPly(const std::string& path) {
   BodyReader body(data, body_offset, ply.format, path);
   for (PlyElement& e : ply.elements) {
     try {
-      ReadElement(e, body, RowName(e.name));
+      ReadElement(e, body, ply.format, RowName(e.name));
     } catch (const BadInput& error) {
       const std::string what = error.what();
       if (what.rfind(path, 0) == 0) throw;
       throw BadInput(path + ": " + what);
     }
+  }
+  if (!body.AtEnd()) {
+    throw BadInput(path + ": the PLY file holds more data (" + std::to_string(body.Remaining()) +
+                   " bytes) than its header declares: a wrong element count?");
   }
   return ply;
 }

@@ -95,7 +95,7 @@ TEST(ModelIo, BadFilesNameTheFileAndTheProblem) {
   WriteTextFile(dir / "empty.obj", "# nothing\n");
   const std::vector<std::pair<std::string, std::string>> cases = {
       {"empty.ply", "empty"},         {"nan.ply", "non-finite"},
-      {"short.ply", "ends early"},    {"index.ply", "does not exist"},
+      {"short.ply", "truncated"},    {"index.ply", "does not exist"},
       {"fake.ply", "not a PLY file"}, {"notes.txt", "not a PLY or OBJ file"},
       {"bad.obj", "3 coordinates"},   {"empty.obj", "empty"},
       {"missing.ply", "no such file"}};

@@ -139,7 +139,44 @@ TEST(Ply, AHugeCountInTheHeaderIsATruncatedFile) {
   WriteTextFile(dir / "h.ply", "ply\nformat binary_little_endian 1.0\nelement junk 4000000000000\n"
                                "property double a\nend_header\n" + std::string(16, '\0'));
   EXPECT_THAT(BadInputMessage([&] { ReadPly(dir / "h.ply"); }),
-              AllOf(HasSubstr("h.ply"), HasSubstr("ends early")));
+              AllOf(HasSubstr("h.ply"), HasSubstr("declares 4000000000000 of element 'junk'"),
+                    HasSubstr("only 16 bytes follow")));
+}
+
+// A count is checked against the bytes that follow before anything is allocated for it: 4e9
+// vertices of 20 properties over 1 MB of ascii once asked for 160 MB per property.
+TEST(Ply, ACountTheFileCannotHoldIsRefusedBeforeAllocating) {
+  ScratchDir dir;
+  std::string header = "ply\nformat ascii 1.0\nelement vertex 4000000000\n";
+  for (int i = 0; i < 20; ++i) header += "property double p" + std::to_string(i) + "\n";
+  WriteTextFile(dir / "a.ply", header + "end_header\n" + std::string(1 << 20, '7'));
+  EXPECT_THAT(BadInputMessage([&] { ReadPly(dir / "a.ply"); }),
+              AllOf(HasSubstr("a.ply"), HasSubstr("declares 4000000000 of element 'vertex'")));
+}
+
+// What the header says is all the file may hold: more rows than declared, a count that is not a
+// number, a format version other than 1.0.
+TEST(Ply, TheHeaderMustDescribeTheFileExactly) {
+  ScratchDir dir;
+  const std::string ascii = "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nend_header\n";
+  const std::string binary = "ply\nformat binary_little_endian 1.0\nelement vertex 1\n"
+                             "property float x\nend_header\n";
+  const std::pair<std::string, std::string> cases[] = {
+      {ascii + "1\n2\n3\n", "holds more data"},
+      {binary + std::string(12, '\0'), "holds more data (8 bytes)"},
+      {"ply\nformat ascii 1.0\nelement vertex many\nproperty float x\nend_header\n", "bad PLY element line"},
+      {"ply\nformat ascii 1.0\nelement vertex 2x\nproperty float x\nend_header\n1 2\n", "bad PLY element line"},
+      {"ply\nformat ascii 9.0\nelement vertex 1\nproperty float x\nend_header\n1\n", "version '9.0'"},
+      {"ply\nformat ascii\nelement vertex 1\nproperty float x\nend_header\n1\n", "version ''"},
+  };
+  int n = 0;
+  for (const auto& [text, message] : cases) {
+    const std::string path = dir / ("h" + std::to_string(n++) + ".ply");
+    WriteTextFile(path, text);
+    EXPECT_THAT(BadInputMessage([&] { ReadPly(path); }), AllOf(HasSubstr(path), HasSubstr(message)));
+  }
+  WriteTextFile(dir / "ok.ply", ascii + "1.5\n\n  \n");  // trailing blank lines are fine
+  EXPECT_THAT(ReadPly(dir / "ok.ply").Find("vertex")->Find("x")->values, ElementsAre(1.5));
 }
 
 TEST(Ply, BadFilesAreRefusedNamingTheFile) {
@@ -153,7 +190,8 @@ TEST(Ply, BadFilesAreRefusedNamingTheFile) {
       {"ply\nformat ascii 1.0\nproperty float x\nend_header\n", "property before any element"},
       {"ply\nformat ascii 1.0\nelement vertex 1\nproperty half x\nend_header\n", "bad PLY property"},
       {"ply\nformat ascii 1.0\nelement vertex -1\nend_header\n", "bad PLY element"},
-      {head + "end_header\n" + std::string(6, '\0'), "ends early, in a vertex"},
+      {head + "end_header\n" + std::string(6, '\0'), "only 6 bytes follow"},
+      {"ply\nformat ascii 1.0\nelement vertex 2\nproperty float x\nend_header\n1   ", "ends early, in a vertex"},
       {"ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nend_header\nabc\n", "not a number"},
       {"ply\nformat ascii 1.0\nelement face 1\nproperty list uchar int vertex_indices\n"
        "end_header\n-3 1 2 3\n", "bad item count"},
