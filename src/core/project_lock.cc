@@ -48,8 +48,13 @@ ProjectLock::ProjectLock(const std::string& project_dir, const std::string& hold
   }
   const std::string path = (fs::path(dir_) / kProjectLockFileName).string();
   for (int attempt = 0; attempt < 10 && fd_ < 0; ++attempt) {
-    const int fd = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
-    if (fd < 0) ThrowFileError(path + ": cannot open the project's lock", errno);
+    int fd = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+    const int open_error = errno;
+    // A read-only project: locked all the same, so that the stage's first write says why.
+    if (fd < 0 && (open_error == EROFS || open_error == EACCES)) {
+      fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+    }
+    if (fd < 0) ThrowFileError(path + ": cannot open the project's lock", open_error);
     if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
       const int error_number = errno;
       const std::string other = ReadHolder(fd);

@@ -55,7 +55,7 @@ void WriteAtomically(const std::string& path, OIIO::ImageSpec spec, OIIO::TypeDe
   Ensure(out->supports("ioproxy"), path + ": OpenImageIO's " + format + " writer cannot write "
                                    "into memory");
   if (!out->open(path, spec) || !out->write_image(pixel_type, pixels) || !out->close()) {
-    throw InternalError(path + ": cannot encode the image (" + out->geterror() + ")");
+    throw BadInput(path + ": cannot write the image in this format (" + out->geterror() + ")");
   }
   WriteFileAtomic(path, std::string_view(reinterpret_cast<const char*>(bytes.data()),
                                          bytes.size()));

@@ -18,6 +18,7 @@ namespace benthic {
 namespace {
 
 using testing::BadInputMessage;
+using testing::EnvironmentErrorMessage;
 using testing::FileNames;
 using testing::ReadTextFile;
 using testing::ScratchDir;
@@ -62,18 +63,6 @@ TEST(WriteFileAtomic, FailedRenameLeavesNoTemporary) {
   EXPECT_EQ(FileNames(dir.Path()), (std::set<std::string>{"target", "target/sub"}));
 }
 
-// The message of the EnvironmentError that `f` throws; a test failure (and "") when it throws
-// none.
-std::string EnvironmentMessage(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const EnvironmentError& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "no EnvironmentError";
-  return "";
-}
-
 TEST(WriteFileAtomic, FullDiskIsAnEnvironmentErrorAndKeepsTheOldFile) {
   ScratchDir dir;
   const std::string path = dir / "out.txt";
@@ -81,7 +70,7 @@ TEST(WriteFileAtomic, FullDiskIsAnEnvironmentErrorAndKeepsTheOldFile) {
   {
     testing::FileSizeLimit limit(1000);  // a write past 1000 bytes fails as on a full disk
     const std::string message =
-        EnvironmentMessage([&] { WriteFileAtomic(path, std::string(5000, 'x')); });
+        EnvironmentErrorMessage([&] { WriteFileAtomic(path, std::string(5000, 'x')); });
     EXPECT_NE(message.find(path), std::string::npos) << message;
     EXPECT_NE(message.find("too large"), std::string::npos) << message;
   }
@@ -95,7 +84,7 @@ TEST(WriteFileAtomic, RealFullFileSystem) {
   if (!small.Mounted()) GTEST_SKIP() << "cannot mount a tmpfs (not root): skipping";
   const std::string path = dir / "small/out.bin";
   const std::string message =
-      EnvironmentMessage([&] { WriteFileAtomic(path, std::string(200 * 1024, 'x')); });
+      EnvironmentErrorMessage([&] { WriteFileAtomic(path, std::string(200 * 1024, 'x')); });
   EXPECT_NE(message.find("No space left"), std::string::npos) << message;
   EXPECT_TRUE(fs::is_empty(dir / "small"));
 }

@@ -193,6 +193,28 @@ TEST(ColourCliBadInput, ImageReplacedByOneOfAnotherSize) {
   EXPECT_EQ(db.CountRows("keypoints"), 0);
 }
 
+// A read-only project is the machine's refusal, not bad input and not a bug: exit 1 with the
+// system's reason, never "internal error" (which the docs keep for bugs).
+TEST(ColourCliEnvironment, ReadOnlyProjectIsAPlainFailure) {
+  ScratchDir dir;
+  for (int i = 0; i < 2; ++i) WriteTestImage(dir / ("images/" + std::to_string(i) + ".png"), 64, 48, i);
+  SmallFilesystem small(dir / "p", 4 << 20);
+  if (!small.Mounted()) GTEST_SKIP() << "cannot mount a tmpfs (not root): skipping";
+  ASSERT_EQ(RunCommand(Quote(Tool("benthic-init")) + " --progress none --project " +
+                       Quote(dir / "p") + " --images " + Quote(dir / "images"))
+                .exit_code,
+            0);
+  ASSERT_TRUE(small.MakeReadOnly());
+  for (const char* tool : {"benthic-colour", "benthic-features"}) {
+    const CommandResult r = RunCommand(Stage(tool, dir / "p"));
+    EXPECT_EQ(r.exit_code, 1) << tool << ": " << r.err;
+    EXPECT_TRUE(r.err.find("Read-only file system") != std::string::npos ||
+                r.err.find("readonly database") != std::string::npos)
+        << tool << ": " << r.err;
+    EXPECT_EQ(r.err.find("internal error"), std::string::npos) << tool << ": " << r.err;
+  }
+}
+
 TEST(ColourCliBadInput, GreyImagesAndEmptyProjects) {
   ScratchDir dir;
   // A mono project of grey images.

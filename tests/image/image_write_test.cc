@@ -32,14 +32,11 @@ std::vector<std::uint8_t> Noise(int width, int height) {
   return pixels;
 }
 
+// True when `f` throws EnvironmentError naming `path`.
 bool ThrowsEnvironmentError(const std::function<void()>& f, const std::string& path) {
-  try {
-    f();
-  } catch (const EnvironmentError& e) {
-    EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
-    return true;
-  }
-  return false;
+  const std::string message = testing::EnvironmentErrorMessage(f);
+  EXPECT_NE(message.find(path), std::string::npos) << message;
+  return !message.empty();
 }
 
 class ImageWriteFullDisk : public ::testing::TestWithParam<const char*> {};

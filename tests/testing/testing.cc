@@ -82,6 +82,16 @@ std::string BadInputMessage(const std::function<void()>& f) {
   return "";
 }
 
+std::string EnvironmentErrorMessage(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const EnvironmentError& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << "no EnvironmentError";
+  return "";
+}
+
 std::set<std::string> FileNames(const std::string& dir) {
   std::set<std::string> names;
   for (const auto& entry : fs::recursive_directory_iterator(dir)) {
@@ -142,6 +152,10 @@ SmallFilesystem::SmallFilesystem(const std::string& dir, long long bytes) : dir_
   fs::create_directories(dir);
   const std::string options = "size=" + std::to_string(bytes);
   mounted_ = ::mount("tmpfs", dir.c_str(), "tmpfs", 0, options.c_str()) == 0;
+}
+
+bool SmallFilesystem::MakeReadOnly() {
+  return mounted_ && ::mount("tmpfs", dir_.c_str(), "tmpfs", MS_REMOUNT | MS_RDONLY, nullptr) == 0;
 }
 
 void SmallFilesystem::Unmount() {

@@ -57,6 +57,8 @@ std::string InitStereo(const std::string& project, const std::string& survey);
 std::string Colmap();
 // The message of the BadInput that `f` throws; a test failure (and "") when it throws none.
 std::string BadInputMessage(const std::function<void()>& f);
+// The same for EnvironmentError (a full disk, a read-only file system).
+std::string EnvironmentErrorMessage(const std::function<void()>& f);
 // Every file and folder below `dir`, relative to it.
 std::set<std::string> FileNames(const std::string& dir);
 
@@ -85,6 +87,8 @@ class SmallFilesystem {
   SmallFilesystem(const SmallFilesystem&) = delete;
   SmallFilesystem& operator=(const SmallFilesystem&) = delete;
   bool Mounted() const { return mounted_; }
+  // Remounts it read-only (a read-only project); false when that fails.
+  bool MakeReadOnly();
   void Unmount();
 
  private:
