@@ -35,6 +35,7 @@ std::unique_ptr<OIIO::ImageInput> OpenImage(const std::string& path,
   auto in = OIIO::ImageInput::open(path);
   if (!in) throw BadInput(path + ": not a readable image (" + OIIO::geterror() + ")");
   if (expected) CheckImageSize(path, in->spec().width, in->spec().height, *expected);
+  CheckDecodable(path, in->spec().width, in->spec().height, in->spec().nchannels, sizeof(float));
   return in;
 }
 

@@ -2,8 +2,11 @@
 
 #include <OpenImageIO/imageio.h>
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <cctype>
+#include <cstdio>
 #include <filesystem>
 #include <vector>
 
@@ -13,13 +16,32 @@
 namespace benthic {
 namespace {
 
+constexpr double kMaxPixels = 2147483648.0;  // 2^31
+
 std::string LastError(const OIIO::ImageInput* in) {
   std::string message = in ? in->geterror() : OIIO::geterror();
   while (!message.empty() && (message.back() == '\n' || message.back() == ' ')) message.pop_back();
   return message.empty() ? "unknown error" : message;
 }
 
+double GigaBytes(double bytes) { return bytes / (1024.0 * 1024 * 1024); }
+
 }  // namespace
+
+void CheckDecodable(const std::string& path, long long width, long long height, int channels,
+                    int bytes_per_sample) {
+  const double pixels = static_cast<double>(width) * static_cast<double>(height);
+  const double bytes = pixels * channels * bytes_per_sample;
+  const double memory = static_cast<double>(::sysconf(_SC_PHYS_PAGES)) * ::sysconf(_SC_PAGE_SIZE);
+  if (pixels <= kMaxPixels && (memory <= 0 || bytes <= memory)) return;
+  char text[160];
+  std::snprintf(text, sizeof text, "%.1f GB to decode, this machine has %.1f GB",
+                GigaBytes(bytes), GigaBytes(memory));
+  throw BadInput(path + ": the header declares " + std::to_string(width) + " x " +
+                 std::to_string(height) + " pixels x " + std::to_string(channels) +
+                 " channels (" + text + "; at most 2^31 pixels): a damaged header, or an image "
+                 "too large for benthic");
+}
 
 bool HasImageExtension(const std::string& path) {
   std::string ext = std::filesystem::path(path).extension().string();
@@ -48,6 +70,7 @@ ImageInfo ProbeImage(const std::string& path, VerifyLevel level) {
     throw BadInput(path + ": the image header gives an empty image (" +
                    std::to_string(info.width) + "x" + std::to_string(info.height) + ")");
   }
+  CheckDecodable(path, info.width, info.height, info.channels, sizeof(float));  // ReadImage's
   if (level == VerifyLevel::kFull) {
     std::vector<unsigned char> pixels(static_cast<std::size_t>(spec.width) * spec.height *
                                       spec.nchannels);

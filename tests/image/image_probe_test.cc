@@ -166,6 +166,19 @@ TEST(CheckImagesFitTheirCameras, RefusesAnImageOfAnotherSize) {
   EXPECT_EQ(ReadGrey8(dir / "a.png", &size).width, 64);
 }
 
+// A header claiming 100000 x 100000 pixels ended in a bare std::bad_alloc (exit 1): refused,
+// naming the file, before anything is allocated.
+TEST(CheckDecodable, AHugeDeclaredSizeIsRefusedFromTheHeader) {
+  ScratchDir dir;
+  const std::string path = dir / "huge.ppm";
+  WriteTextFile(path, "P6\n100000 100000\n255\n" + std::string(64, '\x7f'));
+  for (const auto& read : std::vector<std::function<void()>>{
+           [&] { ProbeImage(path); }, [&] { ReadImage(path); }, [&] { ReadGrey8(path); }}) {
+    EXPECT_CONTAINS(BadInputMessage(read), path + ": the header declares 100000 x 100000 pixels");
+  }
+  CheckDecodable(path, 4000, 3000, 3, 4);  // 144 MB: fine
+}
+
 TEST(HasImageExtension, Cases) {
   for (const char* yes : {"a.jpg", "a.JPG", "dir/b.jpeg", "c.Png", "d.tif", "e.TIFF", "f.bmp",
                           "g.pgm", "h.ppm", "i.pnm", "j.exr", "/abs/path/k.JpEg"}) {

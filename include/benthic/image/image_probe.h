@@ -23,9 +23,16 @@ enum class VerifyLevel {
   kFull,    // also decode every pixel, which catches truncated and corrupt files
 };
 
-// Throws BadInput naming `path` when it is missing, not an image OpenImageIO can read, or (kFull)
-// its pixels cannot all be decoded.
+// Throws BadInput naming `path` when it is missing, not an image OpenImageIO can read, declares
+// more pixels than can be decoded (CheckDecodable), or (kFull) its pixels cannot all be decoded.
 ImageInfo ProbeImage(const std::string& path, VerifyLevel level = VerifyLevel::kHeader);
+
+// Throws BadInput naming `path` when an image of `width` x `height` x `channels`, decoded at
+// `bytes_per_sample`, would need more memory than the machine has, or more than 2^31 pixels (a
+// header claiming 100000 x 100000 ran out of memory with a bare std::bad_alloc): checked from
+// the header, before anything is allocated.
+void CheckDecodable(const std::string& path, long long width, long long height, int channels,
+                    int bytes_per_sample);
 
 // The size an image must have (its camera's), and how a message names that camera and what was
 // made from the image's size.
