@@ -1,5 +1,6 @@
 #include "benthic/camera/calibration.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <opencv2/calib3d.hpp>
@@ -12,6 +13,9 @@
 
 namespace benthic {
 namespace {
+
+// The longest baseline benthic takes for a stereo rig: anything longer is a wrong unit or value.
+constexpr double kMaxBaselineM = 100.0;
 
 // The calibration files, opened once; a key is looked up in all of them.
 class CalibrationFiles {
@@ -133,6 +137,28 @@ Eigen::Matrix3d CameraMatrix(const CalibrationFiles::Found& f) {
   return K;
 }
 
+// A camera matrix whose values are finite but cannot be a camera's: a focal length outside
+// [1/100, 1000] of the image's longer side (1e-300 and 1e300 passed), a principal point far
+// outside the image.
+Eigen::Matrix3d CameraMatrixFor(const CalibrationFiles::Found& f, int width, int height) {
+  const Eigen::Matrix3d K = CameraMatrix(f);
+  const double side = std::max(width, height);
+  for (const double focal : {K(0, 0), K(1, 1)}) {
+    if (focal < side / 100 || focal > side * 1000) {
+      throw BadInput(Where(f) + ": a focal length of " + std::to_string(focal) + " pixels for a " +
+                     std::to_string(width) + " x " + std::to_string(height) + " image is not a "
+                     "camera's (expected " + std::to_string(side / 100) + " to " +
+                     std::to_string(side * 1000) + "): check the matrix and the image size");
+    }
+  }
+  if (std::abs(K(0, 2) - width / 2.0) > 2 * width || std::abs(K(1, 2) - height / 2.0) > 2 * height) {
+    throw BadInput(Where(f) + ": the principal point (" + std::to_string(K(0, 2)) + ", " +
+                   std::to_string(K(1, 2)) + ") lies far outside the " + std::to_string(width) +
+                   " x " + std::to_string(height) + " image");
+  }
+  return K;
+}
+
 std::vector<double> Distortion(const CalibrationFiles::Found& f) {
   auto v = Numbers(f);
   const auto n = v.size();
@@ -154,6 +180,13 @@ Eigen::Matrix3d Rotation(const CalibrationFiles::Found& f) {
   const auto v = Numbers(f);
   Eigen::Matrix3d R;
   if (v.size() == 3) {
+    // A Rodrigues vector's length is the angle in radians: 1e300 gave NaN, stored by SQLite as
+    // NULL (an internal error).
+    const double angle = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+    if (!(angle <= 4 * M_PI)) {
+      throw BadInput(Where(f) + ": a Rodrigues vector of length " + std::to_string(angle) +
+                     " (radians) is not a rotation's: at most 4 pi");
+    }
     cv::Matx33d m;
     cv::Rodrigues(cv::Vec3d(v[0], v[1], v[2]), m);
     for (int r = 0; r < 3; ++r)
@@ -165,7 +198,7 @@ Eigen::Matrix3d Rotation(const CalibrationFiles::Found& f) {
                    std::to_string(v.size()) + " values");
   }
   const double orthogonality = (R.transpose() * R - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff();
-  if (orthogonality > 1e-5 || R.determinant() < 0) {
+  if (!(orthogonality <= 1e-5) || !(R.determinant() > 0)) {
     throw BadInput(Where(f) + " is not a rotation (R^T R differs from I by " +
                    std::to_string(orthogonality) + ", det " + std::to_string(R.determinant()) +
                    ")");
@@ -218,8 +251,8 @@ StereoRig ReadStereoCalibration(const std::vector<std::string>& paths,
   const auto t = files.Require({"T"}, "the translation right_from_left");
 
   StereoRig rig;
-  rig.left = CameraFromOpenCv(CameraMatrix(k1), Distortion(d1), width, height);
-  rig.right = CameraFromOpenCv(CameraMatrix(k2), Distortion(d2), width, height);
+  rig.left = CameraFromOpenCv(CameraMatrixFor(k1, width, height), Distortion(d1), width, height);
+  rig.right = CameraFromOpenCv(CameraMatrixFor(k2, width, height), Distortion(d2), width, height);
   const Eigen::Matrix3d R = Rotation(r);
   const auto tv = Numbers(t);
   if (tv.size() != 3) {
@@ -232,6 +265,11 @@ StereoRig ReadStereoCalibration(const std::vector<std::string>& paths,
   if (!(baseline > 0)) {
     throw BadInput(Where(t) + ": the baseline is zero; a stereo rig needs two separate cameras "
                    "(use --images for a mono project)");
+  }
+  if (!(baseline <= kMaxBaselineM)) {  // T = 1e300 stored an infinite baseline
+    throw BadInput(Where(t) + ": a baseline of " + std::to_string(baseline) + " m is not a "
+                   "stereo rig's (at most " + std::to_string(kMaxBaselineM) + " m): check T and "
+                   "--translation-unit");
   }
   if (baseline > 5.0) {
     spdlog::warn("{}: the baseline is {:.3f} m; if T is in millimetres or centimetres, pass "
@@ -246,7 +284,7 @@ Camera ReadCameraCalibration(const std::vector<std::string>& paths) {
   const auto k = files.Require({"K", "K1", "M1", "camera_matrix"}, "the camera matrix");
   const auto d = files.Require({"D", "D1", "distortion_coefficients"},
                                "the distortion coefficients");
-  return CameraFromOpenCv(CameraMatrix(k), Distortion(d), width, height);
+  return CameraFromOpenCv(CameraMatrixFor(k, width, height), Distortion(d), width, height);
 }
 
 void WriteStereoCalibration(const StereoRig& rig, const std::string& path) {

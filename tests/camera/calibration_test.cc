@@ -329,6 +329,37 @@ TEST(ReadStereoCalibration, ZeroTranslationIsBadInput) {
   EXPECT_CONTAINS(message, "'T'");
 }
 
+// Finite but absurd values (the issue's): a Rodrigues vector of 1e300 (NaN, then an internal
+// SQLite error), T = 1e300 (an infinite baseline stored), focal lengths of 1e-300 and 1e300;
+// each refused naming the file and the key.
+TEST(ReadStereoCalibration, AbsurdFiniteValuesAreBadInput) {
+  ScratchDir dir;
+  const std::string path = dir / "stereo.yml";
+  const std::string head = "%YAML:1.0\nimage_width: 640\nimage_height: 480\n";
+  const std::string k = "K1: [700, 0, 320, 0, 700, 240, 0, 0, 1]\nD1: [0, 0, 0, 0]\n"
+                        "K2: [700, 0, 320, 0, 700, 240, 0, 0, 1]\nD2: [0, 0, 0, 0]\n";
+  const std::pair<std::string, std::string> cases[] = {
+      {head + k + "R: [1e300, 0, 0]\nT: [0.1, 0, 0]\n", "'R'"},
+      {head + k + "R: [1, 0, 0, 0, 1, 0, 0, 0, 1]\nT: [1e300, 0, 0]\n", "'T'"},
+      {head + k + "R: [1, 0, 0, 0, 1, 0, 0, 0, 1]\nT: [1e300, 1e300, 1e300]\n", "'T'"},
+      {head + "K1: [1e-300, 0, 320, 0, 1e-300, 240, 0, 0, 1]\nD1: [0, 0, 0, 0]\n" + k.substr(k.find("K2")) +
+           "R: [1, 0, 0, 0, 1, 0, 0, 0, 1]\nT: [0.1, 0, 0]\n", "'K1'"},
+      {head + k.substr(0, k.find("K2")) + "K2: [1e300, 0, 320, 0, 1e300, 240, 0, 0, 1]\nD2: [0, 0, 0, 0]\n" +
+           "R: [1, 0, 0, 0, 1, 0, 0, 0, 1]\nT: [0.1, 0, 0]\n", "'K2'"},
+      {head + "K1: [700, 0, 1e9, 0, 700, 240, 0, 0, 1]\nD1: [0, 0, 0, 0]\n" + k.substr(k.find("K2")) +
+           "R: [1, 0, 0, 0, 1, 0, 0, 0, 1]\nT: [0.1, 0, 0]\n", "principal point"},
+  };
+  for (const auto& [text, needle] : cases) {
+    WriteTextFile(path, text);
+    const std::string message = ReadError({path});
+    EXPECT_CONTAINS(message, path);
+    EXPECT_CONTAINS(message, needle);
+  }
+  // A long but real rig, and a rotation given as a Rodrigues vector of 6 radians, still read.
+  WriteTextFile(path, head + k + "R: [0, 6, 0]\nT: [20, 0, 0]\n");
+  EXPECT_NEAR(ReadStereoCalibration({path}, "m").BaselineM(), 20, 1e-12);
+}
+
 TEST(ReadStereoCalibration, SixDistortionCoefficientsIsBadInput) {
   ScratchDir dir;
   Calibration c;

@@ -9,8 +9,11 @@
 //   R                    3x3 rotation (or a 3-vector in Rodrigues form), right_from_left
 //   T                    3-vector translation, right_from_left, in --translation-unit
 //   image_width, image_height  (or image_size / imageSize: [width, height]) for both cameras
-// Every value is checked: positive focal lengths, finite distortion, R a rotation, a non-zero
-// baseline; a bad value throws BadInput naming the file and key.
+// Every value is checked: focal lengths from 1/100 to 1000 times the image's longer side, the
+// principal point near the image, finite distortion, R a rotation (a Rodrigues vector at most
+// 4 pi long), a baseline above 0 and at most 100 m; a bad value throws BadInput naming the file
+// and key.
+#include <optional>
 #include <string>
 #include <vector>
 
