@@ -22,8 +22,11 @@ int main(int argc, char** argv) {
                  m.points, m.mean_track_length, m.mean_reprojection_px);
     if (m.frames > 0) {
       spdlog::info("sfm: scale check: the mean distance between left and right centres is "
-                   "{:.6f} m; the calibrated baseline is {:.6f} m", m.mean_baseline_m,
-                   m.calibrated_baseline_m);
+                   "{:.6f} m; the calibrated baseline is {:.6f} m{}", m.mean_baseline_m,
+                   m.calibrated_baseline_m,
+                   options.mapper.bundle.refine_rig
+                       ? fmt::format(" (refined by --refine-rig to {:.6f} m)", m.rig_baseline_m)
+                       : "");
     }
     if (!s.unregistered.empty()) {
       std::string names;

@@ -90,7 +90,8 @@ std::string ValueProblem(const OptionSpec& spec) {
   }
   const double v = *std::get<double*>(spec.target);
   if (InBounds(spec.bounds, v)) return "";
-  return "must be " + AllowedText(spec) + ", got " + NumberText(v);
+  return std::string("must be ") + (std::isfinite(v) ? "" : "a finite number ") + AllowedText(spec) +
+         ", got " + NumberText(v);
 }
 
 const std::vector<std::string>& ConfigSectionNames() {

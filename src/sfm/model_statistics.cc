@@ -6,7 +6,8 @@
 
 namespace benthic {
 
-ModelStatistics ComputeStatistics(const Reconstruction& model) {
+ModelStatistics ComputeStatistics(const Reconstruction& model,
+                                  const std::map<RigId, double>& calibrated_baselines) {
   ModelStatistics s;
   s.images = static_cast<int>(model.images.size());
   s.frames = static_cast<int>(model.frames.size());
@@ -23,12 +24,16 @@ ModelStatistics ComputeStatistics(const Reconstruction& model) {
   }
   if (s.points > 0) s.mean_track_length = static_cast<double>(s.observations) / s.points;
   if (s.observations > 0) s.mean_reprojection_px = error / s.observations;
-  double calibrated = 0;
+  double rig = 0, calibrated = 0;
   for (const auto& [id, frame] : model.frames) {
-    calibrated += model.rigs.at(frame.rig_id).right_from_left.translation.norm();
+    const double in_model = model.rigs.at(frame.rig_id).right_from_left.translation.norm();
+    const auto given = calibrated_baselines.find(frame.rig_id);
+    rig += in_model;
+    calibrated += given != calibrated_baselines.end() ? given->second : in_model;
   }
   if (s.frames > 0) {
     s.mean_baseline_m = MeanFrameBaseline(model);
+    s.rig_baseline_m = rig / s.frames;
     s.calibrated_baseline_m = calibrated / s.frames;
   }
   return s;

@@ -206,7 +206,9 @@ SfmSummary RunSfm(const SfmOptions& o, const ToolContext& tool) {
       const std::map<ImageId, std::string> paths = ColourSources(project);
       for (Reconstruction& model : models) ColourPoints(model, paths, tool.progress);
     }
-    summary.statistics = ComputeStatistics(models.front());
+    std::map<RigId, double> calibrated;
+    for (const RigRow& rig : db.ReadRigs()) calibrated[rig.rig_id] = rig.baseline_m;
+    summary.statistics = ComputeStatistics(models.front(), calibrated);
     nlohmann::json statistics = nlohmann::json::parse(StatisticsJson(summary.statistics));
     statistics["mode"] = summary.mode;
     statistics["input_frames"] = summary.input_frames;

@@ -136,11 +136,11 @@ TEST(ValueProblem, EndsAreOpenOrClosedAsDeclared) {
 TEST(ValueProblem, ARangedDoubleMustBeFinite) {
   Ranged r;
   r.options.loss = std::nan("");
-  EXPECT_EQ(ValueProblem(r.Spec("loss")), "must be above 0, got nan");
+  EXPECT_EQ(ValueProblem(r.Spec("loss")), "must be a finite number above 0, got nan");
   r.options.loss = std::numeric_limits<double>::infinity();
-  EXPECT_EQ(ValueProblem(r.Spec("loss")), "must be above 0, got inf");
+  EXPECT_EQ(ValueProblem(r.Spec("loss")), "must be a finite number above 0, got inf");
   r.options.gap = -std::numeric_limits<double>::infinity();
-  EXPECT_EQ(ValueProblem(r.Spec("gap")), "must be below 0, got -inf");
+  EXPECT_EQ(ValueProblem(r.Spec("gap")), "must be a finite number below 0, got -inf");
   // Without a range, any number goes.
   OptionRegistry registry;
   double any = std::nan("");
@@ -171,7 +171,7 @@ TEST(ApplyYamlFile, ValueOutsideTheRangeNamesFileAndKey) {
             path + ": key 'tiles' must be from 1 to 64, got 100");
   WriteTextFile(path, "scale: .nan\n");
   EXPECT_EQ(BadInputMessage([&] { r.registry.ApplyYamlFile(path); }),
-            path + ": key 'scale' must be in (0, 1], got nan");
+            path + ": key 'scale' must be a finite number in (0, 1], got nan");
   WriteTextFile(path, "mode: medium\n");
   EXPECT_EQ(BadInputMessage([&] { r.registry.ApplyYamlFile(path); }),
             path + ": key 'mode' must be one of fast, slow, got 'medium'");
