@@ -3,8 +3,10 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <filesystem>
 #include <map>
 #include <optional>
+#include <set>
 #include <sstream>
 
 #include "benthic/core/error.h"
@@ -57,12 +59,18 @@ void SetFromYaml(const OptionSpec& spec, const YAML::Node& node, const std::stri
 }
 
 YAML::Node LoadConfig(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) {
+    throw BadInput(path + ": a folder, not a config file: --config takes a YAML file");
+  }
   try {
     return YAML::LoadFile(path);
   } catch (const YAML::BadFile&) {
     throw BadInput(path + ": cannot read the config file (does it exist?)");
   } catch (const YAML::Exception& e) {
     throw BadInput(path + ": not valid YAML: " + e.what());
+  } catch (const std::exception& e) {  // the stream's own errors (a device, a special file)
+    throw BadInput(path + ": cannot read the config file: " + e.what());
   }
 }
 
@@ -96,6 +104,20 @@ void ApplyKey(const OptionRegistry& registry, const std::string& path, const std
   origins[spec] = where;
 }
 
+// yaml-cpp keeps a key given twice in a mapping (and the lookup takes the first): refused, so
+// that a file never means two things.
+void CheckNoKeyTwice(const YAML::Node& mapping, const std::string& path,
+                     const std::string& section) {
+  std::set<std::string> seen;
+  for (const auto& item : mapping) {
+    const std::string key = item.first.as<std::string>();
+    if (!seen.insert(key).second) {
+      throw BadInput(path + ": key '" + key + "' is given twice" +
+                     (section.empty() ? "" : " in section '" + section + "'") + ": keep one");
+    }
+  }
+}
+
 }  // namespace
 
 void OptionRegistry::ApplyYamlFile(const std::string& path, const std::string& stage) {
@@ -106,6 +128,7 @@ void OptionRegistry::ApplyYamlFile(const std::string& path, const std::string& s
   }
   std::optional<YAML::Node> own;  // the section of `stage`, applied over the top level
   Origins origins;
+  CheckNoKeyTwice(root, path, "");
   for (const auto& item : root) {
     const std::string key = item.first.as<std::string>();
     if (!IsSection(key, item.second, stage, Find(key))) {
@@ -120,6 +143,7 @@ void OptionRegistry::ApplyYamlFile(const std::string& path, const std::string& s
     if (key == stage) own = item.second;
   }
   if (own && own->IsMap()) {
+    CheckNoKeyTwice(*own, path, stage);
     for (const auto& item : *own) {
       ApplyKey(*this, path, stage, item.first.as<std::string>(), item.second, origins);
     }

@@ -12,7 +12,8 @@ void SiftOptions::Register(OptionRegistry& r) {
       .Positive();
   r.Add("edge-threshold", &edge_threshold, "SIFT edge threshold; larger keeps more edge-like features")
       .Positive();
-  r.Add("sigma", &sigma, "SIFT blur of the first octave").Positive();
+  // Above 20 pixels the first octave's Gaussian kernel overflows OpenCV's (an assertion).
+  r.Add("sigma", &sigma, "SIFT blur of the first octave, pixels").Above(0).AtMost(20);
   r.Add("root-sift", &root_sift, "RootSIFT descriptors (L1-normalised, square-rooted), as COLMAP's default");
   r.Add("upright", &upright, "no orientation: describe every feature at angle 0");
 }

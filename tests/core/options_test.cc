@@ -226,6 +226,26 @@ TEST(ApplyYamlFile, MissingFileNamesIt) {
   EXPECT_NE(message.find(path), std::string::npos) << message;
 }
 
+TEST(ApplyYamlFile, AKeyGivenTwiceIsBadInput) {
+  ScratchDir dir;
+  const std::string path = dir / "c.yml";
+  WriteTextFile(path, "threads: 2\nratio: 0.5\nthreads: 3\n");
+  Fixture f;
+  const std::string message = BadInputMessage(f.registry, path);
+  EXPECT_NE(message.find(path + ": key 'threads' is given twice"), std::string::npos) << message;
+}
+
+// A folder (or a device) named as the config file was a raw stream error, exit 1.
+TEST(ApplyYamlFile, AFolderOrADeviceIsBadInputNamingIt) {
+  ScratchDir dir;
+  Fixture f;
+  const std::string folder = BadInputMessage(f.registry, dir.Path());
+  EXPECT_NE(folder.find(dir.Path() + ": a folder, not a config file"), std::string::npos) << folder;
+  Fixture g;
+  const std::string device = BadInputMessage(g.registry, "/dev/null/x");
+  EXPECT_NE(device.find("/dev/null/x"), std::string::npos) << device;
+}
+
 TEST(CheckValues, RejectsValueOutsideList) {
   Fixture f;
   EXPECT_NO_THROW(f.registry.CheckValues());

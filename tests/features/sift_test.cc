@@ -129,3 +129,23 @@ TEST(Sift, SameImageSameFeatures) {
 
 }  // namespace
 }  // namespace benthic
+
+namespace benthic {
+namespace {
+
+// --sigma 1e308 reached OpenCV, whose Gaussian kernel assertion ended the run with exit 1: the
+// option's range now stops it (exit 2, naming it), up to the largest blur OpenCV takes.
+TEST(SiftOptions, SigmaBeyondOpenCvsKernelIsRefused) {
+  SiftOptions options;
+  OptionRegistry registry;
+  options.Register(registry);
+  options.sigma = 1e308;
+  EXPECT_EQ(ValueProblem(*registry.Find("sigma")), "must be in (0, 20], got 1e+308");
+  options.sigma = 20;
+  EXPECT_EQ(ValueProblem(*registry.Find("sigma")), "");
+  GreyImage8 flat{64, 64, std::vector<unsigned char>(64 * 64, 100)};
+  EXPECT_EQ(ExtractSift(flat, options).keypoints.rows, 0);  // the largest allowed runs
+}
+
+}  // namespace
+}  // namespace benthic
