@@ -34,6 +34,18 @@ std::string TemporaryPrefix(const std::string& path) {
   return prefix;
 }
 
+// The pid in a temporary's name ".<stem>.tmp-<pid>-<n><ext>", or 0 when it is not one.
+long TemporaryPid(const std::string& name) {
+  if (name.empty() || name[0] != '.') return 0;
+  const std::size_t at = name.rfind(".tmp-");
+  if (at == std::string::npos || at == 0) return 0;
+  char* end = nullptr;
+  const long pid = std::strtol(name.c_str() + at + 5, &end, 10);
+  return pid > 0 && end && *end == '-' ? pid : 0;
+}
+
+bool IsAlive(long pid) { return pid == ::getpid() || ::kill(pid, 0) == 0 || errno == EPERM; }
+
 }  // namespace
 
 std::string TemporaryPathFor(const std::string& path) {
@@ -62,9 +74,22 @@ void RemoveStaleTemporaries(const std::string& path) {
     }
     // Only a dead process's files: this process's and live ones' may still be in use.
     const long pid = std::strtol(name.c_str() + prefix.size(), nullptr, 10);
-    const bool alive = pid > 0 && (pid == ::getpid() || ::kill(pid, 0) == 0 || errno == EPERM);
-    if (!alive) fs::remove(entry.path(), ec);
+    if (pid > 0 && !IsAlive(pid)) fs::remove(entry.path(), ec);
   }
+}
+
+int RemoveStaleTemporariesIn(const std::string& dir) {
+  std::error_code ec;
+  int removed = 0;
+  for (auto it = fs::recursive_directory_iterator(dir, fs::directory_options::skip_permission_denied, ec);
+       !ec && it != fs::recursive_directory_iterator(); it.increment(ec)) {
+    const long pid = TemporaryPid(it->path().filename().string());
+    if (pid > 0 && it->is_regular_file(ec) && !IsAlive(pid)) {
+      std::error_code removing;
+      removed += fs::remove(it->path(), removing) ? 1 : 0;
+    }
+  }
+  return removed;
 }
 
 void CommitTemporary(const std::string& temporary, const std::string& path) {

@@ -7,6 +7,7 @@
 #include <optional>
 #include <iostream>
 
+#include "benthic/core/atomic_file.h"
 #include "benthic/core/error.h"
 #include "benthic/core/logging.h"
 #include "benthic/core/project_lock.h"
@@ -135,7 +136,14 @@ int RunToolWithRegistry(int argc, char** argv, const ToolInfo& info, OptionRegis
 
     // One writer at a time: held until the tool ends (a second run refuses, exit 2).
     std::optional<ProjectLock> lock;
-    if (info.uses_project) lock.emplace(common.project, info.executable, info.creates_project);
+    if (info.uses_project) {
+      lock.emplace(common.project, info.executable, info.creates_project);
+      // Under the lock no other run writes here: a killed run's temporaries go.
+      if (const int removed = RemoveStaleTemporariesIn(common.project); removed > 0) {
+        spdlog::info("removed {} temporary file(s) a killed run left in {}", removed,
+                     common.project);
+      }
+    }
     ThreadLimit threads(common.threads);
     const ProgressStyle style = ResolveProgressStyle(common.progress, stderr);
     auto sink = MakeProgressSink(style, style == ProgressStyle::kJsonLines ? stdout : stderr);

@@ -1,3 +1,4 @@
+#include <signal.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -60,6 +61,28 @@ void CheckInput(const SfmInput& input, const std::string& db_path) {
   if (!across) {
     throw BadInput(db_path + ": only stereo matches, none across frames: run benthic-match with "
                    "--pairs exhaustive, sequential or retrieval");
+  }
+}
+
+// What a killed run left beside sparse/: its new model (.sparse.tmp-<pid>, removed) and, when it
+// was killed between the two renames of WriteModels, the previous model (.sparse.old-<pid>, put
+// back as sparse/ when there is none, else removed).
+void RecoverKilledRuns(const std::string& project_dir) {
+  const fs::path sparse = fs::path(project_dir) / "sparse";
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator(project_dir, ec)) {
+    const std::string name = entry.path().filename().string();
+    const bool pending = name.rfind(".sparse.tmp-", 0) == 0, old = name.rfind(".sparse.old-", 0) == 0;
+    if (!pending && !old) continue;
+    const long pid = std::strtol(name.c_str() + 12, nullptr, 10);
+    if (pid == getpid() || (pid > 0 && kill(pid, 0) == 0)) continue;
+    std::error_code moving;
+    if (old && !fs::exists(sparse)) {
+      fs::rename(entry.path(), sparse, moving);
+      spdlog::info("sfm: put back the model a killed run had moved aside ({})", name);
+    } else {
+      fs::remove_all(entry.path(), moving);
+    }
   }
 }
 
@@ -185,6 +208,7 @@ SfmSummary RunSfm(const SfmOptions& o, const ToolContext& tool) {
   Project project = Project::Open(tool.common.project);
   Database& db = project.Db();
   SfmSummary summary;
+  RecoverKilledRuns(project.Dir());
   summary.sparse_dir = CheckSparseFolder(o, project, tool.common.force);
   summary.mode = o.import_colmap.empty() ? ModeOf(o, project) : "imported";
   // Every input is read and checked before the run is recorded or anything written.

@@ -310,11 +310,19 @@ SynthSummary GenerateSurvey(const SynthOptions& o, const ToolContext& context) {
   spdlog::debug("synth: ray-casting structure built at {:.2f} s", Seconds(start));
 
   // 4. Write into a staging folder, put in place once complete.
+  // A run that fails (a full disk) removes its staging folder; a killed one's goes at the next.
   const fs::path staging = StagingFor(out);
-  const std::uint64_t rays = RenderViews(survey, renderer, frames, staging, context);
-  spdlog::debug("synth: rendered at {:.2f} s", Seconds(start));
-  WriteSurveyFiles(o, survey, frames, staging);
-  PutInPlace(staging, out);
+  std::uint64_t rays = 0;
+  try {
+    rays = RenderViews(survey, renderer, frames, staging, context);
+    spdlog::debug("synth: rendered at {:.2f} s", Seconds(start));
+    WriteSurveyFiles(o, survey, frames, staging);
+    PutInPlace(staging, out);
+  } catch (...) {
+    std::error_code ec;
+    fs::remove_all(staging, ec);
+    throw;
+  }
 
   SynthSummary summary;
   summary.frames = frames;

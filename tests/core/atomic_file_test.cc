@@ -146,6 +146,25 @@ TEST(RemoveStaleTemporaries, RemovesOnlyDeadProcessesTemporariesOfThatFile) {
   EXPECT_EQ(ReadTextFile(path), "keep");
 }
 
+TEST(RemoveStaleTemporariesIn, RemovesDeadProcessesTemporariesBelowAFolder) {
+  ScratchDir dir;
+  const std::string ours = TemporaryPathFor(dir / "images/colour/left/0001.png");
+  const pid_t gone = DeadPid();
+  const std::string dead = AsIfFromProcess(ours, gone);
+  const std::string live = AsIfFromProcess(TemporaryPathFor(dir / "a.db"), ::getppid());
+  for (const std::string& path : {ours, dead, live, dir / "images/colour/left/0001.png",
+                                  dir / "notes.tmp-999999-0.txt", dir / ".sparse.tmp-999999"}) {
+    WriteTextFile(path, "x");
+  }
+  EXPECT_EQ(RemoveStaleTemporariesIn(dir.Path()), 1);
+  EXPECT_FALSE(fs::exists(dead));
+  for (const std::string& path : {ours, live, dir / "images/colour/left/0001.png",
+                                  dir / "notes.tmp-999999-0.txt", dir / ".sparse.tmp-999999"}) {
+    EXPECT_TRUE(fs::exists(path)) << path;
+  }
+  EXPECT_EQ(RemoveStaleTemporariesIn(dir / "missing"), 0);
+}
+
 TEST(RemoveStaleTemporaries, MissingFolderIsNoError) {
   ScratchDir dir;
   EXPECT_NO_THROW(RemoveStaleTemporaries(dir / "absent/database.db"));

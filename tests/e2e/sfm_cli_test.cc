@@ -1,6 +1,7 @@
 // benthic-sfm on a small synthetic survey, as a user runs it: stereo and mono models against the
 // ground-truth poses, the real colmap reading the model, import of colmap's own model, bad input.
 #include <gtest/gtest.h>
+#include <signal.h>
 
 #include <cmath>
 #include <filesystem>
@@ -198,10 +199,21 @@ TEST_F(SfmCli, ExistingModelIsKeptUnlessForcedAndRunsRepeat) {
   ASSERT_EQ(RunCommand(Stage("benthic-sfm", p)).exit_code, 0);
   const std::string first = ReadTextFile(p + "/sparse/images.txt");
   const std::string points = ReadTextFile(p + "/sparse/points3D.txt");
+  // What killed runs leave (a pid that is not running): sfm's new model, the previous one moved
+  // aside between its two renames, a colour copy's temporary. The next run, whatever it then
+  // does, puts the model back and removes the rest (they were never removed).
+  ASSERT_NE(kill(999999, 0), 0);
+  fs::rename(p + "/sparse", p + "/.sparse.old-999999");
+  WriteTextFile(p + "/.sparse.tmp-999999/images.txt", "partial");
+  WriteTextFile(p + "/images/colour/left/.0001.tmp-999999-0.png", "partial");
   const CommandResult again = RunCommand(Stage("benthic-sfm", p));
   EXPECT_EQ(again.exit_code, 2);
   EXPECT_NE(again.err.find("is not empty"), std::string::npos) << again.err;
   EXPECT_EQ(ReadTextFile(p + "/sparse/images.txt"), first);
+  for (const char* left : {"/.sparse.old-999999", "/.sparse.tmp-999999",
+                           "/images/colour/left/.0001.tmp-999999-0.png"}) {
+    EXPECT_FALSE(fs::exists(p + left)) << left;
+  }
   ASSERT_EQ(RunCommand(Stage("benthic-sfm", p, "--force")).exit_code, 0);
   EXPECT_EQ(ReadTextFile(p + "/sparse/images.txt"), first);  // deterministic
   EXPECT_EQ(ReadTextFile(p + "/sparse/points3D.txt"), points);  // colours included

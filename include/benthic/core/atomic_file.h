@@ -19,6 +19,10 @@ void WriteFileAtomic(const std::string& path, std::string_view contents);
 // longer running (and their SQLite journals); those of live processes are left alone.
 std::string TemporaryPathFor(const std::string& path);
 void RemoveStaleTemporaries(const std::string& path);
+// The same for every file below `dir` (a project: a killed benthic-colour's
+// images/colour/left/.0001.tmp-4242-0.png): every temporary of a process no longer running.
+// Returns how many were removed.
+int RemoveStaleTemporariesIn(const std::string& dir);
 
 // Flushes `temporary` to disk and renames it over `path`, then flushes the directory entry;
 // a failed flush or rename removes `temporary` and throws like WriteFileAtomic.
