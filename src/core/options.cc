@@ -145,7 +145,10 @@ std::string OptionValueText(const OptionTarget& target) {
                                [](std::vector<std::string>* v) {
                                  std::string out = "[";
                                  for (size_t i = 0; i < v->size(); ++i) {
-                                   out += (i ? ", " : "") + nlohmann::json((*v)[i]).dump();
+                                   out += (i ? ", " : "") +
+                                          nlohmann::json((*v)[i]).dump(
+                                              -1, ' ', false,
+                                              nlohmann::json::error_handler_t::replace);
                                  }
                                  return out + "]";
                                }},
@@ -180,7 +183,8 @@ std::string OptionRegistry::ToJson() const {
     if (spec.config_key) j[spec.name] = std::visit([](auto* v) { return nlohmann::json(*v); },
                                                    spec.target);
   }
-  return j.dump();
+  // A path or label with a byte that is not UTF-8 is kept, written as U+FFFD.
+  return j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
 }
 
 }  // namespace benthic

@@ -86,7 +86,7 @@ std::string ProgressEventJson(const ProgressEvent& e) {
   } else {
     j["eta_s"] = nullptr;
   }
-  return j.dump();
+  return j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
 }
 
 namespace {

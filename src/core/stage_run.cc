@@ -78,7 +78,7 @@ std::string WorkKey(const std::string& options_json, const std::string& inputs_d
   return nlohmann::json{{"options", options},
                         {"inputs_digest", inputs_digest},
                         {"benthic_version", benthic_version}}
-      .dump();
+      .dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
 }
 
 bool SameWork(const StageRunRow& earlier, const std::string& options_json,

@@ -123,7 +123,7 @@ std::string MetricsJson(const EvalResult& r) {
   j["legend"] = LegendJson(r.clip);
   j["files"] = {"metrics.json", "table.md", "table.csv", "errors.ply", "histogram.svg",
                 "heatmap.png"};
-  return j.dump(2) + "\n";
+  return j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
 }
 
 }  // namespace benthic

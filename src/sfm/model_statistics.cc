@@ -51,9 +51,10 @@ std::string StatisticsJson(const ModelStatistics& s) {
   j["mean_reprojection_px"] = s.mean_reprojection_px;
   if (s.frames > 0) {
     j["mean_baseline_m"] = s.mean_baseline_m;
+    j["rig_baseline_m"] = s.rig_baseline_m;
     j["calibrated_baseline_m"] = s.calibrated_baseline_m;
   }
-  return j.dump(2);
+  return j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace);
 }
 
 }  // namespace benthic

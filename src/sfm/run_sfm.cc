@@ -238,7 +238,7 @@ SfmSummary RunSfm(const SfmOptions& o, const ToolContext& tool) {
     statistics["input_frames"] = summary.input_frames;
     statistics["models"] = summary.models;
     statistics["unregistered"] = summary.unregistered;
-    WriteModels(project.Dir(), models, statistics.dump(2));
+    WriteModels(project.Dir(), models, statistics.dump(2, ' ', false, nlohmann::json::error_handler_t::replace));
     const ModelStatistics& st = summary.statistics;
     return fmt::format("{} images, {} frames of {}, {} points, mean track length {:.2f}, mean "
                        "reprojection error {:.3f} px", st.images, st.frames, summary.input_frames,

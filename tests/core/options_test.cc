@@ -303,6 +303,20 @@ TEST(ToYaml, HasHelpCommentsAndSkipsNonConfigKeys) {
   EXPECT_EQ(root["threads"].as<int>(), 4);
 }
 
+// A byte that is not UTF-8 in a path or a label (Linux paths are bytes) threw nlohmann's raw
+// type_error (exit 1): it is kept, written as U+FFFD.
+TEST(ToJson, ABytesThatIsNotUtf8IsReplacedNotThrown) {
+  OptionRegistry registry;
+  std::string path = "survey/caf\xe9.png";
+  std::vector<std::string> list = {"a\xff"};
+  registry.Add("path", &path, "a path");
+  registry.Add("list", &list, "a list");
+  const auto j = nlohmann::json::parse(registry.ToJson());
+  EXPECT_EQ(j["path"].get<std::string>(), "survey/caf\xef\xbf\xbd.png");
+  EXPECT_EQ(j["list"][0].get<std::string>(), "a\xef\xbf\xbd");
+  EXPECT_NO_THROW(registry.ToYaml());
+}
+
 TEST(ToJson, HasEveryConfigKeyWithItsType) {
   Fixture f;
   std::string config = "c.yml";

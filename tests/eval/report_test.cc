@@ -45,6 +45,11 @@ TEST(Report, MetricsJsonCarriesTheFiguresAndTheLegend) {
   EXPECT_TRUE(j["photometric"].is_null());
 }
 
+TEST(Report, ALabelThatIsNotUtf8IsWrittenNotThrown) {
+  const nlohmann::json j = nlohmann::json::parse(MetricsJson(Result("run \xff", 0.01)));
+  EXPECT_EQ(j["label"].get<std::string>(), "run \xef\xbf\xbd");
+}
+
 TEST(Report, TableInTheStudysLayout) {
   const std::vector<TableEntry> rows = {
       TableEntryOf(MetricsJson(Result("Low-cost open source stereo", 0.021)), "a"),
