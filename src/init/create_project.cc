@@ -122,6 +122,22 @@ void CheckExistingProject(const std::string& dir, bool force) {
   }
 }
 
+// COLMAP's text model (images.txt, which benthic-sfm writes) separates its fields by spaces, so
+// an image name (relative to the image root) cannot hold white space: refused here, before the
+// pipeline runs, rather than by benthic-sfm at the end of it.
+void CheckNamesHaveNoSpaces(const std::vector<InputImage>& images, const std::string& root) {
+  std::vector<std::string> spaced;
+  for (const InputImage& image : images) {
+    const std::string name = RelativeName(image.path, root);
+    if (name.find_first_of(" \t\n\r") != std::string::npos) spaced.push_back(image.path);
+  }
+  if (spaced.empty()) return;
+  throw BadInput(std::to_string(spaced.size()) + " image name(s) hold white space, which "
+                 "COLMAP's text model (sparse/images.txt) cannot hold:" + ListForMessage(spaced) +
+                 "\nrename them (e.g. spaces to '_'); the folder above them, " + root +
+                 ", may keep its spaces");
+}
+
 std::string InputsDigest(const std::vector<std::string>& calibration,
                          const std::vector<InputImage>& images) {
   Digest digest;
@@ -252,6 +268,10 @@ InitSummary CreateProject(const InitOptions& options, const ToolContext& context
                  ListForMessage(survey.dropped));
     summary.dropped = survey.dropped;
   }
+  std::vector<std::string> paths;
+  for (const auto& image : survey.images) paths.push_back(image.path);
+  summary.image_root = CommonRoot(paths);
+  CheckNamesHaveNoSpaces(survey.images, summary.image_root);
   Cameras calibration = ReadCameras(options);
   if (calibration.rig) summary.baseline_m = calibration.rig->BaselineM();
   // Step 4: probe; a mono survey without a calibration gets a camera per image size.
@@ -263,9 +283,6 @@ InitSummary CreateProject(const InitOptions& options, const ToolContext& context
     CheckSizes(survey.images, calibration.cameras,
                options.calibration.empty() ? "" : options.calibration.front());
   }
-  std::vector<std::string> paths;
-  for (const auto& image : survey.images) paths.push_back(image.path);
-  summary.image_root = CommonRoot(paths);
   summary.frames = static_cast<int>(survey.pairs.size());
   summary.images = static_cast<int>(survey.images.size());
   WriteProject(options, context, survey, calibration, summary);

@@ -262,6 +262,20 @@ TEST_F(InitCli, UnpairedImagesAreListedOrDropped) {
   EXPECT_EQ(Database::Open(DatabasePathOf(project_)).ReadFrames().size(), 4u);
 }
 
+// Names with spaces were accepted here and refused by benthic-sfm after the whole pipeline had
+// run (COLMAP's images.txt cannot hold them): refused now, naming them; a root folder with a
+// space is fine.
+TEST_F(InitCli, ImageNamesWithSpacesAreRefusedUpFront) {
+  WriteTestImage(dir_ / "my survey/a 1.png", 64, 48);
+  WriteTestImage(dir_ / "my survey/b.png", 64, 48);
+  const std::string init = Quote(Tool("benthic-init")) + " --progress none --project " +
+                           Quote(project_) + " --images ";
+  ExpectBadInput(init + Quote(dir_ / "my survey"), dir_ / "my survey/a 1.png");
+  fs::rename(dir_ / "my survey/a 1.png", dir_ / "my survey/a_1.png");
+  const CommandResult r = RunCommand(init + Quote(dir_ / "my survey"));
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+}
+
 TEST_F(InitCli, FileThatIsNotAnImage) {
   WriteTextFile(survey_ + "/cam1/img_0002.png", "this is not a PNG");
   ExpectBadInput(InitCommand(project_, survey_, calibration_), "cam1/img_0002.png");
