@@ -16,8 +16,8 @@ int RunTable(int argc, char** argv) {
       "CSV beside it), one row per run under its --label.\n"
       "  benthic-eval table eval-a/ eval-b/ ... --out table.md"};
   info.uses_project = false;
-  return benthic::RunTool(argc, argv, info, options, [&](benthic::ToolContext&) {
-    const std::size_t rows = benthic::AssembleTable(options);
+  return benthic::RunTool(argc, argv, info, options, [&](benthic::ToolContext& context) {
+    const std::size_t rows = benthic::AssembleTable(options, context.common.force);
     spdlog::info("wrote {} rows to {}", rows, options.out);
   });
 }

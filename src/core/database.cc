@@ -149,12 +149,24 @@ void Database::MigrateToCurrentVersion(int from_version) {
 int Database::FormatVersion() const {
   if (!TableExists(handle_, path_, "benthic_meta")) return 0;
   const auto text = Meta("format_version");
-  if (!text) return 0;
-  try {
-    return std::stoi(*text);
-  } catch (const std::exception&) {
-    throw BadInput(path_ + ": benthic_meta.format_version is '" + *text + "', not a number");
+  // benthic's tables without a version, or a version that is not a whole number from 1 (-1 and
+  // 2.5 were migrated silently): not a project benthic wrote.
+  if (!text) {
+    throw BadInput(path_ + ": benthic_meta has no format_version: the database is damaged (or "
+                   "not benthic's); make the project again with benthic-init");
   }
+  std::size_t used = 0;
+  int version = 0;
+  try {
+    version = std::stoi(*text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used == 0 || used != text->size() || version < 1) {
+    throw BadInput(path_ + ": benthic_meta.format_version is '" + *text + "', not a version (a "
+                   "whole number from 1): the database is damaged");
+  }
+  return version;
 }
 
 void Database::Execute(const std::string& sql) const {

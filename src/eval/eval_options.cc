@@ -7,6 +7,9 @@
 namespace fs = std::filesystem;
 
 namespace benthic {
+namespace {
+constexpr double kMaxThresholdMm = 1e6;  // a kilometre
+}  // namespace
 
 void EvalOptions::Register(OptionRegistry& r) {
   r.Add("model", &model, "the reconstruction: a .ply mesh or point cloud, an .obj mesh, or a "
@@ -63,7 +66,11 @@ std::vector<double> EvalOptions::ThresholdsMetres() const {
     } catch (const std::exception&) {
       throw BadInput("--thresholds '" + thresholds + "': '" + item + "' is not a number of mm");
     }
-    if (!(mm > 0)) throw BadInput("--thresholds '" + thresholds + "': each must be above 0 mm");
+    // 1e308 mm once named a column F@-9223372036854775808mm.
+    if (!(mm > 0) || !(mm <= kMaxThresholdMm)) {
+      throw BadInput("--thresholds '" + thresholds + "': each must be above 0 and at most " +
+                     std::to_string(static_cast<int>(kMaxThresholdMm)) + " mm");
+    }
     values.push_back(mm / 1000);
   }
   if (values.empty()) throw BadInput("--thresholds is empty; give e.g. 5,10,20 (mm)");

@@ -178,7 +178,14 @@ void TableOptions::Check() const {
   }
 }
 
-std::size_t AssembleTable(const TableOptions& options) {
+std::size_t AssembleTable(const TableOptions& options, bool force) {
+  const std::string csv_path = fs::path(options.out).replace_extension(".csv").string();
+  for (const std::string& path : {options.out, csv_path}) {
+    if (!force && fs::exists(path)) {
+      throw BadInput("--out " + options.out + ": " + path + " already exists; pass --force to "
+                     "replace it");
+    }
+  }
   std::vector<TableEntry> rows;
   for (const std::string& run : options.runs) {
     const std::string path = fs::is_directory(run) ? (fs::path(run) / "metrics.json").string() : run;
@@ -193,7 +200,7 @@ std::size_t AssembleTable(const TableOptions& options) {
                                  ? "."
                                  : fs::path(options.out).parent_path().string());
   WriteFileAtomic(options.out, markdown);
-  WriteFileAtomic(fs::path(options.out).replace_extension(".csv").string(), csv);
+  WriteFileAtomic(csv_path, csv);
   return rows.size();
 }
 

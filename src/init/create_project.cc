@@ -138,6 +138,21 @@ void CheckNamesHaveNoSpaces(const std::vector<InputImage>& images, const std::st
                  ", may keep its spaces");
 }
 
+// What the stages wrote from the project's previous database: stale once a new one replaces it
+// (benthic-init --force), so removed with it.
+void RemoveStageOutputs(const std::string& dir) {
+  for (const char* folder : {"images/colour", "sparse", "dense", "mesh", "texture", "report",
+                             "logs"}) {
+    const fs::path path = fs::path(dir) / folder;
+    std::error_code ec;
+    if (!fs::exists(path, ec)) continue;
+    fs::remove_all(path);
+    spdlog::info("removed {}: it belonged to the project this one replaces", path.string());
+  }
+  std::error_code ec;
+  if (fs::is_empty(fs::path(dir) / "images", ec)) fs::remove(fs::path(dir) / "images", ec);
+}
+
 std::string InputsDigest(const std::vector<std::string>& calibration,
                          const std::vector<InputImage>& images) {
   Digest digest;
@@ -285,7 +300,9 @@ InitSummary CreateProject(const InitOptions& options, const ToolContext& context
   }
   summary.frames = static_cast<int>(survey.pairs.size());
   summary.images = static_cast<int>(survey.images.size());
+  const bool replacing = ProjectExists(dir);
   WriteProject(options, context, survey, calibration, summary);
+  if (replacing) RemoveStageOutputs(dir);
   return summary;
 }
 

@@ -547,6 +547,15 @@ TEST(Database, NonNumericFormatVersionIsBadInput) {
   RawDb(path).Exec("UPDATE benthic_meta SET value = 'one' WHERE key = 'format_version'");
   const std::string message = BadInputMessage([&] { Database::Open(path); });
   EXPECT_TRUE(Contains(message, "format_version")) << message;
+  // -1 and 2.5 were migrated silently, a missing version too.
+  for (const char* value : {"-1", "2.5", "0", ""}) {
+    RawDb(path).Exec(std::string("UPDATE benthic_meta SET value = '") + value +
+                     "' WHERE key = 'format_version'");
+    const std::string bad = BadInputMessage([&] { Database::Open(path); });
+    EXPECT_TRUE(Contains(bad, "format_version")) << value << ": " << bad;
+  }
+  RawDb(path).Exec("DELETE FROM benthic_meta WHERE key = 'format_version'");
+  EXPECT_TRUE(Contains(BadInputMessage([&] { Database::Open(path); }), "no format_version"));
 }
 
 // --- COLMAP compatibility -------------------------------------------------------------------

@@ -269,6 +269,14 @@ TEST_F(EvalCli, TableOfSeveralRuns) {
   EXPECT_NE(second, std::string::npos) << md;
   EXPECT_LT(first, second);
   EXPECT_NE(ReadTextFile(scratch_ / "t.csv").find("\"Low-cost, mono\",0.00"), std::string::npos);
+  // An existing table is replaced only with --force (it was overwritten silently).
+  const std::string table = EvalTable(Quote(scratch_ / "a") + " --out " + Quote(scratch_ / "t.md"));
+  const CommandResult again = RunCommand(table);
+  EXPECT_EQ(again.exit_code, 2);
+  EXPECT_NE(again.err.find("--force"), std::string::npos) << again.err;
+  EXPECT_EQ(ReadTextFile(scratch_ / "t.md"), md);
+  EXPECT_EQ(RunCommand(table + " --force").exit_code, 0);
+  EXPECT_NE(ReadTextFile(scratch_ / "t.md"), md);
   const CommandResult missing = RunCommand(EvalTable( Quote(scratch_ / "nothing") + " --out " +
                                                 Quote(scratch_ / "u.md")));
   EXPECT_EQ(missing.exit_code, 2);
@@ -381,6 +389,7 @@ TEST_F(EvalCli, BadInputExitsTwoNamingTheFileAndWritesNothing) {
        "not a number"},
       {"--model " + gt + " --gt " + gt + " --init poses", "--model-poses", "--init poses needs"},
       {"--model " + gt + " --gt " + gt + " --thresholds 5,x", "--thresholds", "not a number"},
+      {"--model " + gt + " --gt " + gt + " --thresholds 5,1e308", "--thresholds", "at most"},
       {"--model " + gt + " --gt " + gt + " --init poses --model-poses " + Quote(scratch_ / "p/images.txt") +
            " --gt-poses " + Quote(scratch_ / "p/poses.txt"), "images.txt against", "at least 2"},
       {"--model " + gt + " --gt " + gt + " --gt-visible", scratch_ / "poses.txt",

@@ -217,9 +217,18 @@ TEST_F(InitCli, HelpListsEveryOptionWithDefault) {
 TEST_F(InitCli, ExistingProjectNeedsForce) {
   ASSERT_EQ(Init().exit_code, 0);
   ExpectBadInput(InitCommand(project_, survey_, calibration_), "--force");
-  const std::string before = ReadTextFile(DatabasePathOf(project_));
+  // What the stages wrote from the old database goes with it (it was left, stale); other files
+  // in the folder stay.
+  for (const char* file : {"images/colour/cam0/img_0000.png", "sparse/images.txt",
+                           "dense/fused.ply", "notes.txt"}) {
+    WriteTextFile(project_ + "/" + file, "old");
+  }
   ASSERT_EQ(Init("--force --translation-unit cm").exit_code, 0);
   EXPECT_DOUBLE_EQ(Database::Open(DatabasePathOf(project_)).ReadRigs()[0].baseline_m, 0.0012);
+  for (const char* folder : {"images", "sparse", "dense"}) {
+    EXPECT_FALSE(fs::exists(project_ + "/" + folder)) << folder;
+  }
+  EXPECT_TRUE(fs::exists(project_ + "/notes.txt"));
 }
 
 // Two runs at once: the second writer refuses (exit 2) and says who holds the project, where two

@@ -79,7 +79,8 @@ struct TableOptions {
   void Check() const;
 };
 
-// Writes the Markdown table and its CSV twin; returns the number of rows.
-std::size_t AssembleTable(const TableOptions& options);
+// Writes the Markdown table and its CSV twin; returns the number of rows. An existing table (or
+// CSV) is replaced only with `force`.
+std::size_t AssembleTable(const TableOptions& options, bool force);
 
 }  // namespace benthic
