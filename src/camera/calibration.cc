@@ -213,11 +213,17 @@ int PositiveInt(const CalibrationFiles::Found& f, double value) {
   return static_cast<int>(value);
 }
 
-std::pair<int, int> ImageSize(const CalibrationFiles& files) {
+std::pair<int, int> ImageSize(const CalibrationFiles& files,
+                              const std::optional<ImageSizeFallback>& fallback) {
   if (auto size = files.Find({"image_size", "imageSize"})) {
     const auto v = Numbers(*size);
     if (v.size() != 2) throw BadInput(Where(*size) + " must be [width, height]");
     return {PositiveInt(*size, v[0]), PositiveInt(*size, v[1])};
+  }
+  if (fallback && !files.Find({"image_width"}) && !files.Find({"image_height"})) {
+    spdlog::info("{}: no image size; taking {} x {} from the images ({})", files.Describe(),
+                 fallback->width, fallback->height, fallback->from);
+    return {fallback->width, fallback->height};
   }
   const auto w = files.Require({"image_width"}, "the image size: image_width and image_height, "
                                                 "or image_size: [width, height]");
@@ -234,14 +240,16 @@ double MetresPerUnit(const std::string& unit) {
   if (unit == "m") return 1.0;
   if (unit == "cm") return 0.01;
   if (unit == "mm") return 0.001;
-  throw BadInput("--translation-unit is '" + unit + "'; it must be m, cm or mm");
+  if (unit == "in") return 0.0254;
+  throw BadInput("--translation-unit is '" + unit + "'; it must be m, cm, mm or in");
 }
 
 StereoRig ReadStereoCalibration(const std::vector<std::string>& paths,
-                                const std::string& translation_unit) {
+                                const std::string& translation_unit,
+                                const std::optional<ImageSizeFallback>& size) {
   const double scale = MetresPerUnit(translation_unit);
   const CalibrationFiles files(paths);
-  const auto [width, height] = ImageSize(files);
+  const auto [width, height] = ImageSize(files, size);
 
   const auto k1 = files.Require({"K1", "M1"}, "the left camera matrix");
   const auto k2 = files.Require({"K2", "M2"}, "the right camera matrix");
@@ -278,9 +286,10 @@ StereoRig ReadStereoCalibration(const std::vector<std::string>& paths,
   return rig;
 }
 
-Camera ReadCameraCalibration(const std::vector<std::string>& paths) {
+Camera ReadCameraCalibration(const std::vector<std::string>& paths,
+                             const std::optional<ImageSizeFallback>& size) {
   const CalibrationFiles files(paths);
-  const auto [width, height] = ImageSize(files);
+  const auto [width, height] = ImageSize(files, size);
   const auto k = files.Require({"K", "K1", "M1", "camera_matrix"}, "the camera matrix");
   const auto d = files.Require({"D", "D1", "distortion_coefficients"},
                                "the distortion coefficients");

@@ -204,13 +204,24 @@ struct Cameras {
   std::optional<StereoRig> rig;
 };
 
-Cameras ReadCameras(const InitOptions& options) {
+// `first` is the survey's first image: a calibration without an image size (OpenCV's
+// stereoCalibrate writes none) takes its size, which step 4 then checks on every image.
+Cameras ReadCameras(const InitOptions& options, const InputImage& first, const std::string& root) {
   Cameras result;
-  if (options.images.empty()) {
-    result.rig = ReadStereoCalibration(options.calibration, options.translation_unit);
-    result.cameras = {result.rig->left, result.rig->right};
-  } else if (!options.calibration.empty()) {
-    result.cameras = {ReadCameraCalibration(options.calibration)};
+  if (options.images.empty() || !options.calibration.empty()) {
+    std::optional<ImageSizeFallback> size;
+    try {
+      const ImageInfo info = ProbeImage(first.path);
+      size = ImageSizeFallback{info.width, info.height, RelativeName(first.path, root)};
+    } catch (const BadInput&) {
+      // an unreadable image is reported with all the others in step 4
+    }
+    if (options.images.empty()) {
+      result.rig = ReadStereoCalibration(options.calibration, options.translation_unit, size);
+      result.cameras = {result.rig->left, result.rig->right};
+    } else {
+      result.cameras = {ReadCameraCalibration(options.calibration, size)};
+    }
   }
   return result;
 }
@@ -287,7 +298,7 @@ InitSummary CreateProject(const InitOptions& options, const ToolContext& context
   for (const auto& image : survey.images) paths.push_back(image.path);
   summary.image_root = CommonRoot(paths);
   CheckNamesHaveNoSpaces(survey.images, summary.image_root);
-  Cameras calibration = ReadCameras(options);
+  Cameras calibration = ReadCameras(options, survey.images.front(), summary.image_root);
   if (calibration.rig) summary.baseline_m = calibration.rig->BaselineM();
   // Step 4: probe; a mono survey without a calibration gets a camera per image size.
   ProbeImages(survey.images, options.verify == "full" ? VerifyLevel::kFull : VerifyLevel::kHeader,

@@ -10,8 +10,8 @@ void InitOptions::Register(OptionRegistry& r) {
   r.Add("calibration", &calibration,
         "OpenCV YAML/XML calibration file(s): K1/M1 D1 K2/M2 D2 R T and the image size "
         "(mono: K D and the image size, optional)");
-  r.AddChoice("translation-unit", &translation_unit, {"m", "cm", "mm"},
-              "unit of T in the calibration file");
+  r.AddChoice("translation-unit", &translation_unit, {"m", "cm", "mm", "in"},
+              "unit of T in the calibration file (in: inches, a chessboard measured in inches)");
   r.Add("pair-regex", &pair_regex,
         "regular expression searched in each file name; group 1 is the key that pairs left "
         "with right (default: the last number in the name)");

@@ -159,6 +159,8 @@ TEST(ReadStereoCalibration, TranslationUnits) {
   ExpectRig(ReadStereoCalibration({dir / "stereo.yml"}, "mm"), c, 0.001);
   ExpectRig(ReadStereoCalibration({dir / "stereo.yml"}, "cm"), c, 0.01);
   EXPECT_NEAR(ReadStereoCalibration({dir / "stereo.yml"}, "mm").BaselineM(), 0.120010416, 1e-9);
+  // A chessboard measured in inches.
+  ExpectRig(ReadStereoCalibration({dir / "stereo.yml"}, "in"), c, 0.0254);
 }
 
 TEST(ReadStereoCalibration, RodriguesRotation) {
@@ -253,6 +255,11 @@ TEST(ReadStereoCalibration, MissingImageSizeIsBadInput) {
   const std::string message = ReadError({dir / "stereo.yml"});
   EXPECT_CONTAINS(message, dir / "stereo.yml");
   EXPECT_CONTAINS(message, "image_width");
+  // As OpenCV's stereoCalibrate writes it: the images give the size (benthic-init passes the
+  // first image's), for the stereo and the mono reader.
+  const ImageSizeFallback size{c.width, c.height, "left/0000.png"};
+  ExpectRig(ReadStereoCalibration({dir / "stereo.yml"}, "m", size), c);
+  EXPECT_EQ(ReadCameraCalibration({dir / "stereo.yml"}, size).width, c.width);
 }
 
 TEST(ReadStereoCalibration, NonPositiveFocalLengthIsBadInput) {

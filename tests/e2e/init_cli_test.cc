@@ -4,6 +4,7 @@
 #include <sqlite3.h>
 
 #include <filesystem>
+#include <sstream>
 #include <nlohmann/json.hpp>
 
 #include "benthic/core/database.h"
@@ -112,6 +113,23 @@ TEST_F(InitCli, TranslationUnitMillimetres) {
   EXPECT_DOUBLE_EQ(Database::Open(DatabasePathOf(project_)).ReadRigs()[0].baseline_m, 0.12);
 }
 
+// A calibration as OpenCV's stereoCalibrate leaves it, without the image size (refused with "no
+// 'image_width'"), T measured in inches (no unit for it).
+TEST_F(InitCli, CalibrationWithoutImageSizeAndInInches) {
+  std::string yaml;
+  std::istringstream lines(CalibrationYaml({}));
+  for (std::string line; std::getline(lines, line);) {
+    if (line.find("image_") == std::string::npos) yaml += line + "\n";
+  }
+  WriteTextFile(calibration_, yaml);
+  const CommandResult r = Init("--translation-unit in");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("no image size; taking 64 x 48 from the images"), std::string::npos) << r.err;
+  Database db = Database::Open(DatabasePathOf(project_));
+  EXPECT_EQ(db.ReadCameras()[0].width, 64);
+  EXPECT_NEAR(db.ReadRigs()[0].baseline_m, 0.12 * 0.0254, 1e-12);
+}
+
 TEST_F(InitCli, OpenCvStereoSampleGlobs) {
   BENTHIC_REQUIRE_SHARED_DATA(data, "stereo-calib-opencv");
   // OpenCV's sample keeps intrinsics (M1 D1 M2 D2) and extrinsics in separate files: use its
@@ -208,7 +226,7 @@ TEST_F(InitCli, HelpListsEveryOptionWithDefault) {
   ASSERT_EQ(r.exit_code, 0);
   for (const char* option :
        {"--project", "--config", "--threads INT=0", "--force", "--progress", "--log-level",
-        "--left", "--right", "--images", "--calibration", "--translation-unit TEXT:{m,cm,mm}=m",
+        "--left", "--right", "--images", "--calibration", "--translation-unit TEXT:{m,cm,mm,in}=m",
         "--pair-regex", "--drop-unpaired", "--verify TEXT:{header,full}=header"}) {
     EXPECT_NE(r.out.find(option), std::string::npos) << option << " missing from:\n" << r.out;
   }

@@ -21,16 +21,27 @@
 
 namespace benthic {
 
-// Metres per unit of T: "m" 1, "cm" 0.01, "mm" 0.001. Throws BadInput for another unit.
+// Metres per unit of T: "m" 1, "cm" 0.01, "mm" 0.001, "in" 0.0254 (a chessboard measured in
+// inches). Throws BadInput for another unit.
 double MetresPerUnit(const std::string& unit);
 
+// The image size to take when the calibration has none (OpenCV's stereoCalibrate does not
+// write it; benthic-init gives the first image's): used with a message saying so.
+struct ImageSizeFallback {
+  int width = 0;
+  int height = 0;
+  std::string from;  // what gave it, for the message: "left/0000.png"
+};
+
 StereoRig ReadStereoCalibration(const std::vector<std::string>& files,
-                                const std::string& translation_unit);
+                                const std::string& translation_unit,
+                                const std::optional<ImageSizeFallback>& size = {});
 
 // One camera's calibration, for mono projects: the camera matrix under K, K1, M1 or
 // camera_matrix, the distortion under D, D1 or distortion_coefficients (the names OpenCV's
-// calibration sample writes), and the image size keys above.
-Camera ReadCameraCalibration(const std::vector<std::string>& files);
+// calibration sample writes), and the image size keys above (or `size`).
+Camera ReadCameraCalibration(const std::vector<std::string>& files,
+                             const std::optional<ImageSizeFallback>& size = {});
 
 // Writes `rig` in the same format (YAML; T in metres, image size keys), atomically.
 void WriteStereoCalibration(const StereoRig& rig, const std::string& path);
