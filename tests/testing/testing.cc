@@ -72,24 +72,28 @@ CommandResult RunCommand(const std::string& command) {
   return result;
 }
 
-std::string BadInputMessage(const std::function<void()>& f) {
+namespace {
+
+// The message of the `Error` that `f` throws; a test failure (and "") when it throws none.
+template <typename Error>
+std::string MessageOf(const std::function<void()>& f, const char* name) {
   try {
     f();
-  } catch (const BadInput& e) {
+  } catch (const Error& e) {
     return e.what();
   }
-  ADD_FAILURE() << "no BadInput";
+  ADD_FAILURE() << "no " << name;
   return "";
 }
 
+}  // namespace
+
+std::string BadInputMessage(const std::function<void()>& f) {
+  return MessageOf<BadInput>(f, "BadInput");
+}
+
 std::string EnvironmentErrorMessage(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const EnvironmentError& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "no EnvironmentError";
-  return "";
+  return MessageOf<EnvironmentError>(f, "EnvironmentError");
 }
 
 std::set<std::string> FileNames(const std::string& dir) {
