@@ -1,11 +1,12 @@
 // benthic-match: stereo and cross-frame matches of a project's features.
 #include "benthic/core/logging.h"
+#include "benthic/core/project.h"
 #include "benthic/core/tool.h"
 #include "benthic/matching/matching.h"
 
 int main(int argc, char** argv) {
   benthic::MatchOptions options;
-  const benthic::ToolInfo info{
+  benthic::ToolInfo info{
       "benthic-match", "match",
       "Matches the features of a project's images. In a stereo project each frame's left and "
       "right images are matched along the calibrated epipolar lines within the depth range; "
@@ -14,6 +15,7 @@ int main(int argc, char** argv) {
       "pairs already done are skipped unless --force.\n"
       "  benthic-match --project P [--mono] [--pairs exhaustive|sequential|retrieval] "
       "[--min-depth M --max-depth M] [--all-images]"};
+  info.inputs_digest = [](const benthic::Project& p) { return benthic::MatchInputsDigest(p.Db()); };
   return benthic::RunTool(argc, argv, info, options, [&](benthic::ToolContext& context) {
     const benthic::MatchSummary s = benthic::MatchProject(options, context);
     if (s.mode == "stereo") {

@@ -1,11 +1,12 @@
 // benthic-mvs: dense depth maps and a fused, oriented point cloud from a project's sparse model.
 #include "benthic/core/logging.h"
+#include "benthic/core/project.h"
 #include "benthic/core/tool.h"
 #include "benthic/mvs/mvs.h"
 
 int main(int argc, char** argv) {
   benthic::MvsOptions options;
-  const benthic::ToolInfo info{
+  benthic::ToolInfo info{
       "benthic-mvs", "mvs",
       "Dense reconstruction on the CPU from a project's sparse model (sparse/, its refined "
       "cameras and rig): a depth map per reference view, checked against its neighbours' maps, "
@@ -16,6 +17,10 @@ int main(int argc, char** argv) {
       "model) matches each frame's own rectified pair; patchmatch runs multi-view PatchMatch on "
       "every image.\n"
       "  benthic-mvs --project P [--engine stereo|patchmatch] [--image-range FIRST:END]"};
+  info.inputs_digest = [](const benthic::Project& p) { return benthic::MvsInputsDigest(p); };
+  info.missing_output = [](const benthic::Project& p) {
+    return benthic::FirstMissingFile(p, {"dense/fused.ply", "dense/fused.ply.vis"});
+  };
   return benthic::RunTool(argc, argv, info, options, [&](benthic::ToolContext& context) {
     const benthic::MvsSummary s = benthic::RunMvs(options, context);
     spdlog::info("mvs ({} engine): {} depth maps, {} computed, {} reused", s.engine, s.views,

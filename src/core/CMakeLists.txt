@@ -1,5 +1,6 @@
 benthic_module(core
   SOURCES atomic_file.cc database.cc database_features.cc digest.cc format_header.cc logging.cc
           options.cc options_yaml.cc progress.cc project.cc stage_run.cc threads.cc tool.cc
+          tool_status.cc
   PUBLIC_DEPS spdlog::spdlog
   PRIVATE_DEPS SQLite::SQLite3 TBB::tbb CLI11::CLI11 yaml-cpp nlohmann_json::nlohmann_json)

@@ -28,6 +28,12 @@ void CommonOptions::Register(OptionRegistry& r, bool with_project) {
               "how much to log on stderr");
   r.Add("dump-config", &dump_config, "print the effective options as YAML and exit")
       .config_key = false;
+  if (uses_project) {
+    r.Add("status", &status,
+          "print whether this stage is up to date in --project (one JSON line: stage, "
+          "up_to_date, reason) and exit; nothing is written")
+        .config_key = false;
+  }
 }
 
 void CommonOptions::Check() const {
@@ -125,6 +131,12 @@ int RunToolWithRegistry(int argc, char** argv, const ToolInfo& info, OptionRegis
     common.Check();
     check();
     run_info.options_json = registry.ToJson();
+    if (common.status) {
+      std::cout << StageStatusJson(info.stage,
+                                   StatusOf(info, common.project, run_info.options_json))
+                << std::endl;
+      return kExitSuccess;
+    }
 
     ThreadLimit threads(common.threads);
     const ProgressStyle style = ResolveProgressStyle(common.progress, stderr);

@@ -22,6 +22,8 @@
 
 namespace benthic {
 
+class Project;
+
 struct CommonOptions {
   std::string project;         // the project directory
   std::string config;          // a YAML file whose keys are the long option names
@@ -30,6 +32,7 @@ struct CommonOptions {
   std::string progress = "auto";   // auto, bar, jsonl, none
   std::string log_level = "info";  // trace, debug, info, warn, error, off
   bool dump_config = false;    // print the effective options as YAML and exit
+  bool status = false;         // print whether the stage is up to date (StageStatus) and exit
 
   // `uses_project` false: the tool works outside projects (benthic-synth) and has no --project.
   void Register(OptionRegistry& registry, bool uses_project = true);
@@ -47,7 +50,30 @@ struct ToolInfo {
   std::string stage;       // "init": the name recorded in stage_runs
   std::string summary;     // one paragraph for --help
   bool uses_project = true;  // false: no --project option (benthic-synth writes --out)
+  // For --status: the digest of the stage's inputs in the project (the stage's public
+  // <Stage>InputsDigest; BadInput when they are not there yet), and what of the stage's own
+  // output is missing from the project ("" when it is all there). A tool without
+  // `inputs_digest` records no runs: --status says it cannot tell.
+  std::function<std::string(const Project&)> inputs_digest = nullptr;
+  std::function<std::string(const Project&)> missing_output = nullptr;
 };
+
+// For ToolInfo::missing_output: the first of `files` (relative to the project) that is not a
+// file in the project, as "<project>/<file>"; "" when all are there.
+std::string FirstMissingFile(const Project& project, const std::vector<std::string>& files);
+
+// What --status prints (one JSON line: {"stage", "up_to_date", "reason"}): the stage is up to
+// date when its latest successful run in the project had the same stage options, inputs digest
+// and benthic version (IsUpToDate) and its output is all there; `reason` says which of these
+// differs, or when that run was. Nothing is written. benthic-run asks every stage this before
+// running it.
+struct StageStatus {
+  bool up_to_date = false;
+  std::string reason;
+};
+StageStatus StatusOf(const ToolInfo& info, const std::string& project_dir,
+                     const std::string& options_json);
+std::string StageStatusJson(const std::string& stage, const StageStatus& status);
 
 // What a run knows about itself: recorded in stage_runs.
 struct RunInfo {
