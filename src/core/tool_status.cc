@@ -24,26 +24,41 @@ std::string Difference(const StageRunRow& last, const std::string& digest) {
 
 StageStatus StatusOf(const ToolInfo& info, const std::string& project_dir,
                      const std::string& options_json) {
-  if (!info.inputs_digest) return {false, "this tool keeps no record of its runs"};
-  if (!ProjectExists(project_dir)) return {false, "there is no project in " + project_dir};
+  if (!info.inputs_digest) return {false, false, "this tool keeps no record of its runs"};
+  if (!ProjectExists(project_dir)) {
+    return {false, false, "there is no project in " + project_dir};
+  }
   const Project project = Project::Open(project_dir);
-  const std::optional<StageRunRow> last = LastSuccessfulRun(project.Db(), info.stage);
-  if (!last) return {false, "it has not run successfully in this project"};
+  std::optional<StageRunRow> last_success;
+  std::optional<StageRunRow> latest;
+  for (StageRunRow& row : project.Db().ReadStageRuns()) {
+    if (row.stage != info.stage) continue;
+    if (row.outcome == "success") last_success = row;
+    latest = std::move(row);
+  }
   std::string digest;
   try {
     digest = info.inputs_digest(project);
   } catch (const BadInput& e) {
-    return {false, std::string("its inputs are not ready: ") + e.what()};
+    return {false, false, std::string("its inputs are not ready: ") + e.what()};
   }
-  if (!IsUpToDate(*last, options_json, digest)) {
-    return {false, Difference(*last, digest)};
+  const bool resumable = latest && latest->outcome != "success" &&
+                         SameWork(*latest, options_json, digest, {});
+  if (!last_success) {
+    return {false, resumable,
+            resumable ? "its last run (" + std::to_string(latest->run_id.value) +
+                            ") stopped before the end and resumes"
+                      : "it has not run successfully in this project"};
+  }
+  if (!IsUpToDate(*last_success, options_json, digest)) {
+    return {false, resumable, Difference(*last_success, digest)};
   }
   if (info.missing_output) {
     const std::string missing = info.missing_output(project);
-    if (!missing.empty()) return {false, "its output is missing: " + missing};
+    if (!missing.empty()) return {false, false, "its output is missing: " + missing};
   }
-  return {true, "up to date (run " + std::to_string(last->run_id.value) + ", " +
-                    last->started_at + ")"};
+  return {true, false, "up to date (run " + std::to_string(last_success->run_id.value) + ", " +
+                           last_success->started_at + ")"};
 }
 
 std::string FirstMissingFile(const Project& project, const std::vector<std::string>& files) {
@@ -57,7 +72,7 @@ std::string FirstMissingFile(const Project& project, const std::vector<std::stri
 
 std::string StageStatusJson(const std::string& stage, const StageStatus& status) {
   return nlohmann::json{{"stage", stage}, {"up_to_date", status.up_to_date},
-                        {"reason", status.reason}}
+                        {"resumable", status.resumable}, {"reason", status.reason}}
       .dump();
 }
 

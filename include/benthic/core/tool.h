@@ -62,13 +62,15 @@ struct ToolInfo {
 // file in the project, as "<project>/<file>"; "" when all are there.
 std::string FirstMissingFile(const Project& project, const std::vector<std::string>& files);
 
-// What --status prints (one JSON line: {"stage", "up_to_date", "reason"}): the stage is up to
-// date when its latest successful run in the project had the same stage options, inputs digest
-// and benthic version (IsUpToDate) and its output is all there; `reason` says which of these
-// differs, or when that run was. Nothing is written. benthic-run asks every stage this before
-// running it.
+// What --status prints (one JSON line: {"stage", "up_to_date", "resumable", "reason"}): the
+// stage is up to date when its latest successful run in the project had the same stage options,
+// inputs digest and benthic version (IsUpToDate) and its output is all there; it is resumable
+// when its latest run, killed or failed, had the same options and inputs (SameWork): run
+// without --force, it goes on from what that run finished. `reason` says which of these holds
+// or differs. Nothing is written. benthic-run asks every stage this before running it.
 struct StageStatus {
   bool up_to_date = false;
+  bool resumable = false;
   std::string reason;
 };
 StageStatus StatusOf(const ToolInfo& info, const std::string& project_dir,
