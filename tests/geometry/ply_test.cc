@@ -66,6 +66,27 @@ TEST_P(PlyFormats, EveryTypeRoundTripsExactly) {
   EXPECT_EQ(e.Find("missing"), nullptr);
 }
 
+TEST_P(PlyFormats, TheHeaderAloneHasTheCountsAndNoValues) {
+  ScratchDir dir;
+  PlyData written = EveryType(GetParam());
+  PlyElement& face = written.elements.emplace_back();
+  face.name = "face";
+  face.count = 3;
+  face.AddList("vertex_indices", PlyType::kUint8, PlyType::kInt32, {3, 3, 3},
+               {0, 1, 2, 0, 1, 2, 0, 1, 2});
+  WritePly(dir / "t.ply", written);
+  const PlyData header = ReadPlyHeader(dir / "t.ply");
+  EXPECT_EQ(header.format, GetParam());
+  ASSERT_EQ(header.elements.size(), 2u);
+  EXPECT_EQ(header.elements[0].count, 2u);
+  EXPECT_EQ(header.Find("face")->count, 3u);
+  EXPECT_TRUE(header.Find("face")->Find("vertex_indices")->IsList());
+  EXPECT_TRUE(header.elements[0].Find("h")->values.empty());
+  WriteTextFile(dir / "bad.ply", "ply\nformat ascii 1.0\nelement vertex\n");
+  EXPECT_THAT(BadInputMessage([&] { ReadPlyHeader(dir / "bad.ply"); }),
+              AllOf(HasSubstr("bad.ply"), HasSubstr("end_header")));
+}
+
 INSTANTIATE_TEST_SUITE_P(Ply, PlyFormats,
                          ::testing::Values(PlyFormat::kAscii, PlyFormat::kBinaryLittleEndian,
                                            PlyFormat::kBinaryBigEndian));

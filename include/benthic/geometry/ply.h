@@ -67,6 +67,10 @@ struct PlyData {
 // ascii value that is not a number.
 PlyData ReadPly(const std::string& path);
 
+// Reads only the header: the elements with their counts and properties, no values (each
+// property's columns are empty). Cheap on any size of file. BadInput as ReadPly's header.
+PlyData ReadPlyHeader(const std::string& path);
+
 // Writes `data` atomically in data.format. Each value is converted to its property's type
 // (rounded to the nearest integer for integer types). InternalError when a column's size does
 // not match its element's count. BadInput naming the file when it cannot be written.

@@ -1,0 +1,124 @@
+// RunPipeline: the stages of one dive in order, each as its own process (run/run.h).
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+
+#include "benthic/core/atomic_file.h"
+#include "benthic/core/error.h"
+#include "benthic/core/logging.h"
+#include "benthic/core/progress.h"
+#include "benthic/run/run.h"
+#include "stage_process.h"
+#include "stages.h"
+#include "subprocess.h"
+
+namespace benthic {
+namespace {
+namespace fs = std::filesystem;
+using namespace run_detail;
+
+// The stages from --from to --until.
+std::vector<std::string> StageRange(const RunOptions& options) {
+  const std::vector<std::string>& names = PipelineStageNames();
+  const std::string until =
+      options.until != "auto" ? options.until : (options.gt.empty() ? "texture" : "eval");
+  std::vector<std::string> range;
+  bool in = false;
+  for (const std::string& name : names) {
+    in = in || name == options.from;
+    if (in) range.push_back(name);
+    if (name == until) break;
+  }
+  return range;
+}
+
+struct PlannedStage {
+  std::string name;
+  std::string executable;
+  std::vector<std::string> arguments;
+  StageStatus status;
+};
+
+// Every stage of the range found and asked --status, before anything runs: a missing stage or
+// options a stage refuses stop the run here (BadInput), with nothing run.
+std::vector<PlannedStage> Plan(const RunOptions& options, const ToolContext& context) {
+  const std::string tools = ExecutableDir();
+  std::vector<PlannedStage> plan;
+  for (const std::string& stage : StageRange(options)) {
+    PlannedStage p{stage, StageExecutable(tools, stage),
+                   StageArguments(stage, options, context.common), {}};
+    if (!fs::is_regular_file(p.executable)) {
+      throw BadInput("benthic-" + stage + " is not installed beside benthic-run (in " + tools +
+                     "); build it, or end the run before it with --until");
+    }
+    const StatusAnswer answer = AskStatus(p.executable, stage, p.arguments);
+    if (!answer.error.empty()) {
+      throw BadInput("benthic-" + stage + " refuses its options, so nothing was run: " +
+                     answer.error);
+    }
+    p.status = stage == "eval" ? EvalStatus(context.common.project,
+                                            EvalKey(p.arguments, options, context.common))
+                               : answer.status;
+    plan.push_back(std::move(p));
+  }
+  return plan;
+}
+
+// The arguments of a stage's own run: --force unless it resumes its own killed run.
+std::vector<std::string> RunArguments(const PlannedStage& stage, bool force) {
+  std::vector<std::string> args = stage.arguments;
+  if (force || stage.name == "eval") args.push_back("--force");
+  return args;
+}
+
+}  // namespace
+
+RunSummary RunPipeline(const RunOptions& options, const ToolContext& context) {
+  const std::string& project = context.common.project;
+  std::vector<PlannedStage> plan = Plan(options, context);
+  fs::create_directories(fs::path(project) / "logs");
+  RunSummary summary;
+  Progress progress(context.progress, "run", "stages", plan.size());
+  bool upstream_ran = false;
+  for (PlannedStage& stage : plan) {
+    StageOutcome outcome{stage.name, "", stage.status.reason, 0};
+    if (stage.status.up_to_date && !upstream_ran && !context.common.force) {
+      spdlog::info("run: {} skipped: {}", stage.name, stage.status.reason);
+      outcome.outcome = "skipped";
+      summary.stages.push_back(outcome);
+      progress.Advance();
+      continue;
+    }
+    if (upstream_ran && stage.name != "eval") {
+      outcome.reason = "a stage before it ran";
+    }
+    const bool force = context.common.force || !stage.status.resumable || upstream_ran;
+    spdlog::info("run: {} runs{}: {}", stage.name, force ? "" : " (resuming)", outcome.reason);
+    const StageResult result = RunStage(stage.name, stage.executable, RunArguments(stage, force),
+                                        project, context.progress);
+    outcome.seconds = result.seconds;
+    upstream_ran = true;
+    if (result.exit_code != 0) {
+      outcome.outcome = result.exit_code == kExitBadInput ? "bad-input" : "failed";
+      outcome.reason = result.last_error;
+      summary.stages.push_back(outcome);
+      summary.ok = false;
+      summary.exit_code = result.exit_code == kExitBadInput ? kExitBadInput : kExitFailure;
+      spdlog::error("run: {} failed (exit {}): {}; its log is {}", stage.name, result.exit_code,
+                    result.last_error, result.log_path);
+      break;
+    }
+    if (stage.name == "eval") {
+      WriteFileAtomic(EvalRecordPath(project), EvalKey(stage.arguments, options, context.common) + "\n");
+    }
+    outcome.outcome = "success";
+    summary.stages.push_back(outcome);
+    progress.Advance();
+  }
+  for (std::size_t i = summary.stages.size(); i < plan.size(); ++i) {
+    summary.stages.push_back({plan[i].name, "not-run", "a stage before it failed", 0});
+  }
+  return summary;
+}
+
+}  // namespace benthic

@@ -1,0 +1,45 @@
+#pragma once
+// The pipeline's stages as benthic-run starts them (private to run): each stage's executable
+// and the arguments it gets, and asking a stage whether it is up to date.
+#include <string>
+#include <vector>
+
+#include "benthic/core/tool.h"
+#include "benthic/run/run.h"
+
+namespace benthic::run_detail {
+
+// The executable of `stage` beside benthic-run: "<dir>/benthic-<stage>".
+std::string StageExecutable(const std::string& tools_dir, const std::string& stage);
+
+// The arguments of one stage's run (without argv[0] and without --force): the project, the
+// config file, the common options passed on, init's inputs, eval's model and ground truth.
+std::vector<std::string> StageArguments(const std::string& stage, const RunOptions& options,
+                                        const CommonOptions& common);
+
+// What eval measures: the furthest product of the pipeline in the project (the textured OBJ,
+// the mesh, the dense cloud or the sparse points), relative to nothing: a path in the project.
+std::string FinalProduct(const std::string& project);
+
+struct StatusAnswer {
+  StageStatus status;
+  std::string error;  // the stage refused its options (exit 2): its message; "" otherwise
+};
+
+// Runs the stage with --status (eval, which keeps no record in the project, with
+// --dump-config): `error` is its message when it refuses its options, and `status` what it
+// says of its last run (eval's: EvalStatus).
+StatusAnswer AskStatus(const std::string& executable, const std::string& stage,
+                       const std::vector<std::string>& arguments);
+
+// eval is up to date when <project>/eval/ holds metrics.json and the key benthic-run wrote
+// after the last successful eval is `key`.
+StageStatus EvalStatus(const std::string& project, const std::string& key);
+
+// eval's record: the arguments, the config file's bytes and the stamps of the model and the
+// ground truth; written into <project>/eval/ after a successful eval.
+std::string EvalKey(const std::vector<std::string>& arguments, const RunOptions& options,
+                    const CommonOptions& common);
+std::string EvalRecordPath(const std::string& project);
+
+}  // namespace benthic::run_detail
