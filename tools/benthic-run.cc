@@ -1,4 +1,8 @@
 // benthic-run: a dive's whole pipeline, each stage as its own process.
+#include <cstdio>
+#include <cstring>
+
+#include "benthic/core/error.h"
 #include "benthic/core/logging.h"
 #include "benthic/core/tool.h"
 #include "benthic/run/run.h"
@@ -11,9 +15,32 @@ std::string StageList() {
   return list;
 }
 
+int RunBatchCommand(int argc, char** argv) {
+  benthic::BatchOptions options;
+  benthic::ToolInfo info{
+      "benthic-run batch", "run",
+      "Runs the pipeline on every dive of a batch file in turn, going on past a dive that "
+      "fails, and ends with a summary table (dive, outcome, frames registered, points, faces, "
+      "time per stage). Exit 1 when a dive failed, 2 for a bad batch file.\n"
+      "  benthic-run batch dives.yaml [--config FILE] [--force]"};
+  info.uses_project = false;
+  int code = 0;
+  const int tool_code = benthic::RunTool(argc, argv, info, options, [&](benthic::ToolContext& context) {
+    const benthic::Batch batch = benthic::ReadBatch(options.file.front());
+    const std::vector<benthic::DiveResult> results = benthic::RunBatch(batch, options, context);
+    std::printf("%s", benthic::BatchTable(results).c_str());
+    std::size_t failed = 0;
+    for (const benthic::DiveResult& r : results) failed += r.ok ? 0 : 1;
+    spdlog::info("batch: {} of {} dives worked", results.size() - failed, results.size());
+    code = failed > 0 ? benthic::kExitFailure : 0;
+  });
+  return tool_code != 0 ? tool_code : code;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (argc > 1 && std::strcmp(argv[1], "batch") == 0) return RunBatchCommand(argc - 1, argv + 1);
   benthic::RunOptions options;
   const benthic::ToolInfo info{
       "benthic-run", "run",

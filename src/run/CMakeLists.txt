@@ -1,4 +1,4 @@
 benthic_module(run
-  SOURCES run_options.cc run_pipeline.cc stage_process.cc stages.cc subprocess.cc
+  SOURCES batch.cc run_options.cc run_pipeline.cc stage_process.cc stages.cc subprocess.cc
   PUBLIC_DEPS benthic::core
-  PRIVATE_DEPS nlohmann_json::nlohmann_json)
+  PRIVATE_DEPS benthic::geometry nlohmann_json::nlohmann_json yaml-cpp)

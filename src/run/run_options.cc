@@ -12,6 +12,19 @@ const std::vector<std::string>& PipelineStageNames() {
   return names;
 }
 
+namespace {
+
+void RegisterStageRange(OptionRegistry& r, std::string* from, std::string* until) {
+  r.AddChoice("from", from, PipelineStageNames(),
+              "the first stage to consider; the ones before it are left as they are");
+  std::vector<std::string> until_choices = PipelineStageNames();
+  until_choices.insert(until_choices.begin(), "auto");
+  r.AddChoice("until", until, until_choices,
+              "the last stage to run; auto: eval with --gt, texture without");
+}
+
+}  // namespace
+
 void RunOptions::Register(OptionRegistry& r) {
   r.Add("left", &left, "benthic-init's --left: the left images (a folder or a glob)");
   r.Add("right", &right, "benthic-init's --right: the right images");
@@ -19,12 +32,7 @@ void RunOptions::Register(OptionRegistry& r) {
   r.Add("calibration", &calibration, "benthic-init's --calibration: the calibration file(s)");
   r.Add("gt", &gt, "a ground-truth mesh: the run ends with benthic-eval of the final product "
                    "(the textured mesh, else the mesh, the dense or the sparse cloud) against it");
-  r.AddChoice("from", &from, PipelineStageNames(),
-              "the first stage to consider; the ones before it are left as they are");
-  std::vector<std::string> until_choices = PipelineStageNames();
-  until_choices.insert(until_choices.begin(), "auto");
-  r.AddChoice("until", &until, until_choices,
-              "the last stage to run; auto: eval with --gt, texture without");
+  RegisterStageRange(r, &from, &until);
 }
 
 void RunOptions::Check() const {
@@ -43,6 +51,19 @@ void RunOptions::Check() const {
   };
   if (until != "auto" && index(from) > index(until)) {
     throw BadInput("--from " + from + " comes after --until " + until);
+  }
+}
+
+void BatchOptions::Register(OptionRegistry& r) {
+  r.Add("file", &file, "the batch file: the dives and the pipeline config (docs/run.md)")
+      .positional = true;
+  RegisterStageRange(r, &from, &until);
+}
+
+void BatchOptions::Check() const {
+  if (file.size() != 1) {
+    throw BadInput("benthic-run batch takes one batch file (got " + std::to_string(file.size()) +
+                   ")");
   }
 }
 

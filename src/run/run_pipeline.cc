@@ -7,6 +7,7 @@
 #include "benthic/core/error.h"
 #include "benthic/core/logging.h"
 #include "benthic/core/progress.h"
+#include "benthic/core/project.h"
 #include "benthic/run/run.h"
 #include "stage_process.h"
 #include "stages.h"
@@ -32,6 +33,17 @@ std::vector<std::string> StageRange(const RunOptions& options) {
   return range;
 }
 
+// benthic-init's inputs that are plain paths (not globs) and do not exist: refused before
+// anything runs, so that a typo leaves no project folder behind.
+void CheckInitInputs(const RunOptions& options) {
+  for (const auto* list : {&options.left, &options.right, &options.images, &options.calibration}) {
+    for (const std::string& path : *list) {
+      if (path.find_first_of("*?[") != std::string::npos) continue;
+      if (!fs::exists(path)) throw BadInput(path + ": does not exist (a benthic-init input)");
+    }
+  }
+}
+
 struct PlannedStage {
   std::string name;
   std::string executable;
@@ -43,14 +55,30 @@ struct PlannedStage {
 // options a stage refuses stop the run here (BadInput), with nothing run.
 std::vector<PlannedStage> Plan(const RunOptions& options, const ToolContext& context) {
   const std::string tools = ExecutableDir();
+  std::vector<std::string> range = StageRange(options);
+  if (!range.empty() && range.front() == "init") {
+    const bool no_inputs = options.left.empty() && options.images.empty();
+    if (no_inputs && !ProjectExists(context.common.project)) {
+      throw BadInput("there is no project in " + context.common.project +
+                     ": give benthic-init's inputs (--left, --right, --calibration, or --images)");
+    }
+    if (no_inputs) {  // an existing project, rerun from its images as they were recorded
+      spdlog::info("run: init skipped: the project exists and no images were given");
+      range.erase(range.begin());
+    } else {
+      CheckInitInputs(options);
+    }
+  }
   std::vector<PlannedStage> plan;
-  for (const std::string& stage : StageRange(options)) {
-    PlannedStage p{stage, StageExecutable(tools, stage),
-                   StageArguments(stage, options, context.common), {}};
-    if (!fs::is_regular_file(p.executable)) {
+  for (const std::string& stage : range) {
+    if (!fs::is_regular_file(StageExecutable(tools, stage))) {
       throw BadInput("benthic-" + stage + " is not installed beside benthic-run (in " + tools +
                      "); build it, or end the run before it with --until");
     }
+  }
+  for (const std::string& stage : range) {
+    PlannedStage p{stage, StageExecutable(tools, stage),
+                   StageArguments(stage, options, context.common), {}};
     const StatusAnswer answer = AskStatus(p.executable, stage, p.arguments);
     if (!answer.error.empty()) {
       throw BadInput("benthic-" + stage + " refuses its options, so nothing was run: " +

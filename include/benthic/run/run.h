@@ -57,3 +57,64 @@ const std::vector<std::string>& PipelineStageNames();
 RunSummary RunPipeline(const RunOptions& options, const ToolContext& context);
 
 }  // namespace benthic
+
+namespace benthic {
+
+// A batch file (benthic-run batch FILE): the dives to process in turn with one pipeline.
+//
+//   config: pipelines/stereo.yaml     # optional; relative paths are relative to this file
+//   dives:
+//     - name: dive-07                 # optional; default: the project folder's name
+//       project: projects/dive-07
+//       left: dive-07/left            # or images: for a mono dive
+//       right: dive-07/right
+//       calibration: dive-07/calibration.yaml
+//       gt: dive-07/gt/mesh.ply       # optional
+struct BatchDive {
+  std::string name;
+  std::string project;
+  RunOptions run;
+};
+
+struct Batch {
+  std::string config;
+  std::vector<BatchDive> dives;
+};
+
+// benthic-run batch's own options: the batch file (a bare word).
+struct BatchOptions {
+  std::vector<std::string> file;
+  std::string from = "init";   // as RunOptions', for every dive
+  std::string until = "auto";
+
+  void Register(OptionRegistry& registry);
+  void Check() const;  // exactly one file
+};
+
+// BadInput naming the file and line for: a missing or unreadable file, YAML that is not a
+// mapping with a non-empty `dives` list, an unknown key, a dive without a project, two dives
+// with one project.
+Batch ReadBatch(const std::string& path);
+
+struct DiveResult {
+  std::string name;
+  std::string project;
+  bool ok = false;
+  std::string message;  // the failing stage and why, or "" when it worked
+  RunSummary run;
+  // From the products: registered frames (or images, mono) of the sparse model, its points,
+  // the dense cloud's points, the mesh's faces; -1 when the product does not exist.
+  long long registered = -1, sparse_points = -1, dense_points = -1, faces = -1;
+};
+
+// Runs every dive in turn (going on past a failed one); `context` carries the common options
+// (its project is ignored: each dive has its own). The config is the batch's, unless
+// --config was given.
+std::vector<DiveResult> RunBatch(const Batch& batch, const BatchOptions& options,
+                                 const ToolContext& context);
+
+// The summary table in Markdown: dive, outcome, registered, points, dense points, faces, the
+// seconds of each stage and the message.
+std::string BatchTable(const std::vector<DiveResult>& results);
+
+}  // namespace benthic
