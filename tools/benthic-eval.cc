@@ -27,16 +27,7 @@ int RunTable(int argc, char** argv) {
 int main(int argc, char** argv) {
   if (argc > 1 && std::strcmp(argv[1], "table") == 0) return RunTable(argc - 1, argv + 1);
   benthic::EvalOptions options;
-  benthic::ToolInfo info{
-      "benthic-eval", "eval",
-      "Aligns a reconstruction to a ground-truth mesh (coarse: identity, a 4x4 file, camera "
-      "poses or FPFH + RANSAC; fine: robust point-to-plane ICP, optionally with scale) and "
-      "measures point-to-surface distances both ways: metrics.json, table.md/.csv, errors.ply, "
-      "histogram.svg, heatmap.png in --out.\n"
-      "  benthic-eval --model mesh/poisson.ply --gt gt/mesh.ply --out eval/ [--scale free] "
-      "[--init identity|poses|global|FILE.txt] [--crop gt-bbox|none] [--label \"...\"]\n"
-      "  benthic-eval table eval-a/ eval-b/ ... --out table.md"};
-  info.uses_project = false;
+  const benthic::ToolInfo info = benthic::EvalToolInfo(options);
   return benthic::RunTool(argc, argv, info, options, [&](benthic::ToolContext& context) {
     const benthic::EvalSummary s = benthic::Evaluate(options, context);
     spdlog::info("{}: mean {:.6f} m, std {:.6f} m, Hausdorff {:.6f} m, scale {:.6f} "

@@ -1,18 +1,11 @@
 // benthic-init: creates a project from a survey's images and its calibration.
 #include "benthic/core/logging.h"
-#include "benthic/core/project.h"
 #include "benthic/core/tool.h"
 #include "benthic/init/init.h"
 
 int main(int argc, char** argv) {
   benthic::InitOptions options;
-  benthic::ToolInfo info{
-      "benthic-init", "init",
-      "Creates a benthic project: a folder whose database.db (COLMAP-compatible) references the "
-      "survey's images and holds the stereo rig's calibration.\n"
-      "  stereo: benthic-init --project P --left DIR|GLOB --right DIR|GLOB --calibration FILE\n"
-      "  mono:   benthic-init --project P --images DIR|GLOB [--calibration FILE]"};
-  info.inputs_digest = [&](const benthic::Project&) { return benthic::InitInputsDigest(options); };
+  const benthic::ToolInfo info = benthic::InitToolInfo(options);
   return benthic::RunTool(argc, argv, info, options, [&](benthic::ToolContext& context) {
     const benthic::InitSummary s = benthic::CreateProject(options, context);
     spdlog::info("created {} project {}: {} frames, {} images{}", s.mode, context.common.project,

@@ -1,26 +1,11 @@
 // benthic-mvs: dense depth maps and a fused, oriented point cloud from a project's sparse model.
 #include "benthic/core/logging.h"
-#include "benthic/core/project.h"
 #include "benthic/core/tool.h"
 #include "benthic/mvs/mvs.h"
 
 int main(int argc, char** argv) {
   benthic::MvsOptions options;
-  benthic::ToolInfo info{
-      "benthic-mvs", "mvs",
-      "Dense reconstruction on the CPU from a project's sparse model (sparse/, its refined "
-      "cameras and rig): a depth map per reference view, checked against its neighbours' maps, "
-      "then fused into one oriented point cloud with a per-point scale. Everything goes to "
-      "<project>/dense/ in COLMAP's dense workspace layout (images/, sparse/, stereo/depth_maps, "
-      "stereo/normal_maps, fused.ply, fused.ply.vis), plus benthic's own depth maps in depth/. "
-      "A killed run resumes; --force redoes the maps. The stereo engine (the default for a stereo "
-      "model) matches each frame's own rectified pair; patchmatch runs multi-view PatchMatch on "
-      "every image.\n"
-      "  benthic-mvs --project P [--engine stereo|patchmatch] [--image-range FIRST:END]"};
-  info.inputs_digest = [](const benthic::Project& p) { return benthic::MvsInputsDigest(p); };
-  info.missing_output = [](const benthic::Project& p) {
-    return benthic::FirstMissingFile(p, {"dense/fused.ply", "dense/fused.ply.vis"});
-  };
+  const benthic::ToolInfo info = benthic::MvsToolInfo(options);
   return benthic::RunTool(argc, argv, info, options, [&](benthic::ToolContext& context) {
     const benthic::MvsSummary s = benthic::RunMvs(options, context);
     spdlog::info("mvs ({} engine): {} depth maps, {} computed, {} reused", s.engine, s.views,

@@ -1,23 +1,11 @@
 // benthic-sfm: camera poses and sparse 3D points from a project's verified matches.
 #include "benthic/core/logging.h"
-#include "benthic/core/project.h"
 #include "benthic/core/tool.h"
 #include "benthic/sfm/sfm.h"
 
 int main(int argc, char** argv) {
   benthic::SfmOptions options;
-  benthic::ToolInfo info{
-      "benthic-sfm", "sfm",
-      "Incremental structure from motion on a project's verified matches. Stereo mode solves "
-      "one rig pose per frame with the calibrated baseline held fixed, so the model is metric; "
-      "mono mode treats every image as its own camera (arbitrary scale). The largest model is "
-      "written to <project>/sparse/ in COLMAP's text format with benthic's rig file and "
-      "statistics.json. --import-colmap DIR brings a COLMAP sparse model into sparse/ instead.\n"
-      "  benthic-sfm --project P [--mode stereo|mono] [--all-models] [--import-colmap DIR]"};
-  info.inputs_digest = [&](const benthic::Project& p) { return benthic::SfmInputsDigest(options, p); };
-  info.missing_output = [](const benthic::Project& p) {
-    return benthic::FirstMissingFile(p, {"sparse/cameras.txt", "sparse/images.txt", "sparse/points3D.txt"});
-  };
+  const benthic::ToolInfo info = benthic::SfmToolInfo(options);
   return benthic::RunTool(argc, argv, info, options, [&](benthic::ToolContext& context) {
     const benthic::SfmSummary s = benthic::RunSfm(options, context);
     const benthic::ModelStatistics& m = s.statistics;

@@ -96,14 +96,51 @@ int Fail(const ToolInfo& info, int code, const std::string& message) {
 
 }  // namespace
 
+namespace {
+
+// The tool's command line: every registered option as a flag.
+void SetUpCli(CLI::App& app, const ToolInfo& info, OptionRegistry& registry) {
+  app.set_version_flag("--version", std::string(info.executable) + " " + kVersion);
+  app.get_formatter()->column_width(34);
+  for (auto& spec : registry.Options()) AddToCli(app, spec);
+}
+
+// After the flags are parsed: the config file under them, and every value checked against its
+// registration (BadInput); returns the effective options as JSON.
+std::string ApplyAndCheck(CLI::App& app, const ToolInfo& info, OptionRegistry& registry,
+                          const CommonOptions& common) {
+  for (auto& spec : registry.Options()) {
+    spec.given_on_cli = app.get_option("--" + spec.name)->count() > 0;
+  }
+  if (!common.config.empty()) registry.ApplyYamlFile(common.config, info.stage);
+  registry.CheckValues();
+  return registry.ToJson();
+}
+
+}  // namespace
+
+std::string ParseToolArguments(const std::vector<std::string>& args, const ToolInfo& info,
+                               OptionRegistry& registry, CommonOptions& common,
+                               const std::function<void()>& check) {
+  CLI::App app(info.summary, info.executable);
+  SetUpCli(app, info, registry);
+  std::vector<std::string> reversed(args.rbegin(), args.rend());  // CLI11 takes them backwards
+  try {
+    app.parse(reversed);
+  } catch (const CLI::ParseError& e) {
+    throw BadInput(info.executable + ": " + e.what());
+  }
+  const std::string json = ApplyAndCheck(app, info, registry, common);
+  common.Check();
+  check();
+  return json;
+}
+
 int RunToolWithRegistry(int argc, char** argv, const ToolInfo& info, OptionRegistry& registry,
                         CommonOptions& common, const std::function<void()>& check,
                         const std::function<void(ToolContext&)>& run) {
   CLI::App app(info.summary, info.executable);
-  app.set_version_flag("--version", std::string(info.executable) + " " + kVersion);
-  app.get_formatter()->column_width(34);
-  for (auto& spec : registry.Options()) AddToCli(app, spec);
-
+  SetUpCli(app, info, registry);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp&) {
@@ -115,14 +152,10 @@ int RunToolWithRegistry(int argc, char** argv, const ToolInfo& info, OptionRegis
   } catch (const CLI::ParseError& e) {
     return Fail(info, kExitBadInput, std::string(e.what()) + " (see --help)");
   }
-  for (auto& spec : registry.Options()) {
-    spec.given_on_cli = app.get_option("--" + spec.name)->count() > 0;
-  }
 
   RunInfo run_info{info.stage, UtcNowIso8601(), ""};
   try {
-    if (!common.config.empty()) registry.ApplyYamlFile(common.config, info.stage);
-    registry.CheckValues();
+    const std::string options_json = ApplyAndCheck(app, info, registry, common);
     SetUpLogging(common.log_level);
     if (common.dump_config) {
       std::cout << registry.ToYaml();
@@ -130,7 +163,7 @@ int RunToolWithRegistry(int argc, char** argv, const ToolInfo& info, OptionRegis
     }
     common.Check();
     check();
-    run_info.options_json = registry.ToJson();
+    run_info.options_json = options_json;
     if (common.status) {
       std::cout << StageStatusJson(info.stage,
                                    StatusOf(info, common.project, run_info.options_json))

@@ -1,5 +1,5 @@
 benthic_module(eval
-  SOURCES colmap_text.cc colour_map.cc coarse_alignment.cc crop.cc errors_ply.cc eval_options.cc
+  SOURCES eval_tool.cc colmap_text.cc colour_map.cc coarse_alignment.cc crop.cc errors_ply.cc eval_options.cc
           evaluate.cc global_registration.cc heatmap.cc histogram_svg.cc icp.cc metrics.cc
           model.cc point_index.cc poses.cc sampling.cc similarity.cc
           statistics.cc surface.cc table.cc visibility.cc

@@ -1,4 +1,4 @@
 benthic_module(features
-  SOURCES extract_features.cc features_options.cc sift.cc
+  SOURCES features_tool.cc extract_features.cc features_options.cc sift.cc
   PUBLIC_DEPS benthic::core benthic::image
   PRIVATE_DEPS benthic::camera TBB::tbb opencv_core opencv_features2d)

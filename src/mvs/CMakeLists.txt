@@ -1,5 +1,5 @@
 benthic_module(mvs
-  SOURCES depth_accuracy.cc dense_image.cc dense_layout.cc dense_steps.cc depth_filter.cc
+  SOURCES mvs_tool.cc depth_accuracy.cc dense_image.cc dense_layout.cc dense_steps.cc depth_filter.cc
           depth_normals.cc fusion.cc mvs_options.cc run_mvs.cc stereo_engine.cc workspace.cc
           patchmatch.cc patchmatch_options.cc pm_cost.cc pm_propagation.cc pm_pyramid.cc
           pm_views.cc

@@ -79,7 +79,7 @@ std::vector<PlannedStage> Plan(const RunOptions& options, const ToolContext& con
   for (const std::string& stage : range) {
     PlannedStage p{stage, StageExecutable(tools, stage),
                    StageArguments(stage, options, context.common), {}};
-    const StatusAnswer answer = AskStatus(p.executable, stage, p.arguments);
+    const StatusAnswer answer = AskStatus(stage, p.arguments);
     if (!answer.error.empty()) {
       throw BadInput("benthic-" + stage + " refuses its options, so nothing was run: " +
                      answer.error);

@@ -1,14 +1,17 @@
 #include "stages.h"
 
-#include <nlohmann/json.hpp>
-
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 
+#include "benthic/colour/colour.h"
 #include "benthic/core/digest.h"
 #include "benthic/core/error.h"
-#include "subprocess.h"
+#include "benthic/eval/eval.h"
+#include "benthic/features/features.h"
+#include "benthic/init/init.h"
+#include "benthic/matching/matching.h"
+#include "benthic/mvs/mvs.h"
+#include "benthic/sfm/sfm.h"
 
 namespace benthic::run_detail {
 namespace fs = std::filesystem;
@@ -76,32 +79,35 @@ std::string EvalKey(const std::vector<std::string>& arguments, const RunOptions&
   return digest.Hex();
 }
 
-StatusAnswer AskStatus(const std::string& executable, const std::string& stage,
-                       const std::vector<std::string>& arguments) {
-  std::vector<std::string> argv{executable};
-  argv.insert(argv.end(), arguments.begin(), arguments.end());
-  argv.push_back(stage == "eval" ? "--dump-config" : "--status");
-  std::string out;
-  std::string last_error;
-  const ProcessResult result = RunProcess(
-      argv, [&](const std::string& line) { out += line + "\n"; },
-      [&](const std::string& line) {
-        if (!line.empty()) last_error = line;
-      });
-  if (!result.started) throw BadInput(executable + " cannot be executed");
-  if (result.exit_code == kExitBadInput) return {{}, last_error};
-  if (result.exit_code != 0) {
-    throw std::runtime_error(executable + " --status failed (exit " +
-                             std::to_string(result.exit_code) + "): " + last_error);
-  }
-  if (stage == "eval") return {};  // its options are good; EvalStatus says the rest
+namespace {
+
+// One stage's --status, in this process: its options parsed and checked as its tool would.
+template <typename Options>
+StageStatus StatusIn(const std::vector<std::string>& arguments,
+                     ToolInfo (*describe)(const Options&)) {
+  Options options;
+  const ToolInfo info = describe(options);
+  return StatusOfArguments(arguments, info, options);
+}
+
+StageStatus StatusOfStage(const std::string& stage, const std::vector<std::string>& args) {
+  if (stage == "init") return StatusIn<InitOptions>(args, InitToolInfo);
+  if (stage == "colour") return StatusIn<ColourOptions>(args, ColourToolInfo);
+  if (stage == "features") return StatusIn<FeaturesOptions>(args, FeaturesToolInfo);
+  if (stage == "match") return StatusIn<MatchOptions>(args, MatchToolInfo);
+  if (stage == "sfm") return StatusIn<SfmOptions>(args, SfmToolInfo);
+  if (stage == "mvs") return StatusIn<MvsOptions>(args, MvsToolInfo);
+  if (stage == "eval") return StatusIn<EvalOptions>(args, EvalToolInfo);
+  throw InternalError("benthic-run cannot ask stage '" + stage + "' its status");
+}
+
+}  // namespace
+
+StatusAnswer AskStatus(const std::string& stage, const std::vector<std::string>& arguments) {
   try {
-    const nlohmann::json j = nlohmann::json::parse(out);
-    return {{j.at("up_to_date").get<bool>(), j.at("resumable").get<bool>(),
-             j.at("reason").get<std::string>()},
-            ""};
-  } catch (const nlohmann::json::exception&) {
-    throw std::runtime_error(executable + " --status printed no status: " + out);
+    return {StatusOfStage(stage, arguments), ""};
+  } catch (const BadInput& e) {
+    return {{}, e.what()};
   }
 }
 

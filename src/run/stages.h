@@ -26,11 +26,10 @@ struct StatusAnswer {
   std::string error;  // the stage refused its options (exit 2): its message; "" otherwise
 };
 
-// Runs the stage with --status (eval, which keeps no record in the project, with
-// --dump-config): `error` is its message when it refuses its options, and `status` what it
-// says of its last run (eval's: EvalStatus).
-StatusAnswer AskStatus(const std::string& executable, const std::string& stage,
-                       const std::vector<std::string>& arguments);
+// What `benthic-<stage> arguments... --status` says, asked in this process (core/tool.h
+// StatusOfArguments): `error` is the stage's message when it refuses its arguments (what it
+// would exit 2 for), else `status`; eval keeps no record (EvalStatus says the rest).
+StatusAnswer AskStatus(const std::string& stage, const std::vector<std::string>& arguments);
 
 // eval is up to date when <project>/eval/ holds metrics.json and the key benthic-run wrote
 // after the last successful eval is `key`.

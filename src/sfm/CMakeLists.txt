@@ -1,5 +1,5 @@
 benthic_module(sfm
-  SOURCES bundle_adjustment.cc cost_functions.cc correspondences.cc import_model.cc
+  SOURCES sfm_tool.cc bundle_adjustment.cc cost_functions.cc correspondences.cc import_model.cc
           incremental_mapper.cc map_state.cc registration.cc run_sfm.cc sfm_options.cc
           model_statistics.cc point_colours.cc triangulation.cc tracks.cc
   PUBLIC_DEPS benthic::core benthic::camera benthic::model Eigen3::Eigen

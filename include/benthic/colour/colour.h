@@ -51,4 +51,9 @@ std::string ColourInputsDigest(const Project& project);
 // Where benthic-colour writes the corrected copy of an image, relative to the project.
 std::string ColourImagePath(const std::string& image_name);
 
+// benthic-colour as a tool: its name, stage, --help summary and, for --status, the digest of its
+// inputs and what of its output is missing (`options` must outlive the result). The tool's main
+// and benthic-run (which asks every stage --status in its own process) both use it.
+ToolInfo ColourToolInfo(const ColourOptions& options);
+
 }  // namespace benthic

@@ -98,19 +98,51 @@ int RunToolWithRegistry(int argc, char** argv, const ToolInfo& info, OptionRegis
                         CommonOptions& common, const std::function<void()>& check,
                         const std::function<void(ToolContext&)>& run);
 
+// The stage's own Check(), for a stage whose options need one beyond their registered ranges.
+template <typename StageOptions>
+void CheckStageOptions(const StageOptions& options) {
+  if constexpr (requires { options.Check(); }) options.Check();
+}
+
+// A tool's registry: the common options, then the stage's own in their --help group.
+template <typename StageOptions>
+void RegisterTool(OptionRegistry& registry, CommonOptions& common, const ToolInfo& info,
+                  StageOptions& options) {
+  common.Register(registry, info.uses_project);
+  registry.SetGroup(info.stage + " options");
+  options.Register(registry);
+}
+
 template <typename StageOptions>
 int RunTool(int argc, char** argv, const ToolInfo& info, StageOptions& options,
             const std::function<void(ToolContext&)>& run) {
   OptionRegistry registry;
   CommonOptions common;
-  common.Register(registry, info.uses_project);
-  registry.SetGroup(info.stage + " options");
-  options.Register(registry);
-  // A stage whose options need no check beyond their registered ranges has no Check().
-  const auto check = [&] {
-    if constexpr (requires { options.Check(); }) options.Check();
-  };
-  return RunToolWithRegistry(argc, argv, info, registry, common, check, run);
+  RegisterTool(registry, common, info, options);
+  return RunToolWithRegistry(argc, argv, info, registry, common,
+                             [&] { CheckStageOptions(options); }, run);
+}
+
+// Parses `args` (the arguments without the program's name) as RunToolWithRegistry does, and
+// checks them, without running: the effective options as JSON, as stage_runs records them.
+// BadInput for whatever the tool would refuse with exit 2.
+std::string ParseToolArguments(const std::vector<std::string>& args, const ToolInfo& info,
+                               OptionRegistry& registry, CommonOptions& common,
+                               const std::function<void()>& check);
+
+// What `<tool> args... --status` says, in this process: benthic-run asks every stage, and a
+// process per stage would cost each one's start-up (about 0.85 s on Debian 12, the dynamic
+// loader resolving the symbols of the ~260 libraries OpenImageIO and OpenCV bring in).
+// BadInput when the tool would refuse the arguments.
+template <typename StageOptions>
+StageStatus StatusOfArguments(const std::vector<std::string>& args, const ToolInfo& info,
+                              StageOptions& options) {
+  OptionRegistry registry;
+  CommonOptions common;
+  RegisterTool(registry, common, info, options);
+  const std::string json =
+      ParseToolArguments(args, info, registry, common, [&] { CheckStageOptions(options); });
+  return StatusOf(info, common.project, json);
 }
 
 // The row that a stage writes when it records itself inside its own transaction (benthic-init

@@ -82,4 +82,9 @@ struct TableOptions {
 // Writes the Markdown table and its CSV twin; returns the number of rows.
 std::size_t AssembleTable(const TableOptions& options);
 
+// benthic-eval as a tool: its name, stage, --help summary and, for --status, the digest of its
+// inputs and what of its output is missing (`options` must outlive the result). The tool's main
+// and benthic-run (which asks every stage --status in its own process) both use it.
+ToolInfo EvalToolInfo(const EvalOptions& options);
+
 }  // namespace benthic

@@ -39,4 +39,9 @@ FeaturesSummary ExtractFeatures(const FeaturesOptions& options, const ToolContex
 // (the colour copy or the original, by --images; core/stage_run.h).
 std::string FeaturesInputsDigest(const FeaturesOptions& options, const Project& project);
 
+// benthic-features as a tool: its name, stage, --help summary and, for --status, the digest of its
+// inputs and what of its output is missing (`options` must outlive the result). The tool's main
+// and benthic-run (which asks every stage --status in its own process) both use it.
+ToolInfo FeaturesToolInfo(const FeaturesOptions& options);
+
 }  // namespace benthic

@@ -52,4 +52,9 @@ InitSummary CreateProject(const InitOptions& options, const ToolContext& context
 // and modification time (steps 1-2 only: nothing is decoded; core/stage_run.h).
 std::string InitInputsDigest(const InitOptions& options);
 
+// benthic-init as a tool: its name, stage, --help summary and, for --status, the digest of its
+// inputs and what of its output is missing (`options` must outlive the result). The tool's main
+// and benthic-run (which asks every stage --status in its own process) both use it.
+ToolInfo InitToolInfo(const InitOptions& options);
+
 }  // namespace benthic

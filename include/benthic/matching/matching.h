@@ -76,4 +76,9 @@ MatchSummary MatchProject(const MatchOptions& options, const ToolContext& contex
 // changes them; core/stage_run.h).
 std::string MatchInputsDigest(const Database& db);
 
+// benthic-match as a tool: its name, stage, --help summary and, for --status, the digest of its
+// inputs and what of its output is missing (`options` must outlive the result). The tool's main
+// and benthic-run (which asks every stage --status in its own process) both use it.
+ToolInfo MatchToolInfo(const MatchOptions& options);
+
 }  // namespace benthic

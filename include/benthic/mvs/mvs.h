@@ -61,4 +61,9 @@ MvsSummary RunMvs(const MvsOptions& options, const ToolContext& context);
 // (path, size and modification time of each).
 std::string MvsInputsDigest(const Project& project);
 
+// benthic-mvs as a tool: its name, stage, --help summary and, for --status, the digest of its
+// inputs and what of its output is missing (`options` must outlive the result). The tool's main
+// and benthic-run (which asks every stage --status in its own process) both use it.
+ToolInfo MvsToolInfo(const MvsOptions& options);
+
 }  // namespace benthic

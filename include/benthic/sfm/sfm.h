@@ -56,4 +56,9 @@ SfmSummary RunSfm(const SfmOptions& options, const ToolContext& context);
 // and, with --colours, the images the points' colours come from (core/stage_run.h).
 std::string SfmInputsDigest(const SfmOptions& options, const Project& project);
 
+// benthic-sfm as a tool: its name, stage, --help summary and, for --status, the digest of its
+// inputs and what of its output is missing (`options` must outlive the result). The tool's main
+// and benthic-run (which asks every stage --status in its own process) both use it.
+ToolInfo SfmToolInfo(const SfmOptions& options);
+
 }  // namespace benthic
