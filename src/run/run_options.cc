@@ -20,7 +20,7 @@ void RegisterStageRange(OptionRegistry& r, std::string* from, std::string* until
   std::vector<std::string> until_choices = PipelineStageNames();
   until_choices.insert(until_choices.begin(), "auto");
   r.AddChoice("until", until, until_choices,
-              "the last stage to run; auto: eval with --gt, texture without");
+              "the last stage to run (then eval, with --gt); auto: texture");
 }
 
 }  // namespace
@@ -30,7 +30,7 @@ void RunOptions::Register(OptionRegistry& r) {
   r.Add("right", &right, "benthic-init's --right: the right images");
   r.Add("images", &images, "benthic-init's --images: a mono survey's images");
   r.Add("calibration", &calibration, "benthic-init's --calibration: the calibration file(s)");
-  r.Add("gt", &gt, "a ground-truth mesh: the run ends with benthic-eval of the final product "
+  r.Add("gt", &gt, "a ground-truth mesh: the run ends with benthic-eval of its furthest product "
                    "(the textured mesh, else the mesh, the dense or the sparse cloud) against it");
   RegisterStageRange(r, &from, &until);
 }
@@ -42,8 +42,9 @@ void RunOptions::Check() const {
   if (!images.empty() && !left.empty()) {
     throw BadInput("--images (mono) and --left/--right (stereo) exclude each other");
   }
-  if (until == "eval" && gt.empty()) {
-    throw BadInput("--until eval needs --gt: the ground-truth mesh to measure against");
+  if ((until == "eval" || from == "eval") && gt.empty()) {
+    throw BadInput("--" + std::string(from == "eval" ? "from" : "until") +
+                   " eval needs --gt: the ground-truth mesh to measure against");
   }
   const auto& names = PipelineStageNames();
   const auto index = [&](const std::string& s) {

@@ -18,18 +18,17 @@ namespace {
 namespace fs = std::filesystem;
 using namespace run_detail;
 
-// The stages from --from to --until.
+// The stages from --from to --until, then eval of what they made when there is a ground truth.
 std::vector<std::string> StageRange(const RunOptions& options) {
-  const std::vector<std::string>& names = PipelineStageNames();
-  const std::string until =
-      options.until != "auto" ? options.until : (options.gt.empty() ? "texture" : "eval");
+  const std::string until = options.until == "auto" ? "eval" : options.until;
   std::vector<std::string> range;
   bool in = false;
-  for (const std::string& name : names) {
+  for (const std::string& name : PipelineStageNames()) {
     in = in || name == options.from;
-    if (in) range.push_back(name);
+    if (in && name != "eval") range.push_back(name);
     if (name == until) break;
   }
+  if (!options.gt.empty()) range.push_back("eval");
   return range;
 }
 
@@ -119,6 +118,9 @@ RunSummary RunPipeline(const RunOptions& options, const ToolContext& context) {
     }
     if (upstream_ran && stage.name != "eval") {
       outcome.reason = "a stage before it ran";
+    }
+    if (stage.name == "eval") {  // what it measures is what the stages before it made
+      stage.arguments = StageArguments(stage.name, options, context.common);
     }
     const bool force = context.common.force || !stage.status.resumable || upstream_ran;
     spdlog::info("run: {} runs{}: {}", stage.name, force ? "" : " (resuming)", outcome.reason);

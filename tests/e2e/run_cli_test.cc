@@ -9,6 +9,8 @@
 #include <sstream>
 #include <string>
 
+#include <nlohmann/json.hpp>
+
 #include "benthic/core/project.h"
 #include "testing/testing.h"
 
@@ -63,22 +65,28 @@ std::string RunCli::survey_, RunCli::config_;
 
 TEST_F(RunCli, RunsTheStagesThenSkipsThemAndRerunsFromAChangedOption) {
   const std::string p = scratch_ / "p";
-  CommandResult r = RunCommand(Run(p, "mvs"));
+  const std::string gt = "--gt " + Quote(survey_ + "/gt/mesh.ply");
+  CommandResult r = RunCommand(Run(p, "mvs", gt));
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  for (const char* stage : {"init", "colour", "features", "match", "sfm", "mvs"}) {
+  for (const char* stage : {"init", "colour", "features", "match", "sfm", "mvs", "eval"}) {
     EXPECT_NE(r.err.find(std::string("run: ") + stage + " runs"), std::string::npos) << stage;
     const std::string log = ReadTextFile(p + "/logs/" + stage + ".log");
     EXPECT_NE(log.find("benthic-" + std::string(stage)), std::string::npos) << log;
     EXPECT_NE(log.find("== exit 0"), std::string::npos) << log;
   }
+  // eval measured the furthest product, the dense cloud, against the true surface.
+  std::ifstream in(p + "/eval/metrics.json");
+  const nlohmann::json m = nlohmann::json::parse(in);
+  EXPECT_NE(m["model"].dump().find("fused.ply"), std::string::npos) << m["model"].dump();
+  EXPECT_LT(m["model_to_gt"]["median"].get<double>(), 0.003) << m.dump(2);
   const std::string fused = Bytes(p + "/dense/fused.ply");
   ASSERT_FALSE(fused.empty());
   const std::size_t runs = StageRuns(p);
 
   // Nothing changed: every stage says it is up to date, nothing is recorded or rewritten.
-  r = RunCommand(Run(p, "mvs"));
+  r = RunCommand(Run(p, "mvs", gt));
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  for (const char* stage : {"init", "colour", "features", "match", "sfm", "mvs"}) {
+  for (const char* stage : {"init", "colour", "features", "match", "sfm", "mvs", "eval"}) {
     EXPECT_NE(r.err.find(std::string("run: ") + stage + " skipped: up to date"),
               std::string::npos) << stage << "\n" << r.err;
   }

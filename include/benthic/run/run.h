@@ -3,9 +3,10 @@
 // describes it.
 //
 // The stages run in order, each as its own executable found beside benthic-run: init, colour,
-// features, match, sfm, mvs, mesh, texture, and eval when a ground-truth mesh is given. Every
-// stage gets the same --config file (a pipeline preset of configs/pipelines/, or the user's):
-// its section of that file holds the stage's own options, under their long names.
+// features, match, sfm, mvs, mesh, texture (--from and --until choose a range), then eval of
+// the furthest product when a ground-truth mesh is given. Every stage gets the same --config
+// file (a pipeline preset of configs/pipelines/, or the user's): its section of that file
+// holds the stage's own options, under their long names.
 //
 // Before anything runs, every stage of the range is asked `--status` with that config: this
 // checks its options (exit 2 names the bad key) and says whether its last successful run still
@@ -29,7 +30,7 @@ struct RunOptions {
   std::vector<std::string> calibration;
   std::string gt;                  // a ground-truth mesh: the run ends with benthic-eval
   std::string from = "init";       // the first stage to consider
-  std::string until = "auto";      // the last stage to run; auto: eval with --gt, else texture
+  std::string until = "auto";      // the last stage to run (then eval, with gt); auto: texture
 
   void Register(OptionRegistry& registry);
   void Check() const;
