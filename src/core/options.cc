@@ -96,7 +96,7 @@ std::string ValueProblem(const OptionSpec& spec) {
 const std::vector<std::string>& ConfigSectionNames() {
   static const std::vector<std::string> names = {
       "init", "colour", "features", "match", "sfm",  "mvs",        "mesh",
-      "texture", "eval", "eval-table", "synth", "run"};
+      "texture", "eval", "eval-table", "synth", "run", "report"};
   return names;
 }
 

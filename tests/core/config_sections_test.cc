@@ -195,7 +195,7 @@ TEST(ConfigSections, TheToolsOwnStageIsASectionEvenWhenNotAPipelineStage) {
 
 TEST(ConfigSectionNames, HoldsEveryStage) {
   for (const char* stage : {"init", "colour", "features", "match", "sfm", "eval", "synth", "mvs",
-                            "mesh", "texture", "run"}) {
+                            "mesh", "texture", "run", "report"}) {
     const auto& names = ConfigSectionNames();
     EXPECT_NE(std::find(names.begin(), names.end(), stage), names.end()) << stage;
   }
