@@ -37,10 +37,35 @@ int RunBatchCommand(int argc, char** argv) {
   return tool_code != 0 ? tool_code : code;
 }
 
+// benthic-run report: the project's report written again (benthic-report beside benthic-run).
+struct NoOptions {
+  void Register(benthic::OptionRegistry&) {}
+};
+
+int RunReportCommand(int argc, char** argv) {
+  NoOptions options;
+  const benthic::ToolInfo info{
+      "benthic-run report", "run",
+      "Writes <project>/report/index.html, the survey report (one self-contained page: the "
+      "survey, the stages' runs, the trajectory, coverage, reprojection errors, thumbnails, the "
+      "dense and mesh figures, a view of the mesh, the ground-truth errors), from what the "
+      "project holds now; a section whose input does not exist yet says so. Every benthic-run "
+      "writes it at its end too.\n"
+      "  benthic-run report --project P"};
+  int code = 0;
+  const int tool_code = benthic::RunTool(argc, argv, info, options, [&](benthic::ToolContext& context) {
+    const benthic::StageOutcome o = benthic::WriteProjectReport(context, /*force=*/true);
+    code = o.outcome == "success" ? 0 : o.outcome == "bad-input" ? benthic::kExitBadInput
+                                                                 : benthic::kExitFailure;
+  });
+  return tool_code != 0 ? tool_code : code;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   if (argc > 1 && std::strcmp(argv[1], "batch") == 0) return RunBatchCommand(argc - 1, argv + 1);
+  if (argc > 1 && std::strcmp(argv[1], "report") == 0) return RunReportCommand(argc - 1, argv + 1);
   benthic::RunOptions options;
   const benthic::ToolInfo info{
       "benthic-run", "run",
@@ -50,9 +75,12 @@ int main(int argc, char** argv) {
           "configs/pipelines/, e.g. stereo.yaml, mono.yaml, fast.yaml: one section of options per "
           "stage). A stage whose last run had the same options and inputs is skipped; a changed "
           "option reruns that stage and the ones after it; a killed run, rerun, resumes. Logs go to "
-          "<project>/logs/.\n"
+          "<project>/logs/, the survey report (after the stages, whether they worked or not) to "
+          "<project>/report/index.html.\n"
           "  benthic-run --project P --left L --right R --calibration C [--config FILE] "
-          "[--gt MESH] [--from STAGE] [--until STAGE]"};
+          "[--gt MESH] [--from STAGE] [--until STAGE]\n"
+          "  benthic-run batch dives.yaml [--config FILE]\n"
+          "  benthic-run report --project P"};
   int code = 0;
   const int tool_code = benthic::RunTool(argc, argv, info, options, [&](benthic::ToolContext& context) {
     const benthic::RunSummary s = benthic::RunPipeline(options, context);

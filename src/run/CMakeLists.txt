@@ -1,4 +1,5 @@
 benthic_module(run
-  SOURCES batch.cc run_options.cc run_pipeline.cc stage_process.cc stages.cc subprocess.cc
+  SOURCES batch.cc report_step.cc run_options.cc run_pipeline.cc run_summary.cc stage_process.cc
+          stages.cc subprocess.cc
   PUBLIC_DEPS benthic::core
   PRIVATE_DEPS benthic::geometry nlohmann_json::nlohmann_json yaml-cpp)

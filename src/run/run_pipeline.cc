@@ -76,6 +76,7 @@ std::vector<PlannedStage> Plan(const RunOptions& options, const ToolContext& con
                      "); build it, or end the run before it with --until");
     }
   }
+  CheckReport(context.common);
   for (const std::string& stage : range) {
     PlannedStage p{stage, StageExecutable(tools, stage),
                    StageArguments(stage, options, context.common), {}};
@@ -97,6 +98,15 @@ std::vector<std::string> RunArguments(const PlannedStage& stage, bool force) {
   std::vector<std::string> args = stage.arguments;
   if (force || stage.name == "eval") args.push_back("--force");
   return args;
+}
+
+// The report's outcome as the summary's last entry: a report that fails fails the run (exit 1,
+// or 2 for bad input) unless a stage failed first.
+void AddReport(RunSummary& summary, const StageOutcome& report) {
+  summary.stages.push_back(report);
+  if (!summary.ok || report.outcome == "success" || report.outcome == "skipped") return;
+  summary.ok = false;
+  summary.exit_code = report.outcome == "bad-input" ? kExitBadInput : kExitFailure;
 }
 
 }  // namespace
@@ -145,6 +155,13 @@ RunSummary RunPipeline(const RunOptions& options, const ToolContext& context) {
   }
   for (std::size_t i = summary.stages.size(); i < plan.size(); ++i) {
     summary.stages.push_back({plan[i].name, "not-run", "a stage before it failed", 0});
+  }
+  // A run that skipped every stage leaves the last one's summary (and so the report) as it was.
+  if (upstream_ran) WriteFileAtomic(RunSummaryPath(project), RunSummaryJson(summary));
+  if (ProjectExists(project)) {
+    AddReport(summary, WriteProjectReport(context, context.common.force));
+  } else {  // init failed on a new project
+    summary.stages.push_back({"report", "not-run", "there is no project to report on", 0});
   }
   return summary;
 }

@@ -80,7 +80,8 @@ StatusAnswer AskStatus(const std::string& executable, const std::string& stage,
                        const std::vector<std::string>& arguments) {
   std::vector<std::string> argv{executable};
   argv.insert(argv.end(), arguments.begin(), arguments.end());
-  argv.push_back(stage == "eval" ? "--dump-config" : "--status");
+  const bool keeps_no_record = stage == "eval" || stage == "report";
+  argv.push_back(keeps_no_record ? "--dump-config" : "--status");
   std::string out;
   std::string last_error;
   const ProcessResult result = RunProcess(
@@ -94,7 +95,7 @@ StatusAnswer AskStatus(const std::string& executable, const std::string& stage,
     throw std::runtime_error(executable + " --status failed (exit " +
                              std::to_string(result.exit_code) + "): " + last_error);
   }
-  if (stage == "eval") return {};  // its options are good; EvalStatus says the rest
+  if (keeps_no_record) return {};  // its options are good; EvalStatus says the rest
   try {
     const nlohmann::json j = nlohmann::json::parse(out);
     return {{j.at("up_to_date").get<bool>(), j.at("resumable").get<bool>(),

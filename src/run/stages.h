@@ -26,7 +26,7 @@ struct StatusAnswer {
   std::string error;  // the stage refused its options (exit 2): its message; "" otherwise
 };
 
-// Runs the stage with --status (eval, which keeps no record in the project, with
+// Runs the stage with --status (eval and report, which keep no record in the project, with
 // --dump-config): `error` is its message when it refuses its options, and `status` what it
 // says of its last run (eval's: EvalStatus).
 StatusAnswer AskStatus(const std::string& executable, const std::string& stage,
@@ -41,5 +41,10 @@ StageStatus EvalStatus(const std::string& project, const std::string& key);
 std::string EvalKey(const std::vector<std::string>& arguments, const RunOptions& options,
                     const CommonOptions& common);
 std::string EvalRecordPath(const std::string& project);
+
+// Before anything runs: BadInput when benthic-report is not installed beside benthic-run, or
+// refuses the options of the config's `report` section (asked with --dump-config, only when
+// the config has that section).
+void CheckReport(const CommonOptions& common);
 
 }  // namespace benthic::run_detail

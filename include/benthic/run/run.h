@@ -14,6 +14,7 @@
 // --force); any other stage reruns with --force, as do all the stages after a stage that ran.
 // Each stage's stderr goes to <project>/logs/<stage>.log (appended, one header per run) and to
 // this process's log; its progress (JSON lines on its stdout) is shown under the run's own.
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -54,7 +55,32 @@ const std::vector<std::string>& PipelineStageNames();
 // Runs the pipeline on `options` in context.common.project with context.common.config.
 // BadInput (nothing run) when a stage's options are wrong or a stage of the range is not
 // installed; a stage that fails ends the run: its outcome and exit code are in the summary.
+// After the stages (whether they worked or not) it writes logs/run.json (unless every stage
+// was skipped) and the report (WriteProjectReport), whose outcome is the summary's last entry
+// (stage "report").
 RunSummary RunPipeline(const RunOptions& options, const ToolContext& context);
+
+// The outcomes of the last benthic-run that ran a stage in a project, <project>/logs/run.json,
+// for the report:
+//   {"format": "benthic-run-summary", "version": 1, "ok": true, "exit_code": 0,
+//    "stages": [{"stage": "init", "outcome": "skipped", "reason": "...", "seconds": 0.0}, ...]}
+// written atomically. It holds no time stamp, so that two runs that did the same thing write
+// the same bytes.
+std::string RunSummaryPath(const std::string& project);
+std::string RunSummaryJson(const RunSummary& summary);
+// The summary in `path`; nullopt when the file does not exist; BadInput naming it when it is
+// malformed, of another format or of a newer version.
+std::optional<RunSummary> ReadRunSummary(const std::string& path);
+
+// The survey report, <project>/report/index.html, written by benthic-report (an executable
+// beside benthic-run, the one that links the image module, so that benthic-run itself starts
+// in milliseconds): run as a process like a stage, with the common options and the config
+// file, its log in logs/report.log. Unless `force`, it is skipped when nothing it reads has
+// changed since the report the last run wrote (the key in report/benthic-run.key: the stamps
+// of the database and of every product the report shows, the bytes of logs/run.json and of
+// the config, the benthic version). The outcome's stage is "report": skipped, success, failed
+// or bad-input.
+StageOutcome WriteProjectReport(const ToolContext& context, bool force);
 
 }  // namespace benthic
 
