@@ -33,6 +33,7 @@ include(matching/tests.cmake OPTIONAL)
 include(sfm/tests.cmake OPTIONAL)
 include(mvs/tests.cmake OPTIONAL)
 include(eval/tests.cmake OPTIONAL)
+include(report/tests.cmake OPTIONAL)
 include(e2e/tests.cmake OPTIONAL)
 
 # The module layering of docs/architecture.md, checked on every #include (tests/layering/).

@@ -15,7 +15,10 @@ benthic_tool(benthic-sfm DEPS benthic::sfm)
 benthic_tool(benthic-mvs DEPS benthic::mvs)
 benthic_tool(benthic-eval DEPS benthic::eval)
 benthic_tool(benthic-run DEPS benthic::run)
+benthic_tool(benthic-report DEPS benthic::report)
+# benthic-run starts benthic-report beside it at the end of every run.
+add_dependencies(benthic-run benthic-report)
 
 # Every executable, for tools/demo.sh (which needs no tests).
 add_custom_target(benthic-tools DEPENDS benthic-init benthic-synth benthic-colour benthic-features
-                  benthic-match benthic-sfm benthic-mvs benthic-eval benthic-run)
+                  benthic-match benthic-sfm benthic-mvs benthic-eval benthic-run benthic-report)
