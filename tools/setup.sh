@@ -18,6 +18,8 @@ packages=(
   python3-imath
   # the real COLMAP client (CPU build), used by tests and benchmarks as a peer
   colmap
+  # a real browser: tests/e2e/run_cli_test.cc loads benthic-run's report in headless Chromium
+  chromium
 )
 
 if [[ "${1:-}" == "--print" ]]; then

@@ -1,15 +1,18 @@
 // benthic-run on a small synthetic survey, as a user runs it: the stages in order with their
-// logs, a second run that skips every stage, a changed option that reruns its stage and the
-// ones after it, a killed run that resumes, a batch that goes on past a broken dive, and bad
-// input refused before anything runs.
+// logs and the report, a second run that skips every stage, a changed option that reruns its
+// stage and the ones after it, the report in a real browser, a killed run that resumes, a batch
+// that goes on past a broken dive, and bad input refused before anything runs.
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
+#include <regex>
 #include <sstream>
 #include <string>
 
 #include "benthic/core/project.h"
+#include "benthic/report/report.h"
 #include "testing/testing.h"
 
 namespace fs = std::filesystem;
@@ -54,6 +57,17 @@ class RunCli : public ::testing::Test {
            Quote(config) + " --until " + until + " " + extra;
   }
 
+  // The suite's project, made by benthic-run --until mvs when a test first needs it; `first`
+  // gets that run's stderr.
+  static std::string MvsProject(std::string* first = nullptr) {
+    static CommandResult made;
+    const std::string p = *dir_ / "mvs";
+    if (made.exit_code < 0) made = RunCommand(Run(p, "mvs"));
+    EXPECT_EQ(made.exit_code, 0) << made.err;
+    if (first) *first = made.err;
+    return p;
+  }
+
   static ScratchDir* dir_;
   static std::string survey_, config_;
   ScratchDir scratch_;
@@ -62,9 +76,12 @@ ScratchDir* RunCli::dir_ = nullptr;
 std::string RunCli::survey_, RunCli::config_;
 
 TEST_F(RunCli, RunsTheStagesThenSkipsThemAndRerunsFromAChangedOption) {
-  const std::string p = scratch_ / "p";
-  CommandResult r = RunCommand(Run(p, "mvs"));
-  ASSERT_EQ(r.exit_code, 0) << r.err;
+  CommandResult r;
+  const std::string p = MvsProject(&r.err);
+  ASSERT_FALSE(HasFailure());
+  EXPECT_NE(r.err.find("run: the report is " + (fs::absolute(p) / "report/index.html").string()),
+            std::string::npos) << r.err;
+  EXPECT_TRUE(fs::is_regular_file(p + "/report/index.html"));
   for (const char* stage : {"init", "colour", "features", "match", "sfm", "mvs"}) {
     EXPECT_NE(r.err.find(std::string("run: ") + stage + " runs"), std::string::npos) << stage;
     const std::string log = ReadTextFile(p + "/logs/" + stage + ".log");
@@ -84,6 +101,7 @@ TEST_F(RunCli, RunsTheStagesThenSkipsThemAndRerunsFromAChangedOption) {
   }
   EXPECT_EQ(StageRuns(p), runs);
   EXPECT_TRUE(Bytes(p + "/dense/fused.ply") == fused);
+  EXPECT_NE(r.err.find("run: report skipped: up to date"), std::string::npos) << r.err;
 
   // A changed sfm option: init to match are skipped, sfm and mvs run again.
   const std::string changed = scratch_ / "changed.yaml";
@@ -97,6 +115,107 @@ TEST_F(RunCli, RunsTheStagesThenSkipsThemAndRerunsFromAChangedOption) {
   EXPECT_NE(r.err.find("its options differ"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("run: mvs runs"), std::string::npos) << r.err;
   EXPECT_EQ(StageRuns(p), runs + 2);
+}
+
+// Headless Chromium, or "" when it is not installed.
+std::string Chromium() {
+  const CommandResult r = RunCommand("command -v chromium");
+  return r.exit_code == 0 ? r.out.substr(0, r.out.find('\n')) : "";
+}
+
+// The values of every src and href attribute in `html`.
+std::vector<std::string> Links(const std::string& html) {
+  static const std::regex attribute(R"re(\b(src|href)\s*=\s*"([^"]*)")re", std::regex::icase);
+  std::vector<std::string> links;
+  for (auto it = std::sregex_iterator(html.begin(), html.end(), attribute);
+       it != std::sregex_iterator(); ++it) {
+    links.push_back((*it)[2]);
+  }
+  return links;
+}
+
+// The remote URLs that the page itself asked for in Chromium's net log: requests whose network
+// isolation key is the page's (file://), as opposed to the browser's own background requests.
+std::vector<std::string> PageRequests(const std::string& net_log) {
+  const nlohmann::json log = nlohmann::json::parse(ReadTextFile(net_log), nullptr, false);
+  EXPECT_TRUE(log.is_object() && log.contains("events")) << net_log << " is not a net log";
+  std::vector<std::string> urls;
+  if (!log.is_object()) return urls;
+  for (const nlohmann::json& e : log.value("events", nlohmann::json::array())) {
+    const nlohmann::json params = e.value("params", nlohmann::json::object());
+    const std::string url = params.value("url", "");
+    if (params.value("network_isolation_key", "").find("file://") != std::string::npos &&
+        url.rfind("file:", 0) != 0 && url.rfind("data:", 0) != 0) {
+      urls.push_back(url);
+    }
+  }
+  return urls;
+}
+
+// The report of the suite's project, with a ground-truth evaluation of its dense cloud in
+// P/eval and benthic-synth's ground-truth mesh as a stand-in for P/mesh/mesh.ply (until
+// benthic-mesh lands; it is in the ground truth's frame, not the model's, so it is seen from
+// below), loaded by headless Chromium: every section, image and plot is there, every image
+// loaded, and the page asks for nothing remote.
+TEST_F(RunCli, ReportOpensInHeadlessChromiumWithEverySection) {
+  const std::string chromium = Chromium();
+  if (chromium.empty()) GTEST_SKIP() << "chromium is not installed (tools/setup.sh installs it)";
+  const std::string built = MvsProject();
+  ASSERT_FALSE(HasFailure());
+  // A copy of what the report reads, so that the suite's project stays as benthic-run left it.
+  const std::string p = scratch_ / "p";
+  for (const char* part : {"database.db", "sparse", "dense/fused.ply", "dense/fused.ply.vis",
+                           "images", "logs"}) {
+    fs::create_directories(fs::path(p + "/" + part).parent_path());
+    fs::copy(built + "/" + part, p + "/" + part, fs::copy_options::recursive);
+  }
+  fs::create_directories(p + "/mesh");
+  fs::create_symlink(survey_ + "/gt/mesh.ply", p + "/mesh/mesh.ply");
+  CommandResult r = RunCommand(
+      Quote(Tool("benthic-eval")) + " --progress none --model " + Quote(p + "/dense/fused.ply") +
+      " --gt " + Quote(survey_ + "/gt/mesh.ply") + " --out " + Quote(p + "/eval") +
+      " --init poses --model-poses " + Quote(p + "/sparse/images.txt") + " --icp=false");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  r = RunCommand(Quote(Tool("benthic-run")) + " report --progress none --project " + Quote(p));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string page = (fs::absolute(p) / "report/index.html").string();
+  EXPECT_NE(r.err.find("run: the report is " + page), std::string::npos) << r.err;
+
+  const std::string net_log = scratch_ / "net.json";
+  r = RunCommand("timeout 120 " + Quote(chromium) + " --headless --disable-gpu --no-sandbox "
+                 "--no-first-run --disable-background-networking --user-data-dir=" +
+                 Quote(scratch_ / "chromium") + " --virtual-time-budget=10000 --log-net-log=" +
+                 Quote(net_log) + " --dump-dom " + Quote("file://" + page));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string& dom = r.out;
+  for (const std::string& id : ReportSectionIds()) {
+    EXPECT_NE(dom.find("<section id=\"" + id + "\">"), std::string::npos) << id;
+  }
+  for (const char* figure : {"trajectory-plot", "reprojection-histogram", "eval-histogram"}) {
+    const std::size_t at = dom.find(std::string("<figure id=\"") + figure + "\">");
+    ASSERT_NE(at, std::string::npos) << figure;
+    EXPECT_EQ(dom.find("<svg", at), dom.find('>', at) + 1) << figure << ": no inline SVG";
+  }
+  // The coverage map, six thumbnails (first, middle, last: original and corrected), the mesh
+  // view and the heat map, each loaded (the page's script marks it) from a file in report/.
+  std::size_t images = 0;
+  static const std::regex img(R"re(<img src="([^"]+)"[^>]*data-state="(\w+)")re");
+  for (auto it = std::sregex_iterator(dom.begin(), dom.end(), img); it != std::sregex_iterator();
+       ++it, ++images) {
+    EXPECT_EQ((*it)[2], "loaded") << (*it)[1];
+    EXPECT_TRUE(fs::is_regular_file(p + "/report/" + (*it)[1].str())) << (*it)[1];
+  }
+  EXPECT_EQ(images, 9u) << dom;
+  for (const char* file : {"coverage.png", "mesh-view.png", "eval-heatmap.png",
+                           "thumbs/frame-0-colour.png", "thumbs/frame-7-original.png"}) {
+    EXPECT_NE(dom.find(std::string("src=\"") + file + "\""), std::string::npos) << file;
+  }
+  EXPECT_EQ(dom.find(".png did not load"), std::string::npos) << "an image did not load";
+  for (const std::string& link : Links(dom)) {
+    EXPECT_FALSE(link.rfind("http:", 0) == 0 || link.rfind("https:", 0) == 0 ||
+                 link.rfind("//", 0) == 0) << "a remote resource: " << link;
+  }
+  EXPECT_TRUE(PageRequests(net_log).empty()) << PageRequests(net_log).front();
 }
 
 TEST_F(RunCli, KilledRunResumesAndFinishes) {

@@ -22,6 +22,6 @@ add_dependencies(test_e2e_sfm_cli benthic-synth benthic-init benthic-colour bent
 benthic_test(e2e mvs_cli DEPS benthic::mvs benthic::image benthic::geometry nlohmann_json::nlohmann_json)
 add_dependencies(test_e2e_mvs_cli benthic-synth benthic-init benthic-colour benthic-features
                  benthic-match benthic-sfm benthic-mvs benthic-eval)
-benthic_test(e2e run_cli DEPS benthic::core)
-add_dependencies(test_e2e_run_cli benthic-run benthic-synth benthic-init benthic-colour
-                 benthic-features benthic-match benthic-sfm benthic-mvs benthic-eval)
+benthic_test(e2e run_cli DEPS benthic::core benthic::report nlohmann_json::nlohmann_json)
+add_dependencies(test_e2e_run_cli benthic-run benthic-report benthic-synth benthic-init
+                 benthic-colour benthic-features benthic-match benthic-sfm benthic-mvs benthic-eval)
