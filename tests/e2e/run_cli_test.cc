@@ -276,7 +276,8 @@ TEST_F(RunCli, BadInputIsRefusedBeforeAnythingRuns) {
            {"sfm:\n  max-error: -1\n", "", "max-error"},
            {"mvs:\n  no-such-option: 1\n", "", "unknown key 'no-such-option' in section 'mvs'"},
            {"", "--from sfm --until colour", "--from sfm comes after --until colour"},
-           {"", "--until eval", "--until eval needs --gt"}}) {
+           {"", "--until eval", "--until eval needs --gt"},
+           {"report:\n  map-size: 10\n", "", "benthic-report refuses its options"}}) {
     const std::string config = scratch_ / "c.yaml";
     WriteTextFile(config, c.config);
     const CommandResult r = RunCommand(Run(p, "mvs", c.extra, config) + " " + c.extra);
@@ -299,6 +300,11 @@ TEST_F(RunCli, BadInputIsRefusedBeforeAnythingRuns) {
   EXPECT_EQ(bad_batch.exit_code, 2) << bad_batch.err;
   EXPECT_NE(bad_batch.err.find("bad.yaml:3: unknown key 'lefty'"), std::string::npos)
       << bad_batch.err;
+  const CommandResult no_project = RunCommand(Quote(Tool("benthic-run")) +
+                                              " report --progress none --project " + Quote(p));
+  EXPECT_EQ(no_project.exit_code, 2) << no_project.err;
+  EXPECT_NE(no_project.err.find("there is no project in " + p), std::string::npos) << no_project.err;
+  EXPECT_FALSE(fs::exists(p));
 }
 
 }  // namespace
