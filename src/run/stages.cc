@@ -12,6 +12,7 @@
 #include "benthic/matching/matching.h"
 #include "benthic/mvs/mvs.h"
 #include "benthic/sfm/sfm.h"
+#include "subprocess.h"
 
 namespace benthic::run_detail {
 namespace fs = std::filesystem;
@@ -114,6 +115,26 @@ StatusAnswer AskStatus(const std::string& stage, const std::vector<std::string>&
 }  // namespace benthic::run_detail
 
 namespace benthic::run_detail {
+
+std::string OptionsErrorOf(const std::string& executable,
+                           const std::vector<std::string>& arguments) {
+  std::vector<std::string> argv{executable};
+  argv.insert(argv.end(), arguments.begin(), arguments.end());
+  argv.push_back("--dump-config");
+  std::string last_error;
+  const ProcessResult result = RunProcess(
+      argv, [](const std::string&) {},
+      [&](const std::string& line) {
+        if (!line.empty()) last_error = line;
+      });
+  if (!result.started) throw BadInput(executable + " cannot be executed");
+  if (result.exit_code == kExitBadInput) return last_error;
+  if (result.exit_code != 0) {
+    throw std::runtime_error(executable + " --dump-config failed (exit " +
+                             std::to_string(result.exit_code) + "): " + last_error);
+  }
+  return "";
+}
 
 StageStatus EvalStatus(const std::string& project, const std::string& key) {
   std::ifstream in(EvalRecordPath(project));

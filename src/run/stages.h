@@ -31,6 +31,11 @@ struct StatusAnswer {
 // would exit 2 for), else `status`; eval keeps no record (EvalStatus says the rest).
 StatusAnswer AskStatus(const std::string& stage, const std::vector<std::string>& arguments);
 
+// For a program benthic-run does not link (benthic-report): its message when it refuses
+// `arguments` (run with --dump-config, exit 2), "" when it takes them.
+std::string OptionsErrorOf(const std::string& executable,
+                           const std::vector<std::string>& arguments);
+
 // eval is up to date when <project>/eval/ holds metrics.json and the key benthic-run wrote
 // after the last successful eval is `key`.
 StageStatus EvalStatus(const std::string& project, const std::string& key);
@@ -40,5 +45,10 @@ StageStatus EvalStatus(const std::string& project, const std::string& key);
 std::string EvalKey(const std::vector<std::string>& arguments, const RunOptions& options,
                     const CommonOptions& common);
 std::string EvalRecordPath(const std::string& project);
+
+// Before anything runs: BadInput when benthic-report is not installed beside benthic-run, or
+// refuses the options of the config's `report` section (asked with --dump-config, only when
+// the config has that section).
+void CheckReport(const CommonOptions& common);
 
 }  // namespace benthic::run_detail
