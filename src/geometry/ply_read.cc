@@ -205,6 +205,19 @@ PlyData ReadPly(const std::string& path) {
   return ply;
 }
 
+PlyData ReadPlyHeader(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw BadInput(path + ": cannot be read (missing or not readable)");
+  std::string header, line;
+  while (std::getline(in, line)) {
+    header += line + '\n';
+    if (line.rfind("end_header", 0) == 0 || header.size() > (1u << 20)) break;
+  }
+  PlyData ply;
+  ParseHeader(header, path, ply);
+  return ply;
+}
+
 bool LooksLikePly(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   char magic[3] = {};

@@ -70,6 +70,20 @@ INSTANTIATE_TEST_SUITE_P(Ply, PlyFormats,
                          ::testing::Values(PlyFormat::kAscii, PlyFormat::kBinaryLittleEndian,
                                            PlyFormat::kBinaryBigEndian));
 
+TEST(Ply, TheHeaderAloneHasTheElementsAndCommentsWithoutValues) {
+  ScratchDir dir;
+  WritePly(dir / "t.ply", EveryType(PlyFormat::kBinaryLittleEndian));
+  const PlyData header = ReadPlyHeader(dir / "t.ply");
+  EXPECT_EQ(header.comments, (std::vector<std::string>{"made by a test", "second line"}));
+  ASSERT_EQ(header.elements.size(), 1u);
+  EXPECT_EQ(header.elements[0].count, 2u);
+  ASSERT_EQ(header.elements[0].properties.size(), 9u);
+  EXPECT_TRUE(header.elements[0].properties[0].values.empty());
+  WriteTextFile(dir / "bad.ply", "ply\nformat ascii 1.0\nelement vertex 1\n");
+  EXPECT_THAT(BadInputMessage([&] { ReadPlyHeader(dir / "bad.ply"); }),
+              HasSubstr(dir / "bad.ply: the PLY header has no end_header"));
+}
+
 TEST(Ply, BigEndianBytesAreWhatTheHeaderSays) {
   ScratchDir dir;
   PlyData ply;

@@ -72,6 +72,10 @@ PlyData ReadPly(const std::string& path);
 // not match its element's count. BadInput naming the file when it cannot be written.
 void WritePly(const std::string& path, const PlyData& data);
 
+// Reads the header only (elements with their counts and properties, no values; comments):
+// cheap on a large file. BadInput naming the file as ReadPly, for the header's faults.
+PlyData ReadPlyHeader(const std::string& path);
+
 // True when the file starts with the "ply" magic (it may still be malformed).
 bool LooksLikePly(const std::string& path);
 
