@@ -1,0 +1,38 @@
+#pragma once
+// Screened Poisson surface reconstruction (Kazhdan and Hoppe 2013) through Open3D's
+// TriangleMesh::CreateFromPointCloudPoisson, which runs Kazhdan's own code; Open3D's headers stay
+// in poisson.cc. The result is watertight (an open seabed comes back closed into a blob), so it
+// is trimmed afterwards (trim.h) with the densities returned here.
+//
+// Open3D 0.16 does not expose Kazhdan's point weight (the screening term's strength): it is
+// fixed at 2, Kazhdan's default (twice the B-spline degree).
+#include <vector>
+
+#include "benthic/core/progress.h"
+#include "benthic/geometry/point_cloud.h"
+#include "benthic/geometry/triangle_mesh.h"
+
+namespace benthic {
+
+struct PoissonOptions {
+  int depth = 0;         // octree depth; 0: the depth whose finest cells match the samples' scale
+  double scale = 1.1;    // the reconstruction cube's size over the samples' bounding cube
+  bool linear_fit = false;  // place vertices by linear interpolation of the implicit function
+};
+
+struct PoissonSurface {
+  TriangleMesh mesh;              // vertices and faces (no attributes)
+  std::vector<double> densities;  // per vertex: Kazhdan's sample density estimate there
+  int depth = 0;                  // the octree depth used
+};
+
+// The depth whose finest cells are no larger than the median sample scale, over the cube
+// `scale` times the cloud's largest extent (clamped to 5..14). `cloud` must have scales.
+int AutomaticPoissonDepth(const PointCloud& cloud, double scale);
+
+// `cloud` must have normals (InternalError otherwise: ReadMeshInput checks them) and, when
+// options.depth is 0, scales. `threads` 0: all cores.
+PoissonSurface ReconstructPoisson(const PointCloud& cloud, const PoissonOptions& options,
+                                  int threads, ProgressSink& progress = NoProgress());
+
+}  // namespace benthic
