@@ -28,5 +28,5 @@ target_link_libraries(bench_patchmatch PRIVATE benthic::mvs benthic::model benth
 benthic_warnings(bench_patchmatch)
 
 add_executable(bench_mesh mesh/bench_mesh.cc)
-target_link_libraries(bench_mesh PRIVATE benthic::mesh benthic::geometry)
+target_link_libraries(bench_mesh PRIVATE benthic::mesh benthic::eval benthic::geometry)
 benthic_warnings(bench_mesh)

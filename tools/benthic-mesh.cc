@@ -23,7 +23,7 @@ int main(int argc, char** argv) {
       spdlog::info("mesh: {} is up to date (same options and cloud); --force redoes it", s.output);
       return;
     }
-    spdlog::info("mesh ({}): {} points -> {} vertices, {} faces in {}", s.method, s.points,
-                 s.vertices, s.faces, s.output);
+    spdlog::info("mesh: {}", s.message);
+    spdlog::info("mesh: wrote {}", s.output);
   });
 }

@@ -6,8 +6,9 @@
 # with exact ground truth, benthic-init makes a project of it, benthic-colour corrects its
 # colours, benthic-features and benthic-match find and match features, benthic-sfm builds a
 # metric sparse model with the stereo rig, benthic-mvs makes dense depth maps and fuses them into
-# an oriented cloud, and benthic-eval measures the sparse points and the dense cloud against the
-# ground-truth mesh with the scale held (the model is metric). The real colmap program then reads
+# an oriented cloud, benthic-mesh meshes it (screened Poisson, trimmed and cleaned), and
+# benthic-eval measures the sparse points, the dense cloud and the mesh against the ground-truth
+# mesh with the scale held (the model is metric). The real colmap program then reads
 # benthic's model (model_analyzer), showing that COLMAP reads our format.
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -66,6 +67,17 @@ echo "   of the surface the survey's cameras saw)"
   --gt-visible --label "benthic-mvs stereo"
 cat "$out/eval-mvs/table.md"
 
+echo
+echo "== benthic-mesh: screened Poisson on the dense cloud, trimmed to the points and cleaned (mesh/)"
+"$bin/benthic-mesh" --project "$project" --force
+
+echo
+echo "== benthic-eval: the mesh against the ground-truth mesh"
+"$bin/benthic-eval" --model "$project/mesh/mesh.ply" --gt "$survey/gt/mesh.ply" \
+  --out "$out/eval-mesh" --force --init poses --model-poses "$project/dense/sparse/images.txt" \
+  --gt-visible --label "benthic-mesh poisson"
+cat "$out/eval-mesh/table.md"
+
 if command -v colmap >/dev/null; then
   echo
   echo "== colmap model_analyzer on benthic's model (COLMAP reads our format)"
@@ -96,7 +108,9 @@ Results:
   database          $db  (COLMAP 3.8 schema + benthic's rig, frames, stage_runs)
   sparse model      $sparse/  (COLMAP text model + rig.txt + statistics.json: docs/sfm.md)
   dense cloud       $project/dense/fused.ply  (COLMAP's dense workspace layout: docs/mvs.md)
-  evaluation        $out/eval-sfm, $out/eval-mvs  (metrics.json, table.md, errors.ply,
+  mesh              $project/mesh/mesh.ply  (binary PLY, metres, normals, colours, confidence:
+                    docs/mesh.md)
+  evaluation        $out/eval-sfm, $out/eval-mvs, $out/eval-mesh  (metrics.json, table.md, errors.ply,
                     histogram.svg, heatmap.png)
 Look inside:        sqlite3 $db '.tables'
 TXT

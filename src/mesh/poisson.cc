@@ -12,17 +12,30 @@
 
 namespace benthic {
 
-int AutomaticPoissonDepth(const PointCloud& cloud, double scale) {
-  Ensure(cloud.HasScales() && cloud.size() > 0, "poisson: an automatic depth needs scales");
+namespace {
+
+// The reconstruction cube's side: `scale` times the cloud's largest extent (as Open3D sets it).
+double CubeSize(const PointCloud& cloud, double scale) {
   Eigen::Vector3d lo = cloud.positions.front(), hi = lo;
   for (const Eigen::Vector3d& p : cloud.positions) {
     lo = lo.cwiseMin(p);
     hi = hi.cwiseMax(p);
   }
+  return scale * (hi - lo).maxCoeff();
+}
+
+}  // namespace
+
+double PoissonCellSize(const PointCloud& cloud, double scale, int depth) {
+  return cloud.size() == 0 ? 0.0 : CubeSize(cloud, scale) / std::ldexp(1.0, depth);
+}
+
+int AutomaticPoissonDepth(const PointCloud& cloud, double scale) {
+  Ensure(cloud.HasScales() && cloud.size() > 0, "poisson: an automatic depth needs scales");
   std::vector<float> scales = cloud.scales;
   std::nth_element(scales.begin(), scales.begin() + scales.size() / 2, scales.end());
   const double cell = std::max<double>(scales[scales.size() / 2], 1e-9);
-  const double cube = scale * std::max((hi - lo).maxCoeff(), cell);
+  const double cube = std::max(CubeSize(cloud, scale), cell);
   return std::clamp(static_cast<int>(std::ceil(std::log2(cube / cell))), 5, 14);
 }
 
@@ -31,6 +44,7 @@ PoissonSurface ReconstructPoisson(const PointCloud& cloud, const PoissonOptions&
   Ensure(cloud.HasNormals(), "poisson: the cloud has no normals");
   PoissonSurface out;
   out.depth = options.depth > 0 ? options.depth : AutomaticPoissonDepth(cloud, options.scale);
+  out.cell = PoissonCellSize(cloud, options.scale, out.depth);
   Progress step(progress, "mesh", "screened Poisson (depth " + std::to_string(out.depth) + ")", 1);
   open3d::geometry::PointCloud points;
   points.points_ = cloud.positions;

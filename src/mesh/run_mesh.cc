@@ -61,7 +61,8 @@ TriangleMesh Surface(const MeshOptions& o, const ToolContext& tool, PointCloud& 
   s.poisson_depth = surface.depth;
   s.surface_vertices = surface.mesh.vertices.size();
   s.surface_faces = surface.mesh.faces.size();
-  s.trim = TrimToSamples(surface.mesh, surface.densities, cloud, index, o.trim, tool.progress);
+  s.trim = TrimToSamples(surface.mesh, surface.densities, cloud, index, o.trim, surface.cell,
+                         tool.progress);
   return std::move(surface.mesh);
 }
 
@@ -106,6 +107,7 @@ MeshSummary RunMesh(const MeshOptions& o, const ToolContext& tool) {
   }
   const std::string hint = o.points.empty() ? "run benthic-mvs first, or give --points FILE" : "";
   if (!fs::is_regular_file(s.input)) ReadMeshInput(s.input, hint);  // names what is missing
+  if (fs::is_directory(dir)) RemoveStaleTemporaries(s.output);  // a killed run's partial file
   const std::string digest = MeshInputsDigest(project, o);
   if (!tool.common.force && UpToDate(project, tool, digest, s.output)) {
     s.up_to_date = true;
@@ -130,7 +132,8 @@ MeshSummary RunMesh(const MeshOptions& o, const ToolContext& tool) {
     s.vertices = mesh.vertices.size();
     s.faces = mesh.faces.size();
     WriteMeshPly(s.output, mesh, {"benthic-mesh " + o.method + " of " + s.input, RunComment(run)});
-    return Message(s);
+    s.message = Message(s);
+    return s.message;
   });
   return s;
 }

@@ -21,7 +21,7 @@ double Median(std::vector<double> values) {
 
 TrimStats TrimToSamples(TriangleMesh& mesh, const std::vector<double>& densities,
                         const PointCloud& cloud, const SampleIndex& index,
-                        const TrimOptions& options, ProgressSink& progress) {
+                        const TrimOptions& options, double min_scale, ProgressSink& progress) {
   Ensure(densities.size() == mesh.vertices.size(), "trim: one density per vertex");
   Ensure(cloud.HasScales() && index.size() == cloud.size(), "trim: an indexed cloud with scales");
   const std::size_t n = mesh.vertices.size();
@@ -36,7 +36,8 @@ TrimStats TrimToSamples(TriangleMesh& mesh, const std::vector<double>& densities
                           removed[v] = 1;
                         } else if (options.distance > 0) {
                           const Neighbour near = index.Nearest(mesh.vertices[v], 1).front();
-                          if (near.distance > options.distance * cloud.scales[near.index]) removed[v] = 2;
+                          const double scale = std::max<double>(cloud.scales[near.index], min_scale);
+                          if (near.distance > options.distance * scale) removed[v] = 2;
                         }
                       }
                       step.Advance(range.size());

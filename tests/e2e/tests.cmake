@@ -22,3 +22,8 @@ add_dependencies(test_e2e_sfm_cli benthic-synth benthic-init benthic-colour bent
 benthic_test(e2e mvs_cli DEPS benthic::mvs benthic::image benthic::geometry nlohmann_json::nlohmann_json)
 add_dependencies(test_e2e_mvs_cli benthic-synth benthic-init benthic-colour benthic-features
                  benthic-match benthic-sfm benthic-mvs benthic-eval)
+benthic_test(e2e mesh_cli DEPS benthic::geometry benthic::core nlohmann_json::nlohmann_json Open3D::Open3D)
+add_dependencies(test_e2e_mesh_cli benthic-synth benthic-init benthic-colour benthic-features
+                 benthic-match benthic-sfm benthic-mvs benthic-mesh benthic-eval)
+# Open3D's Poisson waits on OpenMP threads that spin (tests/mesh/tests.cmake).
+set_tests_properties(e2e/mesh_cli PROPERTIES ENVIRONMENT OMP_WAIT_POLICY=passive)

@@ -67,7 +67,7 @@ TEST(MeshInput, BadCloudsAreRefusedNamingTheFile) {
                          "y\nproperty float z\nproperty float nx\nproperty float ny\nproperty "
                          "float nz\nend_header\n0 0 0 0 0 1\n0 nan 0 0 0 1\n");
   EXPECT_THAT(BadInputMessage([&] { ReadMeshInput(dir / "nan.ply"); }),
-              HasSubstr(dir / "nan.ply"));
+              HasSubstr(dir / "nan.ply: vertex 1 has a non-finite coordinate"));
   TriangleMesh mesh;
   mesh.vertices = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
   mesh.faces = {{0, 1, 2}};

@@ -43,7 +43,7 @@ TriangleMesh Mesh(const PointCloud& cloud, int depth = 0) {
   options.depth = depth;
   PoissonSurface surface = ReconstructPoisson(cloud, options, 2);
   const SampleIndex index(cloud.positions);
-  TrimToSamples(surface.mesh, surface.densities, cloud, index, TrimOptions{});
+  TrimToSamples(surface.mesh, surface.densities, cloud, index, TrimOptions{}, surface.cell);
   CleanMesh(surface.mesh, CleanOptions{});
   return std::move(surface.mesh);
 }
@@ -106,7 +106,7 @@ TEST(Poisson, TrimmingRemovesTheSurfaceOverAHole) {
   };
   EXPECT_GT(in_hole(surface.mesh), 100u);  // Poisson spans the hole
   const SampleIndex index(cloud.positions);
-  const TrimStats stats = TrimToSamples(surface.mesh, surface.densities, cloud, index, TrimOptions{});
+  const TrimStats stats = TrimToSamples(surface.mesh, surface.densities, cloud, index, TrimOptions{}, surface.cell);
   EXPECT_EQ(in_hole(surface.mesh), 0u);
   EXPECT_GT(stats.far + stats.low_density, 0u);
   // And what is left lies on the plane.

@@ -53,6 +53,7 @@ struct MeshSummary {
   TrimStats trim;
   CleanStats clean;
   std::size_t vertices = 0, faces = 0;  // written
+  std::string message;          // the run's recorded outcome: the method and every count
 };
 
 MeshSummary RunMesh(const MeshOptions& options, const ToolContext& context);

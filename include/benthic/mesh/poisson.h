@@ -24,11 +24,16 @@ struct PoissonSurface {
   TriangleMesh mesh;              // vertices and faces (no attributes)
   std::vector<double> densities;  // per vertex: Kazhdan's sample density estimate there
   int depth = 0;                  // the octree depth used
+  double cell = 0;                // metres: the finest octree cells' size at that depth
 };
 
 // The depth whose finest cells are no larger than the median sample scale, over the cube
 // `scale` times the cloud's largest extent (clamped to 5..14). `cloud` must have scales.
 int AutomaticPoissonDepth(const PointCloud& cloud, double scale);
+
+// The finest cells' size at `depth`: the cube `scale` times the cloud's largest extent, over
+// 2^depth.
+double PoissonCellSize(const PointCloud& cloud, double scale, int depth);
 
 // `cloud` must have normals (InternalError otherwise: ReadMeshInput checks them) and, when
 // options.depth is 0, scales. `threads` 0: all cores.

@@ -2,7 +2,9 @@
 // Trimming screened Poisson's closed surface to where there were samples: a vertex goes when
 //   - its density (Kazhdan's estimate, poisson.h; it grows by about 1 when the samples are 4
 //     times as dense, like an octree depth) is more than `density` below the median vertex's, or
-//   - its nearest sample is farther than `distance` times that sample's scale;
+//   - its nearest sample is farther than `distance` times that sample's scale, or than
+//     `distance` times `min_scale` (Poisson's finest cell: a surface on coarser cells than the
+//     samples cannot follow them closer than that) when that is larger;
 // and a face goes with any of its vertices. The far side of the blob, and the membrane Poisson
 // spans over a hole, are far from every sample; the fringes at the edge of the samples have a
 // low density.
@@ -32,6 +34,7 @@ struct TrimStats {
 // the cloud has scales. Vertices no face uses any more are dropped.
 TrimStats TrimToSamples(TriangleMesh& mesh, const std::vector<double>& densities,
                         const PointCloud& cloud, const SampleIndex& index,
-                        const TrimOptions& options, ProgressSink& progress = NoProgress());
+                        const TrimOptions& options, double min_scale = 0,
+                        ProgressSink& progress = NoProgress());
 
 }  // namespace benthic
