@@ -29,7 +29,8 @@ void MeshOptions::Register(OptionRegistry& r) {
       .Range(0, 16);
   r.Add("trim-distance", &trim.distance,
         "poisson: remove vertices farther from their nearest sample than this many times that "
-        "sample's scale; 0: no distance trimming")
+        "sample's scale (or the finest octree cell, when that is larger); 0: no distance "
+        "trimming")
       .Range(0, 1000);
   r.Add("scale-factor", &fssr.scale_factor,
         "fssr: multiplies every sample's scale (metres) before it is inserted")

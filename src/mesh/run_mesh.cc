@@ -1,4 +1,5 @@
 // The benthic-mesh stage: the steps of mesh.h.
+#include <algorithm>
 #include <filesystem>
 
 #include "benthic/core/atomic_file.h"
