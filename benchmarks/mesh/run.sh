@@ -34,6 +34,15 @@ measure() {  # LOG COMMAND...
   awk '{ printf "%.1f %.1f %.2f", $1, $2 + $3, $4 / 1048576 }' "$out/time.txt"
 }
 
+# The wall time of each step of a run, from its --progress jsonl lines.
+steps() {  # LOG
+  python3 -c 'import json,sys
+for l in open(sys.argv[1]):
+    if l.startswith("{"):
+        e = json.loads(l)
+        if e["done"] == e["total"]: print("    step %-40s %7.1f s" % (e["step"], e["elapsed_s"]))' "$1"
+}
+
 # The model against the truth: mean, P95 and max model -> truth (mm), F-score at 5 mm.
 score() {  # NAME MODEL
   "$bin/benthic-eval" --model "$2" --gt "$gt" --out "$out/eval-$1" --force --init identity \
@@ -62,9 +71,10 @@ input=$(cloud cloud-2mm --spacing 0.002)
 echo "  $(cat "$out/cloud-2mm.txt")"
 for method in $methods; do
   t=$(measure "$out/mesh-$method.log" "$bin/benthic-mesh" --project "$project" --points "$input" \
-        --method "$method" --threads $threads --force --progress none)
+        --method "$method" --threads $threads --force --progress jsonl)
   echo "  benthic-mesh --method $method: wall/cpu/peak $t s/s/GB"
   echo "    $(grep -o 'mesh: [a-z]*: .*' "$out/mesh-$method.log" | head -1)"
+  steps "$out/mesh-$method.log"
   cp "$project/mesh/mesh.ply" "$out/benthic-$method.ply"
   echo "    $(score "benthic-$method" "$out/benthic-$method.ply")"
 done
@@ -101,7 +111,7 @@ for n in $sizes; do
   input=$(cloud "cloud-${n}M" --count $((n * 1000000)))
   for method in $methods; do
     t=$(measure "$out/mesh-$method-${n}M.log" "$bin/benthic-mesh" --project "$project" \
-          --points "$input" --method "$method" --threads $threads --force --progress none)
+          --points "$input" --method "$method" --threads $threads --force --progress jsonl)
     echo "  $(cut -d, -f1 "$out/cloud-${n}M.txt"), --method $method: wall/cpu/peak $t s/s/GB; $(grep -o 'wrote [0-9]* vertices, [0-9]* faces' "$out/mesh-$method-${n}M.log" | head -1)"
   done
 done

@@ -36,7 +36,7 @@ int AutomaticPoissonDepth(const PointCloud& cloud, double scale) {
   std::nth_element(scales.begin(), scales.begin() + scales.size() / 2, scales.end());
   const double cell = std::max<double>(scales[scales.size() / 2], 1e-9);
   const double cube = std::max(CubeSize(cloud, scale), cell);
-  return std::clamp(static_cast<int>(std::ceil(std::log2(cube / cell))), 5, 14);
+  return std::clamp(static_cast<int>(std::lround(std::log2(cube / cell))), 5, 14);
 }
 
 PoissonSurface ReconstructPoisson(const PointCloud& cloud, const PoissonOptions& options,

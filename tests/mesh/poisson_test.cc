@@ -99,9 +99,11 @@ TEST(Poisson, TrimmingRemovesTheSurfaceOverAHole) {
   sampling.spacing = 0.005;
   const PointCloud cloud = SampleOrientedPoints(Square(0.4, 40, 0.08), sampling);
   PoissonSurface surface = ReconstructPoisson(cloud, PoissonOptions{}, 2);
-  const auto in_hole = [](const TriangleMesh& m) {
+  // Trimming leaves at most 2 scales (or finest cells, when larger) beyond the last samples.
+  const double slack = 2 * std::max(sampling.spacing, surface.cell);
+  const auto in_hole = [&](const TriangleMesh& m) {
     std::size_t n = 0;
-    for (const Eigen::Vector3d& v : m.vertices) n += std::hypot(v.x(), v.y()) < 0.08 - 2 * 0.005 && std::abs(v.z()) < 0.01;
+    for (const Eigen::Vector3d& v : m.vertices) n += std::hypot(v.x(), v.y()) < 0.08 - slack && std::abs(v.z()) < 0.01;
     return n;
   };
   EXPECT_GT(in_hole(surface.mesh), 100u);  // Poisson spans the hole

@@ -27,8 +27,9 @@ struct PoissonSurface {
   double cell = 0;                // metres: the finest octree cells' size at that depth
 };
 
-// The depth whose finest cells are no larger than the median sample scale, over the cube
-// `scale` times the cloud's largest extent (clamped to 5..14). `cloud` must have scales.
+// The depth whose finest cells are nearest the median sample scale (on a log scale: cells
+// between 0.71 and 1.41 times it), over the cube `scale` times the cloud's largest extent
+// (clamped to 5..14): about one sample per finest cell on the surface. `cloud` must have scales.
 int AutomaticPoissonDepth(const PointCloud& cloud, double scale);
 
 // The finest cells' size at `depth`: the cube `scale` times the cloud's largest extent, over
