@@ -13,6 +13,7 @@ benthic_tool(benthic-features DEPS benthic::features)
 benthic_tool(benthic-match DEPS benthic::matching)
 benthic_tool(benthic-sfm DEPS benthic::sfm)
 benthic_tool(benthic-mvs DEPS benthic::mvs)
+benthic_tool(benthic-mesh DEPS benthic::mesh)
 benthic_tool(benthic-eval DEPS benthic::eval)
 benthic_tool(benthic-run DEPS benthic::run)
 benthic_tool(benthic-report DEPS benthic::report)
@@ -21,4 +22,4 @@ add_dependencies(benthic-run benthic-report)
 
 # Every executable, for tools/demo.sh (which needs no tests).
 add_custom_target(benthic-tools DEPENDS benthic-init benthic-synth benthic-colour benthic-features
-                  benthic-match benthic-sfm benthic-mvs benthic-eval benthic-run benthic-report)
+                  benthic-match benthic-sfm benthic-mvs benthic-mesh benthic-eval benthic-run benthic-report)

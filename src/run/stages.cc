@@ -10,6 +10,7 @@
 #include "benthic/features/features.h"
 #include "benthic/init/init.h"
 #include "benthic/matching/matching.h"
+#include "benthic/mesh/mesh.h"
 #include "benthic/mvs/mvs.h"
 #include "benthic/sfm/sfm.h"
 #include "subprocess.h"
@@ -98,6 +99,7 @@ StageStatus StatusOfStage(const std::string& stage, const std::vector<std::strin
   if (stage == "match") return StatusIn<MatchOptions>(args, MatchToolInfo);
   if (stage == "sfm") return StatusIn<SfmOptions>(args, SfmToolInfo);
   if (stage == "mvs") return StatusIn<MvsOptions>(args, MvsToolInfo);
+  if (stage == "mesh") return StatusIn<MeshOptions>(args, MeshToolInfo);
   if (stage == "eval") return StatusIn<EvalOptions>(args, EvalToolInfo);
   throw InternalError("benthic-run cannot ask stage '" + stage + "' its status");
 }

@@ -77,6 +77,7 @@ TEST_P(PlyFormats, TheHeaderAloneHasTheCountsAndNoValues) {
   WritePly(dir / "t.ply", written);
   const PlyData header = ReadPlyHeader(dir / "t.ply");
   EXPECT_EQ(header.format, GetParam());
+  EXPECT_EQ(header.comments, written.comments);
   ASSERT_EQ(header.elements.size(), 2u);
   EXPECT_EQ(header.elements[0].count, 2u);
   EXPECT_EQ(header.Find("face")->count, 3u);
