@@ -8,6 +8,8 @@
 #   benchmarks/mesh/run.sh                  (results in build/benchmarks/mesh/, summary on stdout)
 #   METHODS="poisson" benchmarks/mesh/run.sh   (benthic-mesh's methods to run; fssr once it lands)
 #   SIZES="1 4 16" benchmarks/mesh/run.sh   (the scaling runs, millions of points; "" for none)
+#   SPACING=0.004 OUT=build/benchmarks/mesh-4mm benchmarks/mesh/run.sh   (the side by side at
+#                                           another spacing, into another folder)
 #   BENTHIC_PEERS=/opt/peers benchmarks/mesh/run.sh   (also MVE's fssrecon + meshclean from
 #                                           $BENTHIC_PEERS/bin against --method fssr)
 #
@@ -18,7 +20,8 @@ root=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
 "$root/tools/build.sh" benthic-synth benthic-init benthic-mesh benthic-eval bench_mesh >/dev/null
 bin="$root/build/tools"
 bench="$root/build/benchmarks/bench_mesh"
-out="$root/build/benchmarks/mesh"
+out=$(realpath -m "${OUT:-$root/build/benchmarks/mesh}")
+spacing=${SPACING:-0.002}
 threads=${THREADS:-2}
 methods=${METHODS:-poisson}
 sizes=${SIZES-1 4}
@@ -46,7 +49,7 @@ for l in open(sys.argv[1]):
 # The model against the truth: mean, P95 and max model -> truth (mm), F-score at 5 mm.
 score() {  # NAME MODEL
   "$bin/benthic-eval" --model "$2" --gt "$gt" --out "$out/eval-$1" --force --init identity \
-    --icp false --crop none --thresholds 5 "${quiet[@]}" --threads $threads
+    --icp=false --crop none --thresholds 5 "${quiet[@]}" --threads $threads
   python3 -c 'import json,sys; m=json.load(open(sys.argv[1])); t=m["model_to_gt"]; f=m["thresholds"][0]
 print("mean %.3f mm, P95 %.3f mm, max %.1f mm, F@5mm %.4f (accuracy %.4f, completeness %.4f)" % (1e3*t["mean"], 1e3*t["p95"], 1e3*t["max"], f["f_score"], f["accuracy"], f["completeness"]))' "$out/eval-$1/metrics.json"
 }
@@ -66,9 +69,9 @@ cloud() {
   echo "$out/$name.ply"
 }
 
-echo "== exact input: the tank's gt/mesh.ply at 2 mm spacing, 1 mm noise along the normal"
-input=$(cloud cloud-2mm --spacing 0.002)
-echo "  $(cat "$out/cloud-2mm.txt")"
+echo "== exact input: the tank's gt/mesh.ply at $spacing m spacing, 1 mm noise along the normal"
+input=$(cloud "cloud-$spacing" --spacing "$spacing")
+echo "  $(cat "$out/cloud-$spacing.txt")"
 for method in $methods; do
   t=$(measure "$out/mesh-$method.log" "$bin/benthic-mesh" --project "$project" --points "$input" \
         --method "$method" --threads $threads --force --progress jsonl)
