@@ -100,7 +100,7 @@ TEST_F(MeshCli, TheMeshOfTheDenseCloudLiesOnTheTrueSurface) {
   std::printf("mesh: median %.4f m, mean %.4f m, p95 %.4f m, max %.4f m\n",
               to_gt["median"].get<double>(), to_gt["mean"].get<double>(),
               to_gt["p95"].get<double>(), to_gt["max"].get<double>());
-  // Measured: median 3.5 mm, mean 11.6 mm (the fused cloud itself: median 2.6 mm, mean 10.8 mm,
+  // Measured: median 3.5 mm, mean 11.7 mm at depth 10 (the fused cloud itself: median 2.6 mm, mean 10.8 mm,
   // mvs_cli_test.cc; its few far outliers over the plain floor keep a little surface near them).
   EXPECT_LT(to_gt["median"].get<double>(), 0.005) << m.dump(2);
   EXPECT_LT(to_gt["mean"].get<double>(), 0.02) << m.dump(2);
