@@ -28,13 +28,6 @@ void RunOk(const std::string& command) {
   ASSERT_EQ(r.exit_code, 0) << command << "\n" << r.err;
 }
 
-std::string Bytes(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 std::vector<StageRunRow> MeshRuns(const std::string& project) {
   std::vector<StageRunRow> runs;
   for (StageRunRow& row : Project::Open(project).Db().ReadStageRuns()) {
@@ -121,12 +114,12 @@ TEST_F(MeshCli, RerunKeepsTheMeshAndForceRedoesIt) {
   const std::string p = Copy("p");  // a copy's cloud is a new file: its first run meshes it
   ASSERT_EQ(RunCommand(Stage("benthic-mesh", p, "--depth 7")).exit_code, 0);
   ASSERT_EQ(MeshRuns(p).size(), 2u);
-  const std::string before = Bytes(p + "/mesh/mesh.ply");
+  const std::string before = ReadTextFile(p + "/mesh/mesh.ply");
   CommandResult r = RunCommand(Stage("benthic-mesh", p, "--depth 7"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.err.find("is up to date"), std::string::npos) << r.err;
   EXPECT_EQ(MeshRuns(p).size(), 2u);
-  EXPECT_TRUE(Bytes(p + "/mesh/mesh.ply") == before);
+  EXPECT_TRUE(ReadTextFile(p + "/mesh/mesh.ply") == before);
   r = RunCommand(Stage("benthic-mesh", p, "--depth 7 --force"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(MeshRuns(p).size(), 3u);
@@ -143,7 +136,9 @@ TEST_F(MeshCli, AKilledRunLeavesACompleteMeshOrNone) {
   RunAndKill({Tool("benthic-mesh"), "--progress", "none", "--project", p, "--depth", "7"},
              std::chrono::milliseconds(1500));
   // The mesh is whole or absent (a partial file is a temporary beside it, never mesh.ply).
-  if (fs::exists(p + "/mesh/mesh.ply")) EXPECT_GT(ReadMeshPly(p + "/mesh/mesh.ply").faces.size(), 0u);
+  if (fs::exists(p + "/mesh/mesh.ply")) {
+    EXPECT_GT(ReadMeshPly(p + "/mesh/mesh.ply").faces.size(), 0u);
+  }
   RunOk(Stage("benthic-mesh", p, "--depth 7"));
   EXPECT_GT(ReadMeshPly(p + "/mesh/mesh.ply").faces.size(), 5000u);
   // The rerun removed the killed run's temporary file.
@@ -167,7 +162,7 @@ TEST_F(MeshCli, ACloudWithoutScalesGetsThemFromItsSpacing) {
 
 TEST_F(MeshCli, BadInputIsRefusedNamingItAndNothingIsWritten) {
   const std::string p = Copy("p");
-  const std::string before = Bytes(p + "/mesh/mesh.ply");
+  const std::string before = ReadTextFile(p + "/mesh/mesh.ply");
   PointCloud bare = ReadPointCloud(project_ + "/dense/fused.ply");
   bare.normals.clear();
   bare.view_offsets.clear();
@@ -193,7 +188,7 @@ TEST_F(MeshCli, BadInputIsRefusedNamingItAndNothingIsWritten) {
     EXPECT_EQ(r.exit_code, 2) << c.options << "\n" << r.err;
     EXPECT_NE(r.err.find(c.message), std::string::npos) << c.options << "\n" << r.err;
   }
-  EXPECT_TRUE(Bytes(p + "/mesh/mesh.ply") == before);
+  EXPECT_TRUE(ReadTextFile(p + "/mesh/mesh.ply") == before);
   // No dense cloud: say what makes it.
   fs::remove(p + "/dense/fused.ply");
   const CommandResult r = RunCommand(Stage("benthic-mesh", p));

@@ -32,13 +32,6 @@ void RunOk(const std::string& command) {
   ASSERT_EQ(r.exit_code, 0) << command << "\n" << r.err;
 }
 
-std::string Bytes(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 // One survey for the suite: 8 frames of the tank at 340 x 256, through sfm and one mvs run.
 class MvsCli : public ::testing::Test {
  protected:
@@ -206,11 +199,11 @@ TEST_F(MvsCli, ColmapDelaunayMeshesTheWorkspace) {
 TEST_F(MvsCli, RerunReusesTheMapsAndForceRedoesThem) {
   const std::string p = Copy(sparse_, "p");  // a copy's files are new: its first run computes
   ASSERT_EQ(RunCommand(Stage("benthic-mvs", p)).exit_code, 0);
-  const std::string first = Bytes(p + "/dense/fused.ply");
+  const std::string first = ReadTextFile(p + "/dense/fused.ply");
   CommandResult r = RunCommand(Stage("benthic-mvs", p));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.err.find("8 depth maps, 0 computed, 8 reused"), std::string::npos) << r.err;
-  EXPECT_TRUE(Bytes(p + "/dense/fused.ply") == first);
+  EXPECT_TRUE(ReadTextFile(p + "/dense/fused.ply") == first);
   // Another option redoes them, and so does --force.
   r = RunCommand(Stage("benthic-mvs", p, "--block-size 7"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -228,7 +221,7 @@ TEST_F(MvsCli, ImageRangesTogetherGiveTheWholeRun) {
   r = RunCommand(Stage("benthic-mvs", p, "--image-range 5:8"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.err.find("8 depth maps, 3 computed"), std::string::npos) << r.err;
-  EXPECT_TRUE(Bytes(p + "/dense/fused.ply") == Bytes(dense_ + "/dense/fused.ply"));
+  EXPECT_TRUE(ReadTextFile(p + "/dense/fused.ply") == ReadTextFile(dense_ + "/dense/fused.ply"));
 }
 
 TEST_F(MvsCli, KilledRunResumesToTheSameCloud) {
@@ -236,12 +229,12 @@ TEST_F(MvsCli, KilledRunResumesToTheSameCloud) {
   RunAndKill({Tool("benthic-mvs"), "--progress", "none", "--project", p}, std::chrono::seconds(2));
   const CommandResult r = RunCommand(Stage("benthic-mvs", p));
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_TRUE(Bytes(p + "/dense/fused.ply") == Bytes(dense_ + "/dense/fused.ply"));
+  EXPECT_TRUE(ReadTextFile(p + "/dense/fused.ply") == ReadTextFile(dense_ + "/dense/fused.ply"));
 }
 
 TEST_F(MvsCli, BadInputIsRefusedAndNothingIsLost) {
   const std::string p = Copy(dense_, "p");
-  const std::string before = Bytes(p + "/dense/fused.ply");
+  const std::string before = ReadTextFile(p + "/dense/fused.ply");
   struct Case {
     std::string options, message;
   };
@@ -258,18 +251,18 @@ TEST_F(MvsCli, BadInputIsRefusedAndNothingIsLost) {
     EXPECT_EQ(r.exit_code, 2) << c.options << "\n" << r.err;
     EXPECT_NE(r.err.find(c.message), std::string::npos) << c.options << "\n" << r.err;
   }
-  EXPECT_TRUE(Bytes(p + "/dense/fused.ply") == before);
+  EXPECT_TRUE(ReadTextFile(p + "/dense/fused.ply") == before);
   // A workspace image replaced behind benthic's back: fusion names it. (The copy's first run
   // redoes its maps: a copy's files are new.)
   ASSERT_EQ(RunCommand(Stage("benthic-mvs", p)).exit_code, 0);
-  const std::string fused_before_replacing = Bytes(p + "/dense/fused.ply");
+  const std::string fused_before_replacing = ReadTextFile(p + "/dense/fused.ply");
   const std::string workspace_image = p + "/dense/images/left/0000.png";
   WriteTestImage(workspace_image, 100, 80);
   CommandResult replaced = RunCommand(Stage("benthic-mvs", p));
   EXPECT_EQ(replaced.exit_code, 2) << replaced.err;
   EXPECT_NE(replaced.err.find(workspace_image + ": 100 x 80 pixels"), std::string::npos)
       << replaced.err;
-  EXPECT_TRUE(Bytes(p + "/dense/fused.ply") == fused_before_replacing);
+  EXPECT_TRUE(ReadTextFile(p + "/dense/fused.ply") == fused_before_replacing);
   // No model.
   const std::string q = Copy(sparse_, "q");
   fs::remove_all(q + "/sparse");
@@ -279,7 +272,7 @@ TEST_F(MvsCli, BadInputIsRefusedAndNothingIsLost) {
   // An image replaced by one of another size, and a missing one: named.
   const Project project = Project::Open(p);
   const std::string colour = project.VariantPaths("colour").begin()->second;
-  const std::string fused = Bytes(p + "/dense/fused.ply");
+  const std::string fused = ReadTextFile(p + "/dense/fused.ply");
   WriteTestImage(colour, 100, 80);
   r = RunCommand(Stage("benthic-mvs", p, "--force"));
   EXPECT_EQ(r.exit_code, 2) << r.err;
@@ -288,7 +281,7 @@ TEST_F(MvsCli, BadInputIsRefusedAndNothingIsLost) {
   r = RunCommand(Stage("benthic-mvs", p, "--force"));
   EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_NE(r.err.find(colour), std::string::npos) << r.err;
-  EXPECT_TRUE(Bytes(p + "/dense/fused.ply") == fused);
+  EXPECT_TRUE(ReadTextFile(p + "/dense/fused.ply") == fused);
 }
 
 }  // namespace

@@ -22,13 +22,6 @@ namespace {
 
 using namespace benthic::testing;
 
-std::string Bytes(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 std::size_t StageRuns(const std::string& project) {
   return Project::Open(project).Db().ReadStageRuns().size();
 }
@@ -96,7 +89,7 @@ TEST_F(RunCli, RunsTheStagesThenSkipsThemAndRerunsFromAChangedOption) {
   const nlohmann::json m = nlohmann::json::parse(metrics);
   EXPECT_NE(m["model"].dump().find("fused.ply"), std::string::npos) << m["model"].dump();
   EXPECT_LT(m["model_to_gt"]["median"].get<double>(), 0.003) << m.dump(2);
-  const std::string fused = Bytes(p + "/dense/fused.ply");
+  const std::string fused = ReadTextFile(p + "/dense/fused.ply");
   ASSERT_FALSE(fused.empty());
   const std::size_t runs = StageRuns(p);
 
@@ -108,7 +101,7 @@ TEST_F(RunCli, RunsTheStagesThenSkipsThemAndRerunsFromAChangedOption) {
               std::string::npos) << stage << "\n" << r.err;
   }
   EXPECT_EQ(StageRuns(p), runs);
-  EXPECT_TRUE(Bytes(p + "/dense/fused.ply") == fused);
+  EXPECT_TRUE(ReadTextFile(p + "/dense/fused.ply") == fused);
   EXPECT_NE(r.err.find("run: report skipped: up to date"), std::string::npos) << r.err;
 
   // A changed sfm option: init to match are skipped, sfm and mvs run again.

@@ -34,7 +34,7 @@ std::string SharedData(const std::string& name);
 // extension); creates the parent folder.
 void WriteTestImage(const std::string& path, int width, int height, int seed = 0);
 void WriteTextFile(const std::string& path, const std::string& text);
-std::string ReadTextFile(const std::string& path);
+std::string ReadTextFile(const std::string& path);  // byte for byte
 
 struct CommandResult {
   int exit_code = -1;
