@@ -24,6 +24,8 @@ endif()
 # FLANN has no CMake config file in Debian: use pkg-config.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(FLANN REQUIRED IMPORTED_TARGET flann>=1.9)
+# Boykov-Kolmogorov max-flow (libmaxflow-dev) has no CMake config either.
+pkg_check_modules(MAXFLOW REQUIRED IMPORTED_TARGET maxflow)
 
 if(BENTHIC_BUILD_TESTS)
   find_package(GTest REQUIRED)

@@ -13,8 +13,9 @@ benthic_tool(benthic-features DEPS benthic::features)
 benthic_tool(benthic-match DEPS benthic::matching)
 benthic_tool(benthic-sfm DEPS benthic::sfm)
 benthic_tool(benthic-mvs DEPS benthic::mvs)
+benthic_tool(benthic-texture DEPS benthic::texture)
 benthic_tool(benthic-eval DEPS benthic::eval)
 
 # Every executable, for tools/demo.sh (which needs no tests).
 add_custom_target(benthic-tools DEPENDS benthic-init benthic-synth benthic-colour benthic-features
-                  benthic-match benthic-sfm benthic-mvs benthic-eval)
+                  benthic-match benthic-sfm benthic-mvs benthic-texture benthic-eval)

@@ -36,7 +36,48 @@ std::string TemporaryPrefix(const std::string& path) {
   return prefix;
 }
 
+// ".<name><suffix>", built by appending (see TemporaryPrefix).
+std::string HiddenName(const fs::path& path, const char* suffix) {
+  std::string name = ".";
+  name += path.filename().string();
+  name += suffix;
+  return name;
+}
+
 }  // namespace
+
+std::string StagingFolderFor(const std::string& dir) {
+  const fs::path out(dir);
+  const fs::path parent = out.parent_path().empty() ? fs::path(".") : out.parent_path();
+  const std::string prefix = HiddenName(out, ".partial-");
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator(parent, ec)) {  // leftovers of killed runs
+    const std::string name = entry.path().filename().string();
+    if (name.rfind(prefix, 0) != 0) continue;
+    const long pid = std::strtol(name.c_str() + prefix.size(), nullptr, 10);
+    const bool alive = pid > 0 && (::kill(pid, 0) == 0 || errno == EPERM);
+    if (!alive) fs::remove_all(entry.path(), ec);  // a running process may still be writing it
+  }
+  return (parent / (prefix + std::to_string(::getpid()))).string();
+}
+
+void PutFolderInPlace(const std::string& staging, const std::string& dir) {
+  const fs::path out(dir);
+  std::error_code ec;
+  if (fs::exists(out, ec)) {
+    const fs::path old = out.parent_path() / (HiddenName(out, ".old-") + std::to_string(::getpid()));
+    fs::rename(out, old);
+    try {
+      fs::rename(staging, out);
+    } catch (const fs::filesystem_error&) {
+      fs::rename(old, out);  // put the previous folder back
+      throw;
+    }
+    fs::remove_all(old, ec);
+  } else {
+    fs::rename(staging, out);
+  }
+}
 
 std::string TemporaryPathFor(const std::string& path) {
   static std::atomic<int> counter{0};

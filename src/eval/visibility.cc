@@ -7,50 +7,28 @@
 #include <algorithm>
 #include <optional>
 
+#include "benthic/camera/field_of_view.h"
 #include "benthic/geometry/ray_caster.h"
 
 namespace benthic {
 namespace {
 
-constexpr int kBorderSteps = 64;         // rays per image side when finding the widest one
-constexpr double kRadiusMargin = 1.005;  // on the widest border ray's normalised radius
-
 // One camera as the test needs it.
 struct View {
-  const Camera* camera;
+  FieldOfView field;
   Eigen::Matrix3d rotation;   // cam_from_world's
   Eigen::Vector3d translation;
   Eigen::Vector3d centre;     // in the world
-  double max_radius2;         // the widest normalised radius inside the image, squared
 };
 
-// The largest |(x, y)| of the rays through the image's border, squared (with the margin).
-double MaxRadius2(const Camera& camera) {
-  double widest = 0;
-  const double w = camera.width, h = camera.height;
-  for (int k = 0; k <= kBorderSteps; ++k) {
-    const double t = static_cast<double>(k) / kBorderSteps;
-    for (const Eigen::Vector2d& pixel : {Eigen::Vector2d(t * w, 0), Eigen::Vector2d(t * w, h),
-                                         Eigen::Vector2d(0, t * h), Eigen::Vector2d(w, t * h)}) {
-      widest = std::max(widest, CameraRayFromImage(camera, pixel).head<2>().squaredNorm());
-    }
-  }
-  return widest * kRadiusMargin * kRadiusMargin;
-}
-
 View ViewOf(const SurveyCamera& c) {
-  return {&c.camera, c.cam_from_world.rotation.toRotationMatrix(), c.cam_from_world.translation,
-          c.cam_from_world.Inverse().translation, MaxRadius2(c.camera)};
+  return {FieldOfView(c.camera), c.cam_from_world.rotation.toRotationMatrix(),
+          c.cam_from_world.translation, c.cam_from_world.Inverse().translation};
 }
 
 // Whether `p` projects inside the view's image, in front of it.
 bool InImage(const View& view, const Eigen::Vector3d& p) {
-  const Eigen::Vector3d x = view.rotation * p + view.translation;
-  if (!(x.z() > 0)) return false;
-  if (x.head<2>().squaredNorm() > view.max_radius2 * x.z() * x.z()) return false;
-  const Eigen::Vector2d pixel = ImageFromCamera(*view.camera, x);
-  return pixel.x() >= 0 && pixel.y() >= 0 && pixel.x() <= view.camera->width &&
-         pixel.y() <= view.camera->height;
+  return view.field.Contains(view.rotation * p + view.translation);
 }
 
 bool Unblocked(const RayCaster& caster, const View& view, const Eigen::Vector3d& p,

@@ -61,23 +61,11 @@ std::pair<int, int> ParseRange(const std::string& range, int count) {
   return {a, b};
 }
 
-std::string DigestOf(const DenseInput& input) {
-  Digest digest;
-  for (const char* file : {"cameras", "images", "points3D"}) {  // text or binary, as read
-    for (const char* ext : {".txt", ".bin"}) {
-      const fs::path path = fs::path(input.sparse_dir) / (std::string(file) + ext);
-      if (fs::exists(path)) digest.UpdateFileStamp(path.string());
-    }
-  }
-  const fs::path rig = fs::path(input.sparse_dir) / "rig.txt";
-  if (fs::exists(rig)) digest.UpdateFileStamp(rig.string());
-  for (const DenseView& v : input.views) digest.Update(v.name).UpdateFileStamp(v.source_path);
-  return digest.Hex();
-}
-
 }  // namespace
 
-std::string MvsInputsDigest(const Project& project) { return DigestOf(ReadDenseInput(project)); }
+std::string MvsInputsDigest(const Project& project) {
+  return DenseInputDigest(ReadDenseInput(project));
+}
 
 MvsSummary RunMvs(const MvsOptions& o, const ToolContext& tool) {
   Project project = Project::Open(tool.common.project);
@@ -93,7 +81,7 @@ MvsSummary RunMvs(const MvsOptions& o, const ToolContext& tool) {
   steps.fallback = SurveyDepthRange(steps.input, o.range_margin);
   summary.dense_dir = steps.layout.Dir();
   CheckDirectoryCanBeWritten(summary.dense_dir);
-  const std::string digest = DigestOf(steps.input);
+  const std::string digest = DenseInputDigest(steps.input);
   RecordStageRun(project.Db(), tool.run, digest, [&](StageRunId run) {
     steps.Begin(run, digest);
     steps.ComputeDepthMaps(first, end, summary);

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <map>
 
+#include "benthic/core/digest.h"
 #include "benthic/core/error.h"
 #include "benthic/core/logging.h"
 #include "benthic/image/image_probe.h"
@@ -28,10 +29,12 @@ Reconstruction ReadModel(const std::string& sparse) {
 
 // Each model image's row in the project, by id; BadInput when the project has no such image.
 std::map<ImageId, std::string> SourcePaths(const Project& project, const Reconstruction& model,
-                                           const std::string& sparse) {
+                                           const std::string& sparse, ViewImages images) {
   std::map<ImageId, ImageRow> rows;
   for (const ImageRow& row : project.Db().ReadImages()) rows.emplace(row.image_id, row);
-  const std::map<ImageId, std::string> colour = project.VariantPaths("colour");
+  const std::map<ImageId, std::string> colour = images == ViewImages::kOriginal
+                                                    ? std::map<ImageId, std::string>{}
+                                                    : project.VariantPaths("colour");
   std::map<ImageId, std::string> paths;
   for (const auto& [id, image] : model.images) {
     const auto row = rows.find(id);
@@ -91,11 +94,12 @@ Camera PinholeOf(const Camera& camera) {
   return pinhole;
 }
 
-DenseInput ReadDenseInput(const Project& project) {
+DenseInput ReadDenseInput(const Project& project, ViewImages images) {
   DenseInput input;
   input.sparse_dir = (fs::path(project.Dir()) / "sparse").string();
   input.model = ReadModel(input.sparse_dir);
-  const std::map<ImageId, std::string> paths = SourcePaths(project, input.model, input.sparse_dir);
+  const std::map<ImageId, std::string> paths =
+      SourcePaths(project, input.model, input.sparse_dir, images);
   for (const auto& [id, image] : input.model.images) {
     DenseView view;
     view.image_id = id;
@@ -111,6 +115,20 @@ DenseInput ReadDenseInput(const Project& project) {
   }
   LinkPartners(input.model, input.views);
   return input;
+}
+
+std::string DenseInputDigest(const DenseInput& input) {
+  Digest digest;
+  for (const char* file : {"cameras", "images", "points3D"}) {  // text or binary, as read
+    for (const char* ext : {".txt", ".bin"}) {
+      const fs::path path = fs::path(input.sparse_dir) / (std::string(file) + ext);
+      if (fs::exists(path)) digest.UpdateFileStamp(path.string());
+    }
+  }
+  const fs::path rig = fs::path(input.sparse_dir) / "rig.txt";
+  if (fs::exists(rig)) digest.UpdateFileStamp(rig.string());
+  for (const DenseView& v : input.views) digest.Update(v.name).UpdateFileStamp(v.source_path);
+  return digest.Hex();
 }
 
 Reconstruction UndistortedModel(const Reconstruction& model) {

@@ -1,11 +1,7 @@
-#include <signal.h>
-#include <unistd.h>
 #include <yaml-cpp/yaml.h>
 
-#include <cerrno>
 #include <chrono>
 #include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 #include <future>
 #include <optional>
@@ -38,46 +34,6 @@ void CheckOutput(const fs::path& out, bool force) {
     }
   }
   CheckDirectoryCanBeWritten(out.string());
-}
-
-// ".<name><suffix>", built by appending: GCC 12 warns falsely (-Wrestrict) on "." + string&&.
-std::string HiddenName(const fs::path& path, const char* suffix) {
-  std::string name = ".";
-  name += path.filename().string();
-  name += suffix;
-  return name;
-}
-
-// A sibling folder the survey is written into, renamed to `out` once complete.
-fs::path StagingFor(const fs::path& out) {
-  const fs::path parent = out.parent_path().empty() ? fs::path(".") : out.parent_path();
-  const std::string prefix = HiddenName(out, ".partial-");
-  std::error_code ec;
-  for (const auto& entry : fs::directory_iterator(parent, ec)) {  // leftovers of killed runs
-    const std::string name = entry.path().filename().string();
-    if (name.rfind(prefix, 0) != 0) continue;
-    const long pid = std::strtol(name.c_str() + prefix.size(), nullptr, 10);
-    const bool alive = pid > 0 && (::kill(pid, 0) == 0 || errno == EPERM);
-    if (!alive) fs::remove_all(entry.path(), ec);  // a running synth may still be writing it
-  }
-  return parent / (prefix + std::to_string(::getpid()));
-}
-
-void PutInPlace(const fs::path& staging, const fs::path& out) {
-  std::error_code ec;
-  if (fs::exists(out, ec)) {
-    const fs::path old = out.parent_path() / (HiddenName(out, ".old-") + std::to_string(::getpid()));
-    fs::rename(out, old);
-    try {
-      fs::rename(staging, out);
-    } catch (const fs::filesystem_error&) {
-      fs::rename(old, out);  // put the previous survey back
-      throw;
-    }
-    fs::remove_all(old, ec);
-  } else {
-    fs::rename(staging, out);
-  }
 }
 
 double Seconds(std::chrono::steady_clock::time_point since) {
@@ -310,11 +266,11 @@ SynthSummary GenerateSurvey(const SynthOptions& o, const ToolContext& context) {
   spdlog::debug("synth: ray-casting structure built at {:.2f} s", Seconds(start));
 
   // 4. Write into a staging folder, put in place once complete.
-  const fs::path staging = StagingFor(out);
+  const fs::path staging = StagingFolderFor(out.string());
   const std::uint64_t rays = RenderViews(survey, renderer, frames, staging, context);
   spdlog::debug("synth: rendered at {:.2f} s", Seconds(start));
   WriteSurveyFiles(o, survey, frames, staging);
-  PutInPlace(staging, out);
+  PutFolderInPlace(staging.string(), out.string());
 
   SynthSummary summary;
   summary.frames = frames;

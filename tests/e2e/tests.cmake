@@ -22,3 +22,5 @@ add_dependencies(test_e2e_sfm_cli benthic-synth benthic-init benthic-colour bent
 benthic_test(e2e mvs_cli DEPS benthic::mvs benthic::image benthic::geometry nlohmann_json::nlohmann_json)
 add_dependencies(test_e2e_mvs_cli benthic-synth benthic-init benthic-colour benthic-features
                  benthic-match benthic-sfm benthic-mvs benthic-eval)
+benthic_test(e2e texture_cli DEPS benthic::model benthic::geometry nlohmann_json::nlohmann_json)
+add_dependencies(test_e2e_texture_cli benthic-synth benthic-init benthic-texture)

@@ -21,6 +21,15 @@ void RemoveStaleTemporaries(const std::string& path);
 // Flushes `temporary` to disk and renames it over `path`, then flushes the directory entry.
 void CommitTemporary(const std::string& temporary, const std::string& path);
 
+// A folder written whole (benthic-synth's survey, benthic-texture's texture/): its files go into
+// a hidden staging folder beside it, ".<name>.partial-<pid>", which PutFolderInPlace renames over
+// it once complete, so that a reader sees the previous folder or the complete new one, never
+// a part. StagingFolderFor also removes the staging folders of processes no longer running.
+std::string StagingFolderFor(const std::string& dir);
+// Renames `staging` to `dir`; an existing `dir` is moved aside first (".<name>.old-<pid>"),
+// put back when the rename fails, and removed once the new one is in place.
+void PutFolderInPlace(const std::string& staging, const std::string& dir);
+
 // Throws BadInput naming `dir` when it could not be created or written to: it exists and is not
 // a folder, a parent of it is a file, or the nearest existing folder refuses a new file. Creates
 // nothing (a probe file is made and removed).

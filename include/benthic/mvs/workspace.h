@@ -38,10 +38,19 @@ struct DenseInput {
   std::vector<DenseView> views;  // every registered image, in the model's image order
 };
 
+// Which file a view is read from: the colour-corrected copy where the project has one (what the
+// dense stage matches), or always the original (what a physical model of the water inverts).
+enum class ViewImages { kCorrectedWhereThere, kOriginal };
+
 // Reads <project>/sparse/ and maps its images onto the project. BadInput naming what is wrong:
 // no sparse model, a model image that is not in the project's database, whose file is missing or
 // unreadable, or whose size is not its camera's (each image's header is read).
-DenseInput ReadDenseInput(const Project& project);
+DenseInput ReadDenseInput(const Project& project,
+                          ViewImages images = ViewImages::kCorrectedWhereThere);
+
+// A digest of what the views are made from: the sparse model's files and each view's image
+// (its name, and the path, size and modification time of the file it is read from).
+std::string DenseInputDigest(const DenseInput& input);
 
 // The camera without its distortion.
 Camera PinholeOf(const Camera& camera);

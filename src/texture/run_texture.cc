@@ -1,0 +1,152 @@
+// The benthic-texture stage: the steps of texture.h.
+#include <filesystem>
+
+#include <nlohmann/json.hpp>
+
+#include "benthic/core/atomic_file.h"
+#include "benthic/core/digest.h"
+#include "benthic/core/error.h"
+#include "benthic/core/logging.h"
+#include "benthic/core/stage_run.h"
+#include "benthic/core/version.h"
+#include "benthic/texture/face_graph.h"
+#include "benthic/texture/observations.h"
+#include "benthic/texture/patches.h"
+#include "benthic/texture/photo_consistency.h"
+#include "benthic/texture/texture.h"
+#include "benthic/texture/texture_output.h"
+#include "benthic/texture/view_selection.h"
+
+namespace fs = std::filesystem;
+
+namespace benthic {
+namespace {
+
+std::string MeshPathOf(const Project& project, const TextureOptions& o) {
+  return o.mesh.empty() ? (fs::path(project.Dir()) / "mesh" / "mesh.ply").string() : o.mesh;
+}
+
+ObservationOptions ObservationOptionsOf(const TextureOptions& o) {
+  ObservationOptions obs;
+  obs.data_term = o.data_term;
+  obs.max_view_angle_deg = o.max_view_angle_deg;
+  obs.max_views = o.max_views;
+  obs.fit_faces = o.water == "estimate" ? o.fit_faces : 0;
+  obs.gamma = o.gamma;
+  return obs;
+}
+
+nlohmann::json ReportJson(const TextureResult& r, const std::string& options_json) {
+  const TextureSummary& s = r.summary;
+  nlohmann::json j;
+  j["format"] = "benthic-texture-report";
+  j["version"] = kTextureReportVersion;
+  j["benthic_version"] = kVersion;
+  j["faces"] = s.faces;
+  j["textured_faces"] = s.textured_faces;
+  j["patches"] = s.patches;
+  j["textures"] = s.atlases;
+  j["rejected_views"] = s.rejected_views;
+  j["seam_step"] = {{"before_levelling", s.seam_step_before}, {"after", s.seam_step_after}};
+  j["water"] = {{"mode", r.water.mode},
+                {"attenuation_per_m", r.water.attenuation},
+                {"veiling_light", r.water.veiling},
+                {"scale", r.water.scale}};
+  j["options"] = options_json.empty() ? nlohmann::json() : nlohmann::json::parse(options_json);
+  return j;
+}
+
+}  // namespace
+
+ViewImages TextureImages(const TextureOptions& o) {
+  if (o.images == "original") return ViewImages::kOriginal;
+  if (o.images == "corrected") return ViewImages::kCorrectedWhereThere;
+  return o.water == "none" ? ViewImages::kCorrectedWhereThere : ViewImages::kOriginal;
+}
+
+TextureResult TextureMesh(const TriangleMesh& mesh, const std::string& mesh_name,
+                          const std::vector<DenseView>& views, const ViewImageLoader& load,
+                          const TextureOptions& o, ProgressSink& progress) {
+  TextureResult result;
+  TextureSummary& s = result.summary;
+  s.faces = mesh.faces.size();
+  const FaceGeometry geometry = FaceGeometryOf(mesh);
+  const FaceGraph graph = BuildFaceGraph(mesh);
+  FaceObservations observations =
+      ObserveFaces(mesh, geometry, views, load, ObservationOptionsOf(o), progress);
+  if (observations.visible_pairs == 0) {
+    throw BadInput(mesh_name + ": none of the mesh's " + std::to_string(mesh.faces.size()) +
+                   " faces is seen by any of the model's " + std::to_string(views.size()) +
+                   " cameras: is the mesh in the model's frame (the same survey, the same "
+                   "units)?");
+  }
+  spdlog::info("texture: {} (face, view) pairs visible over {} faces and {} views",
+               observations.visible_pairs, mesh.faces.size(), views.size());
+  if (o.consistency) {
+    ConsistencyOptions c;
+    c.tolerance_factor = o.consistency_tolerance;
+    s.rejected_views = RejectInconsistentViews(observations, c);
+  }
+  if (o.water == "model") result.water = ModelWater(o);
+  ViewSelectionOptions vs;
+  vs.smoothness = o.smoothness;
+  vs.max_views = o.max_views;
+  const ViewSelection selection =
+      SelectViews(observations, graph, static_cast<int>(views.size()), vs);
+  spdlog::info("texture: view selection in {} sweeps, {} faces without a view", selection.sweeps,
+               selection.untextured);
+  const Patches patches = BuildPatches(mesh, graph, selection.labels);
+  s.patches = patches.patches.size();
+  s.textured_faces = s.faces - selection.untextured;
+  TexelColouring colouring;
+  colouring.gamma = o.gamma;
+  colouring.water = &result.water;
+  AtlasOptions atlas;
+  atlas.max_size = o.max_texture_size;
+  atlas.padding = o.padding;
+  result.atlas = BuildAtlas(mesh, geometry, views, patches, load, colouring, atlas, progress);
+  s.atlases = result.atlas.textures.size();
+  s.water = result.water.Describe();
+  return result;
+}
+
+std::string TextureInputsDigest(const Project& project, const TextureOptions& o) {
+  const DenseInput input = ReadDenseInput(project, TextureImages(o));
+  Digest digest;
+  digest.Update(DenseInputDigest(input)).UpdateFileStamp(MeshPathOf(project, o));
+  return digest.Hex();
+}
+
+TextureSummary RunTexture(const TextureOptions& o, const ToolContext& tool) {
+  Project project = Project::Open(tool.common.project);
+  // Every input is read and checked before the run is recorded or anything written.
+  const TextureInput input = ReadTextureInput(project, MeshPathOf(project, o), TextureImages(o));
+  const std::string out_dir = (fs::path(project.Dir()) / "texture").string();
+  CheckDirectoryCanBeWritten(out_dir);
+  Digest digest;
+  digest.Update(DenseInputDigest(input.model)).UpdateFileStamp(input.mesh_path);
+  TextureSummary summary;
+  summary.out_dir = out_dir;
+  const std::optional<StageRunRow> last = LastSuccessfulRun(project.Db(), "texture");
+  if (!tool.common.force && last && IsUpToDate(*last, tool.run.options_json, digest.Hex()) &&
+      fs::exists(fs::path(out_dir) / "mesh.obj")) {
+    spdlog::info("texture: {} is up to date (the same mesh, model, images and options as run "
+                 "{}); --force redoes it", out_dir, IdText(last->run_id));
+    summary.up_to_date = true;
+    return summary;
+  }
+  RecordStageRun(project.Db(), tool.run, digest.Hex(), [&](StageRunId) {
+    const TextureResult result = TextureMesh(input.mesh, input.mesh_path, input.model.views,
+                                             LoadViewImage, o, tool.progress);
+    WriteTextureOutput(out_dir, input.mesh, result.atlas,
+                       ReportJson(result, tool.run.options_json).dump(2) + "\n");
+    summary = result.summary;
+    summary.out_dir = out_dir;
+    return fmt::format("{} of {} faces textured in {} patches on {} textures; water {}",
+                       summary.textured_faces, summary.faces, summary.patches, summary.atlases,
+                       summary.water);
+  });
+  return summary;
+}
+
+}  // namespace benthic

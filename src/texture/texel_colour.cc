@@ -1,0 +1,37 @@
+// The colour of one texel (texture_atlas.h's TexelColouring) and the geometry it needs.
+#include <algorithm>
+#include <cmath>
+
+#include "benthic/texture/observations.h"
+#include "benthic/texture/texture_atlas.h"
+
+namespace benthic {
+
+Eigen::Vector3f TexelColouring::Colour(const Eigen::Vector3f& stored, const TexelGeometry& texel,
+                                       const Eigen::Vector3f& offset) const {
+  Eigen::Vector3f out = stored;
+  if (water && water->mode != "none") {
+    Eigen::Vector3f linear;
+    for (int c = 0; c < 3; ++c) linear[c] = std::pow(std::max(stored[c], 0.0f), static_cast<float>(gamma));
+    const Eigen::Vector3f restored = water->Restore(linear, texel);
+    for (int c = 0; c < 3; ++c) {
+      out[c] = std::pow(std::max(restored[c], 0.0f), static_cast<float>(1 / gamma));
+    }
+  }
+  return (out + offset).cwiseMax(0.0f).cwiseMin(1.0f);
+}
+
+TexelGeometry TexelGeometryOf(const ViewFrame& frame, const FaceGeometry& geometry, int face,
+                              const Eigen::Vector3d& point, const Falloff* falloff) {
+  TexelGeometry t;
+  t.falloff = falloff;
+  const Eigen::Vector3d to_camera = frame.centre - point;
+  t.range = to_camera.norm();
+  t.cos_incidence = std::abs(geometry.normals[face].dot(to_camera)) / t.range;
+  const Eigen::Vector3d in_camera = frame.InCamera(point);
+  t.cos_axis = in_camera.z() / in_camera.norm();
+  t.pixel = ImageFromCamera(frame.field.camera(), in_camera);
+  return t;
+}
+
+}  // namespace benthic

@@ -1,0 +1,31 @@
+// benthic-texture: a textured mesh from a mesh, a project's sparse model and its images.
+#include "benthic/core/logging.h"
+#include "benthic/core/tool.h"
+#include "benthic/texture/texture.h"
+
+int main(int argc, char** argv) {
+  benthic::TextureOptions options;
+  const benthic::ToolInfo info{
+      "benthic-texture", "texture",
+      "Textures a mesh (mesh/mesh.ply, or --mesh FILE: PLY or OBJ) from a project's sparse "
+      "model (sparse/: its cameras and poses) and images: each face's views by ray casting, "
+      "outlier views dropped, one view per face by a Markov random field (alpha-expansion), "
+      "the patches' colours levelled across seams, optionally the water column undone per "
+      "texel from its range (--water model|estimate), and the patches packed into texture "
+      "atlases. Writes <project>/texture/: mesh.obj + mesh.mtl + mesh_N.png, mesh-colours.ply "
+      "(vertex colours) and report.json, replaced whole once complete.\n"
+      "  benthic-texture --project P [--mesh FILE] [--water none|model|estimate]"};
+  return benthic::RunTool(argc, argv, info, options, [&](benthic::ToolContext& context) {
+    const benthic::TextureSummary s = benthic::RunTexture(options, context);
+    if (s.up_to_date) return;
+    spdlog::info("texture: {} of {} faces textured, {} patches, {} textures, {} views dropped "
+                 "as inconsistent", s.textured_faces, s.faces, s.patches, s.atlases,
+                 s.rejected_views);
+    spdlog::info("texture: water {}", s.water);
+    if (s.seam_step_before > 0) {
+      spdlog::info("texture: mean colour step across seams {:.4f} before levelling, {:.4f} after",
+                   s.seam_step_before, s.seam_step_after);
+    }
+    spdlog::info("texture: wrote {}/mesh.obj", s.out_dir);
+  });
+}
