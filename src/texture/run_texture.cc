@@ -10,6 +10,7 @@
 #include "benthic/core/stage_run.h"
 #include "benthic/core/version.h"
 #include "benthic/texture/face_graph.h"
+#include "benthic/texture/levelling.h"
 #include "benthic/texture/observations.h"
 #include "benthic/texture/patches.h"
 #include "benthic/texture/photo_consistency.h"
@@ -101,6 +102,18 @@ TextureResult TextureMesh(const TriangleMesh& mesh, const std::string& mesh_name
   TexelColouring colouring;
   colouring.gamma = o.gamma;
   colouring.water = &result.water;
+  LevellingOptions lv;
+  lv.global = o.levelling;
+  lv.blend_width = o.blend_width;
+  const Levelling levelling =
+      LevelPatches(mesh, geometry, graph, views, patches, load, colouring, lv, progress);
+  s.seam_step_before = levelling.step_before;
+  s.seam_step_after = levelling.step_after;
+  spdlog::info("texture: {} seam vertices; mean colour step across {} seam edges {:.4f} before "
+               "levelling, {:.4f} after",
+               levelling.seam_vertices, levelling.seam_edges, levelling.step_before,
+               levelling.step_after);
+  colouring.offsets = &levelling.offsets;
   AtlasOptions atlas;
   atlas.max_size = o.max_texture_size;
   atlas.padding = o.padding;

@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "benthic/image/sampling.h"
 #include "benthic/texture/observations.h"
 #include "benthic/texture/texture_atlas.h"
 
@@ -32,6 +33,18 @@ TexelGeometry TexelGeometryOf(const ViewFrame& frame, const FaceGeometry& geomet
   t.cos_axis = in_camera.z() / in_camera.norm();
   t.pixel = ImageFromCamera(frame.field.camera(), in_camera);
   return t;
+}
+
+Eigen::Vector3f SeenColour(const ViewFrame& frame, const RgbImage& image,
+                           const FaceGeometry& geometry, int face, const Eigen::Vector3d& point,
+                           const TexelColouring& colouring, const Falloff* falloff,
+                           const Eigen::Vector3f& offset) {
+  const TexelGeometry g = TexelGeometryOf(frame, geometry, face, point, falloff);
+  const PixelGrid<float> grid{image.pixels.data(), image.width, image.height, 3};
+  const Eigen::Vector3f stored(static_cast<float>(SampleClamped(grid, g.pixel, 0)),
+                               static_cast<float>(SampleClamped(grid, g.pixel, 1)),
+                               static_cast<float>(SampleClamped(grid, g.pixel, 2)));
+  return colouring.Colour(stored, g, offset);
 }
 
 }  // namespace benthic

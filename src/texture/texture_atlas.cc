@@ -32,21 +32,6 @@ struct Canvas {
   std::size_t Index(int x, int y) const { return static_cast<std::size_t>(y) * width + x; }
 };
 
-// Where each patch vertex projects in its patch's view (COLMAP convention).
-std::vector<Eigen::Vector2d> ProjectPatchVertices(const TriangleMesh& mesh,
-                                                  const std::vector<DenseView>& views,
-                                                  const Patches& patches) {
-  std::vector<Eigen::Vector2d> pixels(patches.vertices.size());
-  std::map<int, ViewFrame> frames;
-  for (const Patch& p : patches.patches) frames.try_emplace(p.view, views[p.view]);
-  tbb::parallel_for(std::size_t{0}, pixels.size(), [&](std::size_t i) {
-    const PatchVertex& pv = patches.vertices[i];
-    const ViewFrame& frame = frames.at(patches.patches[pv.patch].view);
-    pixels[i] = ImageFromCamera(frame.field.camera(), frame.InCamera(mesh.vertices[pv.vertex]));
-  });
-  return pixels;
-}
-
 std::vector<Chart> ChartsOf(const Patches& patches, const std::vector<Eigen::Vector2d>& pixels,
                             int padding) {
   std::vector<Eigen::Vector2d> low(patches.patches.size(), Eigen::Vector2d::Constant(1e300));
@@ -111,11 +96,8 @@ struct ChartFiller {
     for (int k = 0; k < 3; ++k) {
       const Eigen::Vector2d& px = pixels[patches.corners[3 * static_cast<std::size_t>(f) + k]];
       q[k] = px - chart.origin.cast<double>();
-      const Eigen::Vector3d w = Eigen::Vector3d::Unit(k);
-      const Eigen::Vector3f stored(static_cast<float>(SampleClamped(GridOf3(), px, 0)),
-                                   static_cast<float>(SampleClamped(GridOf3(), px, 1)),
-                                   static_cast<float>(SampleClamped(GridOf3(), px, 2)));
-      corner_colour[k] = At(f, w, px, stored);
+      corner_colour[k] = SeenColour(frame, image, geometry, f, mesh.vertices[mesh.faces[f][k]],
+                                    colouring, falloff, Offset(f, Eigen::Vector3d::Unit(k)));
     }
     const double area = (q[1] - q[0]).x() * (q[2] - q[0]).y() - (q[1] - q[0]).y() * (q[2] - q[0]).x();
     if (std::abs(area) < 1e-12) return;
@@ -140,8 +122,6 @@ struct ChartFiller {
       }
     }
   }
-
-  PixelGrid<float> GridOf3() const { return {image.pixels.data(), image.width, image.height, 3}; }
 };
 
 // Fills the unset texels of a rectangle with their set neighbours' mean, ring by ring.
@@ -183,6 +163,20 @@ void Dilate(Canvas& canvas, const Eigen::Vector2i& place, const Eigen::Vector2i&
 }
 
 }  // namespace
+
+std::vector<Eigen::Vector2d> ProjectPatchVertices(const TriangleMesh& mesh,
+                                                  const std::vector<DenseView>& views,
+                                                  const Patches& patches) {
+  std::vector<Eigen::Vector2d> pixels(patches.vertices.size());
+  std::map<int, ViewFrame> frames;
+  for (const Patch& p : patches.patches) frames.try_emplace(p.view, views[p.view]);
+  tbb::parallel_for(std::size_t{0}, pixels.size(), [&](std::size_t i) {
+    const PatchVertex& pv = patches.vertices[i];
+    const ViewFrame& frame = frames.at(patches.patches[pv.patch].view);
+    pixels[i] = ImageFromCamera(frame.field.camera(), frame.InCamera(mesh.vertices[pv.vertex]));
+  });
+  return pixels;
+}
 
 Atlas BuildAtlas(const TriangleMesh& mesh, const FaceGeometry& geometry,
                  const std::vector<DenseView>& views, const Patches& patches,

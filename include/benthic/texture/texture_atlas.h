@@ -62,6 +62,18 @@ struct Atlas {
 TexelGeometry TexelGeometryOf(const struct ViewFrame& frame, const FaceGeometry& geometry,
                               int face, const Eigen::Vector3d& point, const Falloff* falloff);
 
+// The output colour, with correction `offset`, of the surface point `point` of `face` as the
+// view of `frame` sees it in `image` (bilinear at its projection).
+Eigen::Vector3f SeenColour(const struct ViewFrame& frame, const RgbImage& image,
+                           const FaceGeometry& geometry, int face, const Eigen::Vector3d& point,
+                           const TexelColouring& colouring, const Falloff* falloff,
+                           const Eigen::Vector3f& offset = Eigen::Vector3f::Zero());
+
+// Where each patch vertex projects in its patch's view (COLMAP convention).
+std::vector<Eigen::Vector2d> ProjectPatchVertices(const TriangleMesh& mesh,
+                                                  const std::vector<DenseView>& views,
+                                                  const Patches& patches);
+
 // BadInput naming --max-texture-size when a chart does not fit.
 Atlas BuildAtlas(const TriangleMesh& mesh, const FaceGeometry& geometry,
                  const std::vector<DenseView>& views, const Patches& patches,
