@@ -17,6 +17,7 @@
 #include "benthic/texture/texture.h"
 #include "benthic/texture/texture_output.h"
 #include "benthic/texture/view_selection.h"
+#include "benthic/texture/water_fit.h"
 
 namespace fs = std::filesystem;
 
@@ -32,7 +33,7 @@ ObservationOptions ObservationOptionsOf(const TextureOptions& o) {
   obs.data_term = o.data_term;
   obs.max_view_angle_deg = o.max_view_angle_deg;
   obs.max_views = o.max_views;
-  obs.fit_faces = o.water == "estimate" ? o.fit_faces : 0;
+  obs.fit_faces = o.water != "none" ? o.fit_faces : 0;
   obs.gamma = o.gamma;
   return obs;
 }
@@ -52,7 +53,16 @@ nlohmann::json ReportJson(const TextureResult& r, const std::string& options_jso
   j["water"] = {{"mode", r.water.mode},
                 {"attenuation_per_m", r.water.attenuation},
                 {"veiling_light", r.water.veiling},
-                {"scale", r.water.scale}};
+                {"scale", r.water.scale},
+                {"fit_observations", s.fit_observations},
+                {"fit_residual", s.fit_residual}};
+  nlohmann::json falloff = nlohmann::json::array();
+  for (std::size_t v = 0; v < r.falloff.size(); ++v) {
+    falloff.push_back({{"view", v}, {"degree", r.falloff[v].degree},
+                       {"log_gain", r.falloff[v].log_gain},
+                       {"coefficients", r.falloff[v].coefficients}});
+  }
+  j["falloff"] = falloff;
   j["options"] = options_json.empty() ? nlohmann::json() : nlohmann::json::parse(options_json);
   return j;
 }
@@ -88,7 +98,29 @@ TextureResult TextureMesh(const TriangleMesh& mesh, const std::string& mesh_name
     c.tolerance_factor = o.consistency_tolerance;
     s.rejected_views = RejectInconsistentViews(observations, c);
   }
-  if (o.water == "model") result.water = ModelWater(o);
+  std::vector<Falloff> falloff;  // per view
+  if (o.water != "none") {
+    WaterCompensation start;
+    if (o.water == "model") {
+      start = ModelWater(o);
+    } else {
+      start.mode = "estimate";
+    }
+    WaterFitOptions wf;
+    wf.falloff_degree = o.falloff_degree;
+    wf.gamma = o.gamma;
+    wf.fit_water = o.water == "estimate";
+    const WaterFit fit = FitWater(observations, views, start, wf);
+    result.water = fit.water;
+    falloff = fit.falloff;
+    result.water.scale = BrightnessScale(observations, result.water, falloff);
+    result.falloff = falloff;
+    s.fit_observations = fit.observations;
+    s.fit_residual = fit.residual;
+    spdlog::info("texture: water {} ({} observations of {} faces, residual {:.4f}); brightness "
+                 "scale {:.3f}", result.water.Describe(), fit.observations, fit.faces, fit.residual,
+                 result.water.scale);
+  }
   ViewSelectionOptions vs;
   vs.smoothness = o.smoothness;
   vs.max_views = o.max_views;
@@ -102,6 +134,7 @@ TextureResult TextureMesh(const TriangleMesh& mesh, const std::string& mesh_name
   TexelColouring colouring;
   colouring.gamma = o.gamma;
   colouring.water = &result.water;
+  colouring.falloff = falloff.empty() ? nullptr : &falloff;
   LevellingOptions lv;
   lv.global = o.levelling;
   lv.blend_width = o.blend_width;

@@ -29,12 +29,12 @@ Eigen::Vector2d Falloff::Normalised(const Eigen::Vector2d& pixel) const {
 }
 
 double Falloff::Gain(const Eigen::Vector2d& pixel) const {
-  if (coefficients.empty()) return 1;
+  if (coefficients.empty()) return std::exp(log_gain);
   const Eigen::Vector2d uv = Normalised(pixel);
   const std::vector<double> terms = FalloffTerms(degree, uv.x(), uv.y());
-  double log_gain = 0;
-  for (std::size_t k = 0; k < terms.size(); ++k) log_gain += coefficients[k] * terms[k];
-  return std::exp(log_gain);
+  double sum = log_gain;
+  for (std::size_t k = 0; k < terms.size(); ++k) sum += coefficients[k] * terms[k];
+  return std::exp(sum);
 }
 
 Eigen::Vector3f WaterCompensation::Restore(const Eigen::Vector3f& linear,

@@ -67,6 +67,8 @@ struct TextureSummary {
   double seam_step_before = 0;           // mean colour step across seams before levelling
   double seam_step_after = 0;            // and after levelling and blending
   std::string water;                     // the coefficients used, for the log
+  std::size_t fit_observations = 0;      // --water model|estimate: the fit's observations
+  double fit_residual = 0;               // and its weighted RMS residual (log units)
   bool up_to_date = false;               // nothing done: the last run's output is current
 };
 
@@ -76,6 +78,7 @@ struct TextureSummary {
 struct TextureResult {
   Atlas atlas;
   WaterCompensation water;
+  std::vector<Falloff> falloff;  // per view (empty with --water none)
   TextureSummary summary;
 };
 TextureResult TextureMesh(const TriangleMesh& mesh, const std::string& mesh_name,

@@ -14,7 +14,8 @@
 //   to light from the camera's direction;
 // - F(x): the lights' beam pattern and the lens's vignetting across the image, per camera, as
 //   log F(x) = sum of a_ij u^i v^j (1 <= i + j <= degree; u, v the pixel position scaled to
-//   [-1, 1] over the image; F = 1 at the centre), fitted over the survey (water_fit.h);
+//   [-1, 1] over the image; F = 1 at the centre of the first camera's image, the others' scaled
+//   by a gain of their own), fitted over the survey (water_fit.h);
 // - V(x) B'_c (1 - exp(-eta_c d)): the veiling light (water.h's backscatter B, in the image's
 //   linear units: B' = exposure x B), seen through the lens's natural vignetting V = cos^4 of
 //   the ray's angle off the optical axis.
@@ -38,6 +39,7 @@ struct Falloff {
   int width = 1, height = 1;        // the camera's image
   int degree = 0;
   std::vector<double> coefficients;  // of log F, one per FalloffTerms (empty: F = 1)
+  double log_gain = 0;               // log F at the centre (the camera's gain against the first's)
 
   // (u, v) of a pixel (COLMAP convention): [-1, 1] across the image.
   Eigen::Vector2d Normalised(const Eigen::Vector2d& pixel) const;
