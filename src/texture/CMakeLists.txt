@@ -1,5 +1,5 @@
 benthic_module(texture
-  SOURCES alpha_expansion.cc atlas_packing.cc face_graph.cc levelling.cc observations.cc patches.cc
+  SOURCES alpha_expansion.cc atlas_packing.cc face_graph.cc levelling.cc lights.cc observations.cc patches.cc
           photo_consistency.cc run_texture.cc texel_colour.cc texture_atlas.cc texture_input.cc
           texture_options.cc texture_output.cc view_selection.cc water_compensation.cc water_fit.cc
           water_refine.cc

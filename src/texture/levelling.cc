@@ -73,10 +73,8 @@ std::vector<Eigen::Vector3f> SampleColours(const std::vector<Sample>& samples,
     const int v = work[k].first;
     const ViewFrame frame(views[v]);
     const RgbImage image = load(views[v]);
-    const Falloff* falloff = colouring.falloff ? &(*colouring.falloff)[v] : nullptr;
     for (int i : work[k].second) {
-      colours[i] = SeenColour(frame, image, geometry, samples[i].face, samples[i].point, colouring,
-                              falloff);
+      colours[i] = SeenColour(v, frame, image, geometry, samples[i].face, samples[i].point, colouring);
     }
     report.Advance();
   });

@@ -1,5 +1,6 @@
 // The benthic-texture stage: the steps of texture.h.
 #include <filesystem>
+#include <map>
 
 #include <nlohmann/json.hpp>
 
@@ -75,9 +76,24 @@ ViewImages TextureImages(const TextureOptions& o) {
   return o.water == "none" ? ViewImages::kCorrectedWhereThere : ViewImages::kOriginal;
 }
 
+std::vector<Rigid3d> RigPosesOf(const DenseInput& input) {
+  std::map<ImageId, Rigid3d> rig_from_world;
+  for (const auto& [id, frame] : input.model.frames) {
+    rig_from_world[frame.left_image_id] = frame.rig_from_world;
+    rig_from_world[frame.right_image_id] = frame.rig_from_world;
+  }
+  std::vector<Rigid3d> poses;
+  for (const DenseView& v : input.views) {
+    const auto found = rig_from_world.find(v.image_id);
+    poses.push_back((found != rig_from_world.end() ? found->second : v.cam_from_world).Inverse());
+  }
+  return poses;
+}
+
 TextureResult TextureMesh(const TriangleMesh& mesh, const std::string& mesh_name,
                           const std::vector<DenseView>& views, const ViewImageLoader& load,
-                          const TextureOptions& o, ProgressSink& progress) {
+                          const TextureOptions& o, ProgressSink& progress,
+                          const std::vector<Rigid3d>& world_from_rig) {
   TextureResult result;
   TextureSummary& s = result.summary;
   s.faces = mesh.faces.size();
@@ -99,6 +115,19 @@ TextureResult TextureMesh(const TriangleMesh& mesh, const std::string& mesh_name
     s.rejected_views = RejectInconsistentViews(observations, c);
   }
   std::vector<Falloff> falloff;  // per view
+  std::vector<ViewLights> lights;  // per view
+  const RigLights rig_lights = o.Lights();
+  if (!rig_lights.positions.empty()) {
+    for (std::size_t v = 0; v < views.size(); ++v) {
+      lights.push_back(LightsOfView(rig_lights, world_from_rig.empty()
+                                                    ? views[v].cam_from_world.Inverse()
+                                                    : world_from_rig[v]));
+    }
+  }
+  TexelColouring colouring;
+  colouring.gamma = o.gamma;
+  colouring.water = &result.water;
+  colouring.lights = lights.empty() ? nullptr : &lights;
   if (o.water != "none") {
     WaterCompensation start;
     if (o.water == "model") {
@@ -110,10 +139,11 @@ TextureResult TextureMesh(const TriangleMesh& mesh, const std::string& mesh_name
     wf.falloff_degree = o.falloff_degree;
     wf.gamma = o.gamma;
     wf.fit_water = o.water == "estimate";
-    const WaterFit fit = FitWater(observations, views, start, wf);
+    const WaterFit fit = FitWater(observations, geometry, views, lights, start, wf);
     result.water = fit.water;
     falloff = fit.falloff;
-    result.water.scale = BrightnessScale(observations, result.water, falloff);
+    colouring.falloff = &falloff;
+    result.water.scale = BrightnessScale(observations, geometry, views, result.water, colouring);
     result.falloff = falloff;
     s.fit_observations = fit.observations;
     s.fit_residual = fit.residual;
@@ -131,10 +161,6 @@ TextureResult TextureMesh(const TriangleMesh& mesh, const std::string& mesh_name
   const Patches patches = BuildPatches(mesh, graph, selection.labels);
   s.patches = patches.patches.size();
   s.textured_faces = s.faces - selection.untextured;
-  TexelColouring colouring;
-  colouring.gamma = o.gamma;
-  colouring.water = &result.water;
-  colouring.falloff = falloff.empty() ? nullptr : &falloff;
   LevellingOptions lv;
   lv.global = o.levelling;
   lv.blend_width = o.blend_width;
@@ -183,7 +209,8 @@ TextureSummary RunTexture(const TextureOptions& o, const ToolContext& tool) {
   }
   RecordStageRun(project.Db(), tool.run, digest.Hex(), [&](StageRunId) {
     const TextureResult result = TextureMesh(input.mesh, input.mesh_path, input.model.views,
-                                             LoadViewImage, o, tool.progress);
+                                             LoadViewImage, o, tool.progress,
+                                             RigPosesOf(input.model));
     WriteTextureOutput(out_dir, input.mesh, result.atlas,
                        ReportJson(result, tool.run.options_json).dump(2) + "\n");
     summary = result.summary;

@@ -23,23 +23,30 @@ Eigen::Vector3f TexelColouring::Colour(const Eigen::Vector3f& stored, const Texe
 }
 
 TexelGeometry TexelGeometryOf(const ViewFrame& frame, const FaceGeometry& geometry, int face,
-                              const Eigen::Vector3d& point, const Falloff* falloff) {
+                              const Eigen::Vector3d& point, const Falloff* falloff,
+                              const ViewLights* lights) {
   TexelGeometry t;
   t.falloff = falloff;
-  const Eigen::Vector3d to_camera = frame.centre - point;
-  t.range = to_camera.norm();
-  t.cos_incidence = std::abs(geometry.normals[face].dot(to_camera)) / t.range;
+  t.range = (frame.centre - point).norm();
+  static const ViewLights kAtTheCamera;
+  t.lights = LightPathsAt(lights ? *lights : kAtTheCamera, frame.centre, point, geometry.normals[face]);
   const Eigen::Vector3d in_camera = frame.InCamera(point);
   t.cos_axis = in_camera.z() / in_camera.norm();
   t.pixel = ImageFromCamera(frame.field.camera(), in_camera);
   return t;
 }
 
-Eigen::Vector3f SeenColour(const ViewFrame& frame, const RgbImage& image,
+TexelGeometry TexelColouring::Geometry(int view, const ViewFrame& frame,
+                                       const FaceGeometry& geometry, int face,
+                                       const Eigen::Vector3d& point) const {
+  return TexelGeometryOf(frame, geometry, face, point, falloff ? &(*falloff)[view] : nullptr,
+                         lights ? &(*lights)[view] : nullptr);
+}
+
+Eigen::Vector3f SeenColour(int view, const ViewFrame& frame, const RgbImage& image,
                            const FaceGeometry& geometry, int face, const Eigen::Vector3d& point,
-                           const TexelColouring& colouring, const Falloff* falloff,
-                           const Eigen::Vector3f& offset) {
-  const TexelGeometry g = TexelGeometryOf(frame, geometry, face, point, falloff);
+                           const TexelColouring& colouring, const Eigen::Vector3f& offset) {
+  const TexelGeometry g = colouring.Geometry(view, frame, geometry, face, point);
   const PixelGrid<float> grid{image.pixels.data(), image.width, image.height, 3};
   const Eigen::Vector3f stored(static_cast<float>(SampleClamped(grid, g.pixel, 0)),
                                static_cast<float>(SampleClamped(grid, g.pixel, 1)),

@@ -61,7 +61,7 @@ struct ChartFiller {
   const std::vector<Eigen::Vector2d>& pixels;
   const TexelColouring& colouring;
   const ViewFrame& frame;
-  const Falloff* falloff;
+  int view;
   const RgbImage& image;
 
   Eigen::Vector3f Stored(int x, int y) const {
@@ -85,7 +85,7 @@ struct ChartFiller {
     const Eigen::Vector3i& t = mesh.faces[f];
     const Eigen::Vector3d point =
         w[0] * mesh.vertices[t[0]] + w[1] * mesh.vertices[t[1]] + w[2] * mesh.vertices[t[2]];
-    TexelGeometry g = TexelGeometryOf(frame, geometry, f, point, falloff);
+    TexelGeometry g = colouring.Geometry(view, frame, geometry, f, point);
     g.pixel = pixel;
     return colouring.Colour(stored, g, Offset(f, w));
   }
@@ -96,8 +96,8 @@ struct ChartFiller {
     for (int k = 0; k < 3; ++k) {
       const Eigen::Vector2d& px = pixels[patches.corners[3 * static_cast<std::size_t>(f) + k]];
       q[k] = px - chart.origin.cast<double>();
-      corner_colour[k] = SeenColour(frame, image, geometry, f, mesh.vertices[mesh.faces[f][k]],
-                                    colouring, falloff, Offset(f, Eigen::Vector3d::Unit(k)));
+      corner_colour[k] = SeenColour(view, frame, image, geometry, f, mesh.vertices[mesh.faces[f][k]],
+                                    colouring, Offset(f, Eigen::Vector3d::Unit(k)));
     }
     const double area = (q[1] - q[0]).x() * (q[2] - q[0]).y() - (q[1] - q[0]).y() * (q[2] - q[0]).x();
     if (std::abs(area) < 1e-12) return;
@@ -211,8 +211,7 @@ Atlas BuildAtlas(const TriangleMesh& mesh, const FaceGeometry& geometry,
     const int v = work[k].first;
     const ViewFrame frame(views[v]);
     const RgbImage image = load(views[v]);
-    const Falloff* falloff = colouring.falloff ? &(*colouring.falloff)[v] : nullptr;
-    const ChartFiller filler{mesh, geometry, patches, pixels, colouring, frame, falloff, image};
+    const ChartFiller filler{mesh, geometry, patches, pixels, colouring, frame, v, image};
     for (int p : work[k].second) {
       const PlacedRect& place = packing.rects[p];
       Canvas& canvas = canvases[place.atlas];

@@ -1,4 +1,5 @@
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 #include "benthic/core/error.h"
@@ -55,6 +56,13 @@ void TextureOptions::Register(OptionRegistry& r) {
         "--water model: the camera's radiance-to-signal factor, which scales the preset's veiling "
         "light into the images' units")
       .Positive();
+  r.Add("lights", &lights,
+        "the rig's lights for the water model, X,Y,Z;X,Y,Z (metres, in the left camera's frame, "
+        "pointing along its axis); empty: a light at each camera");
+  r.Add("light-beam-exponent", &light_beam_exponent,
+        "each light's beam falls as cos^m of the angle off its axis (0: no beam; the falloff fit "
+        "takes it)")
+      .Range(0, 100);
   r.AddChoice("images", &images, {"auto", "original", "corrected"},
               "the images texels come from: corrected (benthic-colour's copies where they exist), "
               "original, or auto (corrected with --water none, else original)");
@@ -92,6 +100,40 @@ void TextureOptions::Register(OptionRegistry& r) {
 void TextureOptions::Check() const {
   if (!attenuation.empty()) ParseRgb(attenuation, "attenuation");
   if (!veiling_light.empty()) ParseRgb(veiling_light, "veiling-light");
+  Lights();
+}
+
+RigLights TextureOptions::Lights() const {
+  RigLights rig;
+  rig.beam_exponent = light_beam_exponent;
+  std::istringstream in(lights);
+  std::string light;
+  while (std::getline(in, light, ';')) {
+    std::istringstream xyz(light);
+    std::string item;
+    Eigen::Vector3d p;
+    int n = 0;
+    while (std::getline(xyz, item, ',')) {
+      std::size_t used = 0;
+      double v = std::numeric_limits<double>::quiet_NaN();
+      try {
+        v = std::stod(item, &used);
+      } catch (const std::exception&) {
+        used = 0;
+      }
+      if (n >= 3 || used == 0 || !std::isfinite(v)) {
+        n = -1;
+        break;
+      }
+      p[n++] = v;
+    }
+    if (n != 3 || static_cast<int>(rig.positions.size()) == kMaxLights) {
+      throw BadInput("--lights " + lights + ": expected up to " + std::to_string(kMaxLights) +
+                     " lights as X,Y,Z;X,Y,Z (finite numbers, metres in the left camera's frame)");
+    }
+    rig.positions.push_back(p);
+  }
+  return rig;
 }
 
 WaterCompensation ModelWater(const TextureOptions& o) {

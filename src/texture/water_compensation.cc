@@ -7,9 +7,17 @@
 namespace benthic {
 namespace {
 
-constexpr double kMinCosIncidence = 0.2;
+constexpr double kMinLighting = 0.05;  // of a light at the camera facing the point
 
 }  // namespace
+
+double LightTerm(const LightPaths& lights, double attenuation, double range) {
+  double sum = 0;
+  for (int l = 0; l < lights.count; ++l) {
+    sum += lights.irradiance[l] * std::exp(-attenuation * (range + lights.distance[l]));
+  }
+  return std::max(sum, kMinLighting / (range * range) * std::exp(-2 * attenuation * range));
+}
 
 int FalloffTermCount(int degree) { return degree * (degree + 3) / 2; }
 
@@ -42,13 +50,12 @@ Eigen::Vector3f WaterCompensation::Restore(const Eigen::Vector3f& linear,
   if (mode == "none") return linear;
   const double d = t.range;
   const double vignetting = std::pow(t.cos_axis, 4);
-  const double lights = (t.falloff ? t.falloff->Gain(t.pixel) : 1.0) *
-                        std::max(t.cos_incidence, kMinCosIncidence) / (d * d);
+  const double falloff = t.falloff ? t.falloff->Gain(t.pixel) : 1.0;
   Eigen::Vector3f out;
   for (int c = 0; c < 3; ++c) {
     const double veil = vignetting * veiling[c] * (1 - std::exp(-attenuation[c] * d));
-    const double transmission = std::exp(-2 * attenuation[c] * d);
-    out[c] = static_cast<float>(scale * (linear[c] - veil) / (lights * transmission));
+    out[c] = static_cast<float>(scale * (linear[c] - veil) /
+                                (vignetting * falloff * LightTerm(t.lights, attenuation[c], d)));
   }
   return out;
 }

@@ -14,7 +14,8 @@
 namespace benthic {
 namespace {
 
-constexpr double kMinCosIncidence = 0.3;
+constexpr double kMinLit = 0.3;
+constexpr double kMinStartAttenuation = 0.02;  // per metre
 constexpr double kSaturated = 0.98;      // encoded
 constexpr double kDark = 1e-4;           // linear
 constexpr int kMaxViewsPerFace = 24;     // spread over the face's ranges
@@ -47,8 +48,11 @@ class Fitter {
     const double veil = o.vignetting * w.veiling[c] * (1 - std::exp(-w.attenuation[c] * o.d));
     const double s = o.linear[c] - veil;
     if (!(s > 0.05 * o.linear[c])) return {0, 0};
-    double y = std::log(s) - std::log(o.cos_theta / (o.d * o.d));
-    if (!fit_eta_) y += 2 * w.attenuation[c] * o.d;
+    // With eta given the lights' term is exact; fitted, it is linear in eta through the
+    // irradiance-weighted light path.
+    const double y = fit_eta_
+                         ? std::log(s) - std::log(o.vignetting * o.lights.TotalIrradiance())
+                         : std::log(s) - std::log(o.vignetting * LightTerm(o.lights, w.attenuation[c], o.d));
     return {y, s};
   }
 
@@ -58,7 +62,7 @@ class Fitter {
     const int base = o.camera * terms_;
     for (int k = 0; k < terms_; ++k) z.emplace_back(base + k, o.terms[k]);
     if (o.camera > 0) z.emplace_back(cameras_ * terms_ + o.camera - 1, 1.0);
-    if (fit_eta_) z.emplace_back(cameras_ * terms_ + cameras_ - 1 + c, -2 * o.d);
+    if (fit_eta_) z.emplace_back(cameras_ * terms_ + cameras_ - 1 + c, -(o.d + o.lights.MeanDistance()));
   }
 
   ChannelSums Sums(int c, const WaterCompensation& w) const {
@@ -192,7 +196,8 @@ class Fitter {
 
 // The usable observations of the fit's faces (at most kMaxViewsPerFace each, spread over their
 // ranges), grouped by face; `camera_of_view` maps views to camera indices.
-std::vector<Obs> Gather(const FaceObservations& observations, const std::vector<DenseView>& views,
+std::vector<Obs> Gather(const FaceObservations& observations, const FaceGeometry& geometry,
+                        const std::vector<DenseView>& views, const std::vector<ViewLights>& lights,
                         const std::vector<int>& camera_of_view, int degree, double gamma,
                         int* faces) {
   const double saturated = std::pow(kSaturated, gamma);
@@ -201,31 +206,39 @@ std::vector<Obs> Gather(const FaceObservations& observations, const std::vector<
   for (int f : observations.fit_faces) {
     std::vector<const FaceObservation*> usable;
     for (const FaceObservation& o : observations.faces[f]) {
-      if (o.cos_incidence >= kMinCosIncidence && o.colour.maxCoeff() < saturated &&
-          o.colour.minCoeff() > kDark) {
+      if (o.colour.maxCoeff() < saturated && o.colour.minCoeff() > kDark) {
         usable.push_back(&o);
       }
     }
     if (usable.size() < 2) continue;
     std::sort(usable.begin(), usable.end(), [](auto* a, auto* b) { return a->range < b->range; });
     const std::size_t keep = std::min<std::size_t>(usable.size(), kMaxViewsPerFace);
+    bool added = false;
     for (std::size_t k = 0; k < keep; ++k) {
       const FaceObservation& o = *usable[k * (usable.size() - 1) / std::max<std::size_t>(1, keep - 1)];
       const Camera& camera = views[o.view].source_camera;
       Falloff shape{camera.width, camera.height, degree, {}, 0};
       const Eigen::Vector2d uv = shape.Normalised(o.pixel.cast<double>());
-      out.push_back({*faces, camera_of_view[o.view], o.range, o.cos_incidence,
-                     std::pow(static_cast<double>(o.cos_axis), 4), o.colour.cast<double>(),
+      static const ViewLights kAtTheCamera;
+      const LightPaths paths =
+          LightPathsAt(lights.empty() ? kAtTheCamera : lights[o.view], CentreOf(views[o.view].cam_from_world),
+                       geometry.centroids[f], geometry.normals[f]);
+      // Lit at least as a light at the camera lights a face turned 72 degrees away.
+      if (paths.TotalIrradiance() * o.range * o.range < kMinLit) continue;
+      out.push_back({*faces, camera_of_view[o.view], o.range,
+                     std::pow(static_cast<double>(o.cos_axis), 4), paths, o.colour.cast<double>(),
                      FalloffTerms(degree, uv.x(), uv.y())});
+      added = true;
     }
-    ++*faces;
+    *faces += added;
   }
   return out;
 }
 
 }  // namespace
 
-WaterFit FitWater(const FaceObservations& observations, const std::vector<DenseView>& views,
+WaterFit FitWater(const FaceObservations& observations, const FaceGeometry& geometry,
+                  const std::vector<DenseView>& views, const std::vector<ViewLights>& lights,
                   const WaterCompensation& water, const WaterFitOptions& options) {
   std::map<CameraId, int> camera_index;
   std::vector<int> camera_of_view;
@@ -236,8 +249,8 @@ WaterFit FitWater(const FaceObservations& observations, const std::vector<DenseV
   const int cameras = static_cast<int>(camera_index.size());
   const int terms = FalloffTermCount(options.falloff_degree);
   int faces = 0;
-  std::vector<Obs> obs = Gather(observations, views, camera_of_view, options.falloff_degree,
-                                options.gamma, &faces);
+  std::vector<Obs> obs = Gather(observations, geometry, views, lights, camera_of_view,
+                                options.falloff_degree, options.gamma, &faces);
   if (static_cast<std::size_t>(faces) < kMinFaces) {
     throw BadInput("--water " + water.mode + ": only " + std::to_string(faces) + " faces are seen "
                    "well by two or more views, too few to fit the lights' falloff and the water; "
@@ -274,8 +287,17 @@ WaterFit FitWater(const FaceObservations& observations, const std::vector<DenseV
   params.attenuation = fit.water.attenuation;
   params.veiling = water.veiling;  // model: the given veil; estimate: from none
   if (options.fit_water) {
-    for (double& eta : params.attenuation) eta = std::max(eta, 0.0);
-    params.veiling = {0, 0, 0};
+    // Away from eta = 0, where the veil's term vanishes whatever B' (a corner the refinement
+    // cannot leave); B' starts at a tenth of the darkest observations and is at most as
+    // bright as the brightest (per channel, over the vignetting).
+    for (double& eta : params.attenuation) eta = std::max(eta, kMinStartAttenuation);
+    for (int c = 0; c < 3; ++c) {
+      std::vector<double> level;
+      for (const Obs& o : obs) level.push_back(o.linear[c] / o.vignetting);
+      std::sort(level.begin(), level.end());
+      params.veiling[c] = 0.1 * level[level.size() / 20];
+      params.max_veiling[c] = level[level.size() - 1 - level.size() / 100];
+    }
   }
   fit.residual = RefineWater(obs, options.fit_water, params);
   fit.water.attenuation = params.attenuation;
@@ -292,8 +314,9 @@ WaterFit FitWater(const FaceObservations& observations, const std::vector<DenseV
   return fit;
 }
 
-double BrightnessScale(const FaceObservations& observations, const WaterCompensation& water,
-                       const std::vector<Falloff>& falloff) {
+double BrightnessScale(const FaceObservations& observations, const FaceGeometry& geometry,
+                       const std::vector<DenseView>& views, const WaterCompensation& water,
+                       const TexelColouring& colouring) {
   WaterCompensation unscaled = water;
   unscaled.scale = 1;
   double observed = 0, restored = 0;
@@ -301,12 +324,9 @@ double BrightnessScale(const FaceObservations& observations, const WaterCompensa
   for (std::size_t f = 0; f < observations.faces.size(); f += stride) {
     if (observations.faces[f].empty()) continue;
     const FaceObservation& o = observations.faces[f].front();
-    TexelGeometry t;
-    t.falloff = falloff.empty() ? nullptr : &falloff[o.view];
-    t.pixel = o.pixel.cast<double>();
-    t.range = o.range;
-    t.cos_incidence = o.cos_incidence;
-    t.cos_axis = o.cos_axis;
+    const ViewFrame frame(views[o.view]);
+    const TexelGeometry t =
+        colouring.Geometry(o.view, frame, geometry, static_cast<int>(f), geometry.centroids[f]);
     const Eigen::Vector3f r = unscaled.Restore(o.colour, t).cwiseMax(0.0f);
     observed += o.colour.sum();
     restored += r.sum();

@@ -32,9 +32,15 @@ class RelativeError : public ceres::CostFunction {
     for (std::size_t i = 0; i < k; ++i) log_f += p[1][i] * o_.terms[i];
     if (gain_) log_f += p[g][0];
     const double eta = p[e][0], veil = p[e + 1][0];
-    const double lights = o_.cos_theta / (o_.d * o_.d);
-    const double transmission = std::exp(-2 * eta * o_.d);
-    const double surface = std::exp(log_f) * lights * transmission;
+    double lit = 0, lit_path = 0;  // sum E_l exp(-eta (d + r_l)), and its derivative's factor
+    for (int l = 0; l < o_.lights.count; ++l) {
+      const double path = o_.d + o_.lights.distance[l];
+      const double term = o_.lights.irradiance[l] * std::exp(-eta * path);
+      lit += term;
+      lit_path += term * path;
+    }
+    const double gain = o_.vignetting * std::exp(log_f);
+    const double surface = gain * lit;
     const double back = std::exp(-eta * o_.d);
     const double inv = 1 / o_.linear[c_];
     residual[0] = (surface + o_.vignetting * veil * (1 - back)) * inv - 1;
@@ -45,7 +51,7 @@ class RelativeError : public ceres::CostFunction {
     }
     if (gain_ && jacobians[g]) jacobians[g][0] = surface * inv;
     if (jacobians[e]) {
-      jacobians[e][0] = (-2 * o_.d * surface + o_.vignetting * veil * o_.d * back) * inv;
+      jacobians[e][0] = (-gain * lit_path + o_.vignetting * veil * o_.d * back) * inv;
     }
     if (jacobians[e + 1]) jacobians[e + 1][0] = o_.vignetting * (1 - back) * inv;
     return true;
@@ -80,6 +86,7 @@ double RefineWater(const std::vector<WaterObs>& obs, bool fit_water, WaterParams
       if (!problem.HasParameterBlock(x)) continue;
       if (fit_water) {
         problem.SetParameterLowerBound(x, 0, 0.0);
+        if (x == &params.veiling[c]) problem.SetParameterUpperBound(x, 0, params.max_veiling[c]);
       } else {
         problem.SetParameterBlockConstant(x);
       }

@@ -28,6 +28,8 @@
 #include "benthic/core/options.h"
 #include "benthic/core/project.h"
 #include "benthic/core/tool.h"
+#include "benthic/camera/rigid3d.h"
+#include "benthic/texture/lights.h"
 #include "benthic/texture/texture_atlas.h"
 #include "benthic/texture/texture_input.h"
 #include "benthic/texture/water_compensation.h"
@@ -41,6 +43,9 @@ struct TextureOptions {
   std::string attenuation;           // --water model: "R,G,B" per metre, over the preset's
   std::string veiling_light;         // --water model: "R,G,B" linear image units, over the preset's
   double exposure = 1;               // --water model: the camera's radiance-to-signal factor
+  std::string lights;                // the rig's lights, "X,Y,Z;X,Y,Z" (left camera's frame, m);
+                                     // "" = a light at each camera
+  double light_beam_exponent = 0;    // cos^m of each light's beam off the rig's axis (0: none)
   std::string images = "auto";       // auto, original, corrected
   double gamma = 2.2;                // the camera's response: linear = value^gamma
   std::string data_term = "gmi";     // gmi (area x gradient magnitude) or area
@@ -57,7 +62,8 @@ struct TextureOptions {
   int falloff_degree = 4;            // the lights' falloff: a polynomial of this degree
 
   void Register(OptionRegistry& registry);
-  void Check() const;  // the "R,G,B" options
+  void Check() const;  // the "R,G,B" and light options
+  RigLights Lights() const;  // --lights and --light-beam-exponent, parsed
 };
 
 struct TextureSummary {
@@ -81,9 +87,15 @@ struct TextureResult {
   std::vector<Falloff> falloff;  // per view (empty with --water none)
   TextureSummary summary;
 };
+// `world_from_rig` per view places the rig's lights (a right image's rig is its frame's left
+// camera); empty: each camera is its own rig.
 TextureResult TextureMesh(const TriangleMesh& mesh, const std::string& mesh_name,
                           const std::vector<DenseView>& views, const ViewImageLoader& load,
-                          const TextureOptions& options, ProgressSink& progress);
+                          const TextureOptions& options, ProgressSink& progress,
+                          const std::vector<Rigid3d>& world_from_rig = {});
+
+// Each view's world_from_rig in a model: its frame's rig pose, or its own camera's.
+std::vector<Rigid3d> RigPosesOf(const DenseInput& input);
 
 // --water model's coefficients: --water-type's preset, its veiling light times --exposure, with
 // --attenuation and --veiling-light in their place when given (the falloff is fitted apart).

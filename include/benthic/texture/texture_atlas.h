@@ -23,6 +23,7 @@
 
 #include "benthic/core/progress.h"
 #include "benthic/texture/face_graph.h"
+#include "benthic/texture/lights.h"
 #include "benthic/texture/patches.h"
 #include "benthic/texture/texture_input.h"
 #include "benthic/texture/water_compensation.h"
@@ -33,12 +34,16 @@ struct TexelColouring {
   double gamma = 2.2;
   const WaterCompensation* water = nullptr;               // nullptr: none
   const std::vector<Falloff>* falloff = nullptr;          // per view (nullptr: F = 1)
+  const std::vector<ViewLights>* lights = nullptr;        // per view (nullptr: at the camera)
   const std::vector<Eigen::Vector3f>* offsets = nullptr;  // per patch vertex, encoded units
 
   // The output colour (encoded, [0, 1]) of image value `stored` (encoded), seen by a view at
   // `pixel` of a surface point with `texel` geometry, whose patch-vertex correction is `offset`.
   Eigen::Vector3f Colour(const Eigen::Vector3f& stored, const TexelGeometry& texel,
                          const Eigen::Vector3f& offset) const;
+  // What view `view` (seen from `frame`) sees at `point` on `face`.
+  TexelGeometry Geometry(int view, const struct ViewFrame& frame, const FaceGeometry& geometry,
+                         int face, const Eigen::Vector3d& point) const;
 };
 
 struct AtlasOptions {
@@ -57,16 +62,17 @@ struct Atlas {
   std::vector<Eigen::Vector3f> vertex_colours;  // per mesh vertex: its corners' mean, encoded
 };
 
-// The surface geometry of a point `point` on face `face` seen from `frame` (range, angles), for
-// TexelColouring and the water fit.
+// The surface geometry of a point `point` on face `face` seen from `frame` (range, lights,
+// angle), for TexelColouring and the water fit; `lights` nullptr: a light at the camera.
 TexelGeometry TexelGeometryOf(const struct ViewFrame& frame, const FaceGeometry& geometry,
-                              int face, const Eigen::Vector3d& point, const Falloff* falloff);
+                              int face, const Eigen::Vector3d& point, const Falloff* falloff,
+                              const ViewLights* lights);
 
-// The output colour, with correction `offset`, of the surface point `point` of `face` as the
-// view of `frame` sees it in `image` (bilinear at its projection).
-Eigen::Vector3f SeenColour(const struct ViewFrame& frame, const RgbImage& image,
+// The output colour, with correction `offset`, of the surface point `point` of `face` as view
+// `view` (from `frame`) sees it in `image` (bilinear at its projection).
+Eigen::Vector3f SeenColour(int view, const struct ViewFrame& frame, const RgbImage& image,
                            const FaceGeometry& geometry, int face, const Eigen::Vector3d& point,
-                           const TexelColouring& colouring, const Falloff* falloff,
+                           const TexelColouring& colouring,
                            const Eigen::Vector3f& offset = Eigen::Vector3f::Zero());
 
 // Where each patch vertex projects in its patch's view (COLMAP convention).

@@ -3,29 +3,39 @@
 // texture.h): every surface point is seen from several ranges and image positions, and what
 // changes between its views is the water, the lights and the lens, not the surface.
 //
-// For each observation o of a face p (its mean linear colour I, range d, incidence cos(theta),
-// pixel x, camera) and channel c, the model of water_compensation.h predicts
-//   I = exp(a_pc + log F_cam(x)) cos(theta) / d^2 exp(-2 eta_c d) + V(x) B'_c (1 - exp(-eta_c d))
+// For each observation o of a face p (its mean linear colour I, range d, the lights at its
+// centroid E_l, r_l (lights.h), pixel x, camera) and channel c, the model of
+// water_compensation.h predicts
+//   I = V(x) [exp(a_pc + log F_cam(x)) sum_l E_l exp(-eta_c (d + r_l)) + B'_c (1 - exp(-eta_c d))]
 // with a_pc = log rho_pc one unknown per face and channel and log F the falloff polynomial of the
 // observation's camera (shared by the channels; a constant per camera after the first). It is
 // fitted in two steps:
-// 1. a linear start: without the veil, log I - log(cos(theta) / d^2) = a_pc + log F - 2 eta_c d
-//    is linear; the a_pc are eliminated by centring each face's observations per channel, and
+// 1. a linear start: without the veil, and with the lights' paths replaced by their
+//    irradiance-weighted mean r, log I - log(V sum E_l) = a_pc + log F - eta_c (d + r) is linear
+//    (with eta given, the lights' term is exact); the a_pc are eliminated by centring each face's observations per channel, and
 //    the falloff's coefficients and the three eta_c come from one weighted least-squares problem
 //    (normal equations over the observations; weights I, as the noise of log I falls with the
 //    signal), with Cauchy reweighting against shadows and specks (5 rounds, scale 1.4826 MAD);
-// 2. every unknown at once (the a_pc, the falloff, eta, B' >= 0) by Ceres's Levenberg-Marquardt
-//    on the relative errors model / I - 1 with a Cauchy loss (scale 0.05), the faces' a_pc
-//    eliminated by the Schur complement (water_refine.h).
+// 2. every unknown at once (the a_pc, the falloff, eta, B') by Ceres's Levenberg-Marquardt on
+//    the relative errors model / I - 1 with a Cauchy loss (scale 0.05), the faces' a_pc
+//    eliminated by the Schur complement (water_refine.h). eta starts at least 0.02 per metre
+//    and B' at a tenth of the darkest 5 % of the observations (I / V): at eta = 0 the veil's
+//    term vanishes whatever B', a corner the refinement does not leave. B' is kept between 0
+//    and the brightest 1 % of I / V: where eta_c d is small the veil's term is B' eta_c d,
+//    which a large B' with a small eta_c would otherwise trade against the surface's decay.
+// Pure water leaves the veil of green and blue nearly undetermined (only B' eta counts, and
+// it is small), which shifts the fitted eta of those channels by a few hundredths per metre;
+// the restored colours hardly change with it.
 // On observations made by the model it recovers eta, B' and the falloff to 1 % (tests).
 //
 // With --water model, eta and B' are given and only the falloff is fitted. Observations with a
-// channel near saturation (encoded above 0.98) or nearly black, or seen more obliquely than
-// cos(theta) = 0.3, are left out.
+// channel near saturation (encoded above 0.98) or nearly black, or lit less than a light at the
+// camera lights a face turned 72 degrees from it (sum E_l d^2 < 0.3), are left out.
 #include <vector>
 
 #include "benthic/mvs/workspace.h"
 #include "benthic/texture/observations.h"
+#include "benthic/texture/texture_atlas.h"
 #include "benthic/texture/water_compensation.h"
 
 namespace benthic {
@@ -46,12 +56,15 @@ struct WaterFit {
 
 // `water` holds the starting (or, without fit_water, the given) coefficients and the mode.
 // BadInput when fewer than 50 faces have two usable views (nothing to fit).
-WaterFit FitWater(const FaceObservations& observations, const std::vector<DenseView>& views,
+// `lights` per view (empty: a light at each camera).
+WaterFit FitWater(const FaceObservations& observations, const FaceGeometry& geometry,
+                  const std::vector<DenseView>& views, const std::vector<ViewLights>& lights,
                   const WaterCompensation& water, const WaterFitOptions& options);
 
-// The gain that gives the restored face colours (each face's best view) the observed colours'
-// mean brightness.
-double BrightnessScale(const FaceObservations& observations, const WaterCompensation& water,
-                       const std::vector<Falloff>& falloff);
+// The gain that gives the restored face colours (each face's best view, restored at its
+// centroid with `colouring`'s falloff and lights) the observed colours' mean brightness.
+double BrightnessScale(const FaceObservations& observations, const FaceGeometry& geometry,
+                       const std::vector<DenseView>& views, const WaterCompensation& water,
+                       const TexelColouring& colouring);
 
 }  // namespace benthic
