@@ -48,6 +48,11 @@ void EvalOptions::Register(OptionRegistry& r) {
   r.Add("heatmap-size", &heatmap_size, "pixels along the heatmap's longer side").Range(64, 8192);
   r.Add("bins", &bins, "histogram bars between 0 and --clip (one more for larger errors)")
       .Range(1, 1000);
+  r.Add("model-gamma", &model_gamma,
+        "the model's colours (vertex colours or texture) are compared as value^model-gamma, in "
+        "the ground truth's linear units: 1 for linear colours, 2.2 for benthic-texture's output "
+        "(encoded like the images)")
+      .Range(0.1, 5);
 }
 
 std::vector<double> EvalOptions::ThresholdsMetres() const {

@@ -1,5 +1,7 @@
 // The benthic-eval stage: read, align, measure, write (the steps of eval.h).
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <limits>
 
@@ -138,23 +140,29 @@ Model Transformed(const Model& model, const Sim3d& gt_from_model) {
   return moved;
 }
 
-// The RGB distance between a model sample's colour and the ground truth's at its closest point.
-double ColourDistance(const Model& gt, const SurfaceHit& hit, const Eigen::Vector3f& colour) {
+// The ground truth's colour at a closest point (barycentric in its triangle).
+Eigen::Vector3f GtColourAt(const Model& gt, const SurfaceHit& hit) {
   const Eigen::Vector3i& f = gt.faces[hit.face];
   const Eigen::Vector3d a = gt.vertices[f[0]], b = gt.vertices[f[1]], c = gt.vertices[f[2]];
   const Eigen::Vector3d n = (b - a).cross(c - a);
   const double area = n.squaredNorm();
   const double wb = (hit.point - a).cross(c - a).dot(n) / area;
   const double wc = (b - a).cross(hit.point - a).dot(n) / area;
-  const Eigen::Vector3f gt_colour = static_cast<float>(1 - wb - wc) * gt.colours[f[0]] +
-                                    static_cast<float>(wb) * gt.colours[f[1]] +
-                                    static_cast<float>(wc) * gt.colours[f[2]];
-  return (gt_colour - colour).norm();
+  return static_cast<float>(1 - wb - wc) * gt.colours[f[0]] + static_cast<float>(wb) * gt.colours[f[1]] +
+         static_cast<float>(wc) * gt.colours[f[2]];
+}
+
+// The angle between two colours as RGB vectors, degrees (NaN when either is black).
+double ColourAngleDeg(const Eigen::Vector3f& a, const Eigen::Vector3f& b) {
+  const double na = a.cast<double>().norm(), nb = b.cast<double>().norm();
+  if (!(na > 1e-9 && nb > 1e-9)) return std::numeric_limits<double>::quiet_NaN();
+  const double c = std::clamp(a.cast<double>().dot(b.cast<double>()) / (na * nb), -1.0, 1.0);
+  return std::acos(c) * 180.0 / M_PI;
 }
 
 struct Measured {
   std::vector<double> vertex_errors;  // NaN where cropped out
-  std::vector<double> model_to_gt, gt_to_model, photometric;
+  std::vector<double> model_to_gt, gt_to_model, photometric, photometric_angle;
   std::vector<double> gt_to_model_seen;  // --gt-visible: gt_to_model of the samples seen
 };
 
@@ -207,7 +215,14 @@ Measured Measure(const EvalOptions& o, const Inputs& in, const TriangleSurface& 
     if (i < samples.vertex_count) m.vertex_errors[i] = hits[i].distance;
     m.model_to_gt.push_back(hits[i].distance);
     near += hits[i].distance <= o.max_distance;
-    if (colour) m.photometric.push_back(ColourDistance(in.gt, hits[i], samples.colours[i]));
+    if (colour && samples.colours[i].allFinite()) {
+      const Eigen::Vector3f gt_colour = GtColourAt(in.gt, hits[i]);
+      const Eigen::Vector3f model_colour =
+          samples.colours[i].cwiseMax(0.0f).array().pow(static_cast<float>(o.model_gamma));
+      m.photometric.push_back((gt_colour - model_colour).norm());
+      const double angle = ColourAngleDeg(gt_colour, model_colour);
+      if (std::isfinite(angle)) m.photometric_angle.push_back(angle);
+    }
   }
   result.cropped_out = moved.size() - m.model_to_gt.size();
   if (m.model_to_gt.empty() || near < std::max<std::size_t>(1, m.model_to_gt.size() / 100)) {
@@ -322,6 +337,7 @@ EvalSummary Evaluate(const EvalOptions& o, const ToolContext& context) {
   for (double t : o.ThresholdsMetres()) result.scores.push_back(ScoreAt(m.model_to_gt, m.gt_to_model, t));
   if (!in.survey_cameras.empty()) result.gt_visible = VisibleFigures(o, in, m);
   if (!m.photometric.empty()) result.photometric = Summarise(m.photometric);
+  if (!m.photometric_angle.empty()) result.photometric_angle = Summarise(m.photometric_angle);
   if (!in.poses.empty()) result.poses = ComparePoses(in.poses, result.gt_from_model);
   WriteReports(o, result, aligned, m);
   clock.Log("wrote the reports");

@@ -108,6 +108,7 @@ std::string MetricsJson(const EvalResult& r) {
   j["thresholds"] = ScoresJson(r.scores);
   j["gt_visible"] = r.gt_visible ? VisibleJson(*r.gt_visible) : json(nullptr);
   j["photometric"] = r.photometric ? StatsJson(*r.photometric) : json(nullptr);
+  j["photometric_angle_deg"] = r.photometric_angle ? StatsJson(*r.photometric_angle) : json(nullptr);
   if (r.poses) {
     j["poses"] = {{"cameras", r.poses->cameras},
                   {"position_m", {{"mean", r.poses->position_mean},

@@ -1,10 +1,15 @@
 // Reading a model by its kind, and the checks every model passes.
 #include <filesystem>
+#include <limits>
 
 #include "benthic/core/error.h"
 #include "benthic/eval/model.h"
 #include "benthic/geometry/obj.h"
 #include "benthic/geometry/ply.h"
+#include "benthic/image/image.h"
+#include "benthic/image/sampling.h"
+
+#include <spdlog/spdlog.h>
 
 namespace fs = std::filesystem;
 
@@ -23,7 +28,46 @@ void CheckNotEmpty(const Model& model) {
   }
 }
 
+// The images of an OBJ's materials, or none (with a warning) when one cannot be read.
+std::vector<TextureImage> ReadTextures(const Model& model) {
+  std::vector<TextureImage> textures;
+  bool any = false;
+  for (const Material& m : model.materials) {
+    if (m.diffuse_map.empty()) {
+      textures.emplace_back();  // no texture: no colour
+      continue;
+    }
+    any = true;
+    const std::string path = (fs::path(model.path).parent_path() / m.diffuse_map).string();
+    try {
+      const Image image = ReadImage(path);
+      TextureImage t{image.Width(), image.Height(), {}};
+      const int c = image.Channels();
+      t.rgb.resize(3 * static_cast<std::size_t>(t.width) * t.height);
+      for (std::size_t i = 0; i < t.rgb.size() / 3; ++i) {
+        for (int k = 0; k < 3; ++k) t.rgb[3 * i + k] = image.Pixels()[c * i + (c >= 3 ? k : 0)];
+      }
+      textures.push_back(std::move(t));
+    } catch (const BadInput& e) {
+      spdlog::warn("{}: its texture cannot be read ({}); the model is measured without colour",
+                   model.path, e.what());
+      return {};
+    }
+  }
+  return any ? textures : std::vector<TextureImage>{};
+}
+
 }  // namespace
+
+Eigen::Vector3f TextureColour(const TextureImage& texture, const Eigen::Vector2f& uv) {
+  if (texture.width == 0) return Eigen::Vector3f::Constant(std::numeric_limits<float>::quiet_NaN());
+  const PixelGrid<float> grid{texture.rgb.data(), texture.width, texture.height, 3};
+  // Texel (i, j) is centred at ((i + 0.5) / W, 1 - (j + 0.5) / H): COLMAP's pixel convention.
+  const Eigen::Vector2d pixel(uv.x() * texture.width, (1 - uv.y()) * texture.height);
+  return {static_cast<float>(SampleClamped(grid, pixel, 0)),
+          static_cast<float>(SampleClamped(grid, pixel, 1)),
+          static_cast<float>(SampleClamped(grid, pixel, 2))};
+}
 
 Model ReadModel(const std::string& path) {
   std::error_code error;
@@ -47,6 +91,7 @@ Model ReadModel(const std::string& path) {
   }
   model.path = path;
   CheckNotEmpty(model);
+  if (model.HasUvs() && !model.materials.empty()) model.textures = ReadTextures(model);
   return model;
 }
 

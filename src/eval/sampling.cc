@@ -2,6 +2,7 @@
 #include "benthic/eval/sampling.h"
 
 #include <algorithm>
+#include <limits>
 #include <random>
 
 namespace benthic {
@@ -17,6 +18,26 @@ double TriangleArea(const Model& m, const Eigen::Vector3i& f) {
 // (std::uniform_real_distribution is not specified bit for bit).
 double Uniform(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
 
+// Each vertex's colour from a texture: the mean over its textured faces of the texture at its
+// corner (NaN when none is textured).
+std::vector<Eigen::Vector3f> VertexTextureColours(const Model& model) {
+  std::vector<Eigen::Vector3f> sum(model.vertices.size(), Eigen::Vector3f::Zero());
+  std::vector<int> count(model.vertices.size(), 0);
+  for (std::size_t f = 0; f < model.faces.size(); ++f) {
+    const TextureImage& t = model.textures[model.face_materials[f]];
+    if (t.width == 0) continue;
+    for (int k = 0; k < 3; ++k) {
+      sum[model.faces[f][k]] += TextureColour(t, model.uvs[3 * f + k]);
+      ++count[model.faces[f][k]];
+    }
+  }
+  for (std::size_t v = 0; v < sum.size(); ++v) {
+    sum[v] = count[v] ? Eigen::Vector3f(sum[v] / static_cast<float>(count[v]))
+                      : Eigen::Vector3f::Constant(std::numeric_limits<float>::quiet_NaN());
+  }
+  return sum;
+}
+
 }  // namespace
 
 double SurfaceArea(const Model& model) {
@@ -29,7 +50,12 @@ SurfaceSamples SampleSurface(const Model& model, std::size_t area_samples, std::
   SurfaceSamples s;
   s.points = model.vertices;
   s.vertex_count = model.vertices.size();
-  if (model.HasColour()) s.colours = model.colours;
+  const bool textured = model.HasTexture();
+  if (textured) {
+    s.colours = VertexTextureColours(model);
+  } else if (model.HasColour()) {
+    s.colours = model.colours;
+  }
   if (!model.IsMesh() || area_samples == 0) return s;
   std::vector<double> cumulative(model.faces.size());
   double total = 0;
@@ -55,7 +81,12 @@ SurfaceSamples SampleSurface(const Model& model, std::size_t area_samples, std::
     const double w = 1 - u - v;
     s.points.push_back(w * model.vertices[f[0]] + u * model.vertices[f[1]] +
                        v * model.vertices[f[2]]);
-    if (model.HasColour()) {
+    if (textured) {
+      const Eigen::Vector2f uv = static_cast<float>(w) * model.uvs[3 * face] +
+                                 static_cast<float>(u) * model.uvs[3 * face + 1] +
+                                 static_cast<float>(v) * model.uvs[3 * face + 2];
+      s.colours.push_back(TextureColour(model.textures[model.face_materials[face]], uv));
+    } else if (model.HasColour()) {
       s.colours.push_back(static_cast<float>(w) * model.colours[f[0]] +
                           static_cast<float>(u) * model.colours[f[1]] +
                           static_cast<float>(v) * model.colours[f[2]]);

@@ -79,6 +79,9 @@ std::map<std::string, Material> ReadMtl(const std::string& path, const std::stri
       materials[current].name = current;
     } else if (key == "map_Kd" && !current.empty()) {
       std::getline(words >> std::ws, materials[current].diffuse_map);
+    } else if (key == "Kd" && !current.empty()) {
+      Eigen::Vector3f kd;
+      if (words >> kd[0] >> kd[1] >> kd[2]) materials[current].diffuse = kd;
     }
   }
   return materials;
@@ -219,7 +222,8 @@ void AppendReal(std::string& out, double value) {
 std::string MtlText(const TriangleMesh& mesh) {
   std::string out = "# benthic materials\n";
   for (const Material& m : mesh.materials) {
-    out += "newmtl " + m.name + "\nKa 1 1 1\nKd 1 1 1\nKs 0 0 0\nillum 1\n";
+    out += "newmtl " + m.name + "\nKa 1 1 1\nKd " + std::to_string(m.diffuse[0]) + " " +
+           std::to_string(m.diffuse[1]) + " " + std::to_string(m.diffuse[2]) + "\nKs 0 0 0\nillum 1\n";
     if (!m.diffuse_map.empty()) out += "map_Kd " + m.diffuse_map + "\n";
   }
   return out;

@@ -15,7 +15,6 @@
 namespace benthic {
 namespace {
 
-constexpr int kGreyBlock = 4;      // texels a side of the block untextured faces point at
 constexpr float kGrey = 0.5f;
 constexpr double kInsideTolerance = 1e-7;
 
@@ -187,9 +186,6 @@ Atlas BuildAtlas(const TriangleMesh& mesh, const FaceGeometry& geometry,
   const std::vector<Chart> charts = ChartsOf(patches, pixels, options.padding);
   std::vector<Eigen::Vector2i> sizes;
   for (const Chart& c : charts) sizes.push_back(c.size);
-  const bool untextured = std::any_of(patches.face_patch.begin(), patches.face_patch.end(),
-                                      [](int p) { return p < 0; });
-  if (untextured) sizes.push_back({kGreyBlock, kGreyBlock});
   const Packing packing = PackRectangles(sizes, options.max_size,
                                          "--max-texture-size " + std::to_string(options.max_size));
   std::vector<Canvas> canvases(packing.atlases.size());
@@ -226,17 +222,16 @@ Atlas BuildAtlas(const TriangleMesh& mesh, const FaceGeometry& geometry,
 
   Atlas atlas;
   atlas.uvs.resize(3 * faces);
-  atlas.face_texture.assign(faces, 0);
+  atlas.face_texture.assign(faces, -1);
   for (std::size_t f = 0; f < faces; ++f) {
     const int p = patches.face_patch[f];
-    const PlacedRect& place = packing.rects[p >= 0 ? p : static_cast<int>(charts.size())];
+    if (p < 0) continue;  // untextured: uv (0, 0)
+    const PlacedRect& place = packing.rects[p];
     const Canvas& canvas = canvases[place.atlas];
     atlas.face_texture[f] = place.atlas;
     for (int k = 0; k < 3; ++k) {
-      const Eigen::Vector2d at =
-          p >= 0 ? Eigen::Vector2d(place.origin.cast<double>() + pixels[patches.corners[3 * f + k]] -
-                                   charts[p].origin.cast<double>())
-                 : Eigen::Vector2d(place.origin.cast<double>() + Eigen::Vector2d::Constant(kGreyBlock / 2.0));
+      const Eigen::Vector2d at = place.origin.cast<double>() + pixels[patches.corners[3 * f + k]] -
+                                 charts[p].origin.cast<double>();
       atlas.uvs[3 * f + k] = Eigen::Vector2f(static_cast<float>(at.x() / canvas.width),
                                              static_cast<float>(1 - at.y() / canvas.height));
     }

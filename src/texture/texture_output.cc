@@ -20,6 +20,16 @@ TriangleMesh TexturedMesh(const TriangleMesh& mesh, const Atlas& atlas) {
   for (std::size_t t = 0; t < atlas.textures.size(); ++t) {
     out.materials.push_back({"texture_" + std::to_string(t), "mesh_" + std::to_string(t) + ".png"});
   }
+  // Faces no view saw: a grey material without a texture.
+  const int untextured = static_cast<int>(out.materials.size());
+  bool any = false;
+  for (int& m : out.face_materials) {
+    if (m < 0) {
+      m = untextured;
+      any = true;
+    }
+  }
+  if (any) out.materials.push_back({"untextured", "", Eigen::Vector3f::Constant(0.5f)});
   return out;
 }
 

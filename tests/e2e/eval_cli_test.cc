@@ -14,6 +14,8 @@
 #include "benthic/eval/model.h"
 #include "benthic/eval/poses.h"
 #include "eval/shapes.h"
+#include "benthic/geometry/obj.h"
+#include "benthic/image/image_io.h"
 #include "testing/testing.h"
 
 namespace fs = std::filesystem;
@@ -313,6 +315,41 @@ TEST_F(EvalCli, TransformFileCropAndPhotometricDistance) {
   // Red 0.6 against 0.4, quantised to 8 bits on both sides: 153 - 102 = 51 levels.
   EXPECT_NEAR(crop["photometric"]["mean"].get<double>(), 51 / 255.0, 1e-6);
   EXPECT_NEAR(crop["photometric"]["max"].get<double>(), 51 / 255.0, 1e-6);
+  // (153, 102, 102) against (102, 102, 102): cos = (153 + 102 + 102) / (|(153, 102, 102)| sqrt 3).
+  const double angle =
+      std::acos((153.0 + 102 + 102) / (std::sqrt(153.0 * 153 + 2 * 102 * 102) * std::sqrt(3.0))) *
+      180 / M_PI;
+  EXPECT_NEAR(crop["photometric_angle_deg"]["mean"].get<double>(), angle, 1e-3);
+  EXPECT_NEAR(crop["photometric_angle_deg"]["max"].get<double>(), angle, 1e-3);
+}
+
+TEST_F(EvalCli, TexturedObjIsJudgedByItsTextureInTheGroundTruthsUnits) {
+  // The ground truth: a terrain of linear grey 0.4 (102). The model: the same terrain as an OBJ
+  // textured by a one-texel image holding 0.4^(1/2.2) (it is encoded like the images), so with
+  // --model-gamma 2.2 it matches but for 8-bit rounding, and without it is far off.
+  Model gt = MakeTerrain(20);
+  gt.colours.assign(gt.vertices.size(), Eigen::Vector3f::Constant(0.4f));
+  WriteMeshPly(scratch_ / "gt.ply", gt);
+  TriangleMesh model = gt;
+  model.colours.clear();
+  model.uvs.assign(3 * model.faces.size(), Eigen::Vector2f(0.5f, 0.5f));
+  model.face_materials.assign(model.faces.size(), 0);
+  model.materials = {{"texture", "t.png"}};
+  WriteObj(scratch_ / "m.obj", model);
+  const std::uint8_t encoded = static_cast<std::uint8_t>(std::lround(255 * std::pow(0.4, 1 / 2.2)));
+  const std::uint8_t texel[] = {encoded, encoded, encoded};
+  WriteImage8(scratch_ / "t.png", texel, 1, 1, 3);
+  const std::string common = " --model " + Quote(scratch_ / "m.obj") + " --gt " +
+                             Quote(scratch_ / "gt.ply") + " --icp=false --samples 5000 ";
+  ASSERT_EQ(RunCommand(Eval(common + "--model-gamma 2.2 --out " + Quote(scratch_ / "g"))).exit_code, 0);
+  ASSERT_EQ(RunCommand(Eval(common + "--out " + Quote(scratch_ / "l"))).exit_code, 0);
+  const json g = ReadJson(scratch_ / "g/metrics.json");
+  const json l = ReadJson(scratch_ / "l/metrics.json");
+  const double decoded = std::pow(encoded / 255.0, 2.2);
+  EXPECT_NEAR(g["photometric"]["mean"].get<double>(), std::sqrt(3.0) * std::abs(decoded - 102 / 255.0), 1e-5);
+  EXPECT_LT(g["photometric"]["mean"].get<double>(), 0.005);
+  EXPECT_NEAR(g["photometric_angle_deg"]["max"].get<double>(), 0, 1e-2);
+  EXPECT_GT(l["photometric"]["mean"].get<double>(), 0.3);  // 0.66 against 0.4, per channel
 }
 
 TEST_F(EvalCli, BadInputExitsTwoNamingTheFileAndWritesNothing) {

@@ -13,7 +13,7 @@ add_dependencies(test_e2e_colour_cli benthic-colour benthic-init benthic-synth)
 benthic_test(e2e match_cli DEPS benthic::matching benthic::image)
 add_dependencies(test_e2e_match_cli benthic-synth benthic-init benthic-colour benthic-features
                  benthic-match)
-benthic_test(e2e eval_cli DEPS benthic::eval nlohmann_json::nlohmann_json opencv_core
+benthic_test(e2e eval_cli DEPS benthic::eval benthic::image nlohmann_json::nlohmann_json opencv_core
              opencv_imgcodecs)
 add_dependencies(test_e2e_eval_cli benthic-eval benthic-synth)
 benthic_test(e2e sfm_cli DEPS benthic::sfm benthic::eval benthic::image)

@@ -2,10 +2,13 @@
 // and every kind of bad file.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <bit>
 #include <cstring>
 
 #include "benthic/eval/model.h"
+#include "benthic/eval/sampling.h"
+#include "benthic/image/image_io.h"
 #include "eval/shapes.h"
 #include "testing/testing.h"
 
@@ -77,6 +80,56 @@ TEST(ModelIo, ObjAndColmapPoints) {
   ASSERT_EQ(points.vertices.size(), 2u);
   EXPECT_EQ(points.vertices[0], Eigen::Vector3d(0.5, 1.5, 2.5));
   EXPECT_FLOAT_EQ(points.colours[1].y(), 1.f);
+}
+
+TEST(ModelIo, TexturedObjColoursItsSamplesFromItsTexture) {
+  // A unit square textured by a 2 x 2 image (red, green / blue, white, rows top to bottom) and a
+  // triangle beside it whose material has no texture.
+  ScratchDir dir;
+  const std::uint8_t rgb[] = {255, 0, 0, 0, 255, 0, 0, 0, 255, 255, 255, 255};
+  WriteImage8(dir / "t.png", rgb, 2, 2, 3);
+  WriteTextFile(dir / "m.mtl", "newmtl tex\nKd 1 1 1\nmap_Kd t.png\nnewmtl plain\nKd 0.5 0.5 0.5\n");
+  WriteTextFile(dir / "m.obj", "mtllib m.mtl\nv 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 2 0 0\n"
+                               "vt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\n"
+                               "usemtl tex\nf 1/1 2/2 3/3\nf 1/1 3/3 4/4\nusemtl plain\nf 2/1 5/2 3/3\n");
+  const Model m = ReadModel(dir / "m.obj");
+  ASSERT_TRUE(m.HasTexture());
+  ASSERT_EQ(m.textures.size(), 2u);
+  EXPECT_EQ(m.textures[1].width, 0);  // "plain" has none
+  // Texel centres: (0.25, 0.75) is the top-left texel (red), (0.75, 0.25) the bottom-right.
+  EXPECT_TRUE(TextureColour(m.textures[0], {0.25f, 0.75f}).isApprox(Eigen::Vector3f(1, 0, 0)));
+  EXPECT_TRUE(TextureColour(m.textures[0], {0.75f, 0.25f}).isApprox(Eigen::Vector3f(1, 1, 1)));
+  EXPECT_TRUE(TextureColour(m.textures[0], {0.5f, 0.75f}).isApprox(Eigen::Vector3f(0.5, 0.5, 0)));
+  EXPECT_FALSE(TextureColour(m.textures[1], {0.5f, 0.5f}).allFinite());
+  const SurfaceSamples s = SampleSurface(m, 2000, 3);
+  ASSERT_EQ(s.colours.size(), s.points.size());
+  // Vertex 4 (x = 2) lies on the untextured triangle only; vertex 0 takes the texture at (0, 0).
+  EXPECT_FALSE(s.colours[4].allFinite());
+  EXPECT_TRUE(s.colours[0].isApprox(Eigen::Vector3f(0, 0, 1)));
+  for (std::size_t i = s.vertex_count; i < s.points.size(); ++i) {
+    const Eigen::Vector3d& p = s.points[i];
+    if (p.x() > 1 + 1e-9 || (p.x() > p.y() + 1 && p.x() > 1)) {
+      EXPECT_FALSE(s.colours[i].allFinite()) << i;  // on the untextured triangle
+    } else if (p.x() < 1 - 1e-9) {
+      // Bilinear between the four texel colours, clamped: u = x, v = y on the square.
+      const double u = std::clamp(2 * p.x() - 0.5, 0.0, 1.0), w = std::clamp(1.5 - 2 * p.y(), 0.0, 1.0);
+      const Eigen::Vector3f top = static_cast<float>(1 - u) * Eigen::Vector3f(1, 0, 0) + static_cast<float>(u) * Eigen::Vector3f(0, 1, 0);
+      const Eigen::Vector3f bottom = static_cast<float>(1 - u) * Eigen::Vector3f(0, 0, 1) + static_cast<float>(u) * Eigen::Vector3f(1, 1, 1);
+      const Eigen::Vector3f expected = static_cast<float>(1 - w) * top + static_cast<float>(w) * bottom;
+      EXPECT_LT((s.colours[i] - expected).norm(), 1e-4) << p.transpose();
+    }
+  }
+}
+
+TEST(ModelIo, AnObjWhoseTextureIsMissingIsMeasuredWithoutColour) {
+  ScratchDir dir;
+  WriteTextFile(dir / "m.mtl", "newmtl tex\nmap_Kd gone.png\n");
+  WriteTextFile(dir / "m.obj", "mtllib m.mtl\nv 0 0 0\nv 1 0 0\nv 1 1 0\nvt 0 0\nvt 1 0\nvt 1 1\n"
+                               "usemtl tex\nf 1/1 2/2 3/3\n");
+  const Model m = ReadModel(dir / "m.obj");
+  EXPECT_EQ(m.faces.size(), 1u);
+  EXPECT_FALSE(m.HasTexture());
+  EXPECT_TRUE(SampleSurface(m, 10, 1).colours.empty());
 }
 
 TEST(ModelIo, BadFilesNameTheFileAndTheProblem) {

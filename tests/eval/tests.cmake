@@ -1,6 +1,6 @@
 benthic_test(eval surface DEPS benthic::eval CGAL::CGAL)
 benthic_test(eval icp DEPS benthic::eval)
-benthic_test(eval model_io DEPS benthic::eval)
+benthic_test(eval model_io DEPS benthic::eval benthic::image)
 benthic_test(eval statistics DEPS benthic::eval)
 benthic_test(eval alignment DEPS benthic::eval)
 benthic_test(eval report DEPS benthic::eval nlohmann_json::nlohmann_json)

@@ -87,7 +87,7 @@ TEST(TextureMesh, TheAtlasHoldsTheBoardsColourAtEveryTextureCoordinate) {
   }
 }
 
-TEST(TextureMesh, FacesNoViewSeesAreGreyAndTheRestIsTextured) {
+TEST(TextureMesh, FacesNoViewSeesHaveNoTextureAndTheRestIsTextured) {
   Scene scene;
   // A second board far to the side, which no camera sees.
   const TriangleMesh far = Board(kSize, 2);
@@ -97,8 +97,11 @@ TEST(TextureMesh, FacesNoViewSeesAreGreyAndTheRestIsTextured) {
   const TextureResult r =
       TextureMesh(scene.mesh, "board", scene.views, scene.Loader(), TextureOptions(), NoProgress());
   EXPECT_EQ(r.summary.textured_faces, 200u);
-  for (std::size_t f = 200; f < scene.mesh.faces.size(); ++f) {
-    EXPECT_NEAR(TexelAt(r.atlas, 0, r.atlas.uvs[3 * f]).x(), 128 / 255.0, 1e-9);
+  for (std::size_t f = 0; f < scene.mesh.faces.size(); ++f) {
+    EXPECT_EQ(r.atlas.face_texture[f], f < 200 ? 0 : -1) << f;
+  }
+  for (std::size_t v = 121; v < scene.mesh.vertices.size(); ++v) {
+    EXPECT_EQ(r.atlas.vertex_colours[v], Eigen::Vector3f::Constant(0.5f));
   }
 }
 

@@ -14,7 +14,8 @@
 //      SeenByCameras                 --gt-visible: the gt samples >= 2 of the survey's
 //                                    cameras see (projection, Embree rays)        (visibility.h)
 //   7. Summarise, ScoreAt            statistics, Hausdorff, accuracy / completeness / F-score,
-//                                    photometric distance                        (statistics.h)
+//                                    photometric distance and angle (colours from the model's
+//                                    vertices or its texture)                     (statistics.h)
 //   8. ComparePoses                  camera-pose errors when both sides have poses (poses.h)
 //   9. WriteReports                  metrics.json, table.md/csv, errors.ply, histogram.svg,
 //                                    heatmap.png                                  (report.h)
@@ -50,6 +51,8 @@ struct EvalOptions {
                                     // least 2 of the survey's cameras (needs --gt-poses, --gt-rig)
   int heatmap_size = 1024;          // pixels along the heatmap's longer side
   int bins = 60;                    // histogram bins between 0 and --clip
+  double model_gamma = 1;           // the model's colours are value^model_gamma in the ground
+                                    // truth's (linear) units: 2.2 for benthic-texture's output
 
   void Register(OptionRegistry& registry);
   void Check() const;

@@ -39,7 +39,8 @@ struct EvalResult {
   double hausdorff = 0;
   std::vector<ThresholdScore> scores;
   std::optional<VisibleGtResult> gt_visible;
-  std::optional<ErrorStats> photometric;
+  std::optional<ErrorStats> photometric;        // RGB distance
+  std::optional<ErrorStats> photometric_angle;  // angle between the colours, degrees
   std::optional<PoseErrors> poses;
   double clip = 0.12;
   bool model_is_mesh = false;

@@ -12,7 +12,10 @@ namespace benthic {
 
 struct SurfaceSamples {
   std::vector<Eigen::Vector3d> points;   // the vertices first, in order, then area samples
-  std::vector<Eigen::Vector3f> colours;  // interpolated vertex colours; empty when none
+  std::vector<Eigen::Vector3f> colours;  // the texture's colour at the point (a vertex: the mean
+                                         // of its corners'), else the interpolated vertex
+                                         // colours; empty when the model has neither; NaN
+                                         // where the model has no colour (untextured faces)
   std::size_t vertex_count = 0;          // how many of `points` are the vertices
 };
 

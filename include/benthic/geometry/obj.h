@@ -6,13 +6,13 @@
 // only when every vertex has them), `vt u [v]`,
 // `f a b c ...` with corners `v`, `v/vt`, `v//vn` or `v/vt/vn` (1-based, or negative counting
 // back; polygons become fans of triangles), `mtllib FILE` (read relative to the OBJ: `newmtl
-// NAME` and `map_Kd IMAGE`) and `usemtl NAME`. Normals, groups and everything else are
+// NAME`, `Kd R G B` and `map_Kd IMAGE`) and `usemtl NAME`. Normals, groups and everything else are
 // ignored. Texture coordinates are kept only when every face has them.
 //
 // Written: a header comment, `mtllib` when the mesh has materials, `v x y z` (17 significant
 // digits), `vn` per vertex when the mesh has normals, `vt` per face corner, then `usemtl` and
 // `f v/vt/vn` runs. The MTL file beside it (same stem, .mtl) gets one `newmtl` per material with
-// white diffuse colour and its `map_Kd`. Both files are written atomically.
+// its diffuse colour (Kd) and, when it has one, its `map_Kd`. Both files are written atomically.
 #include <string>
 
 #include "benthic/geometry/triangle_mesh.h"

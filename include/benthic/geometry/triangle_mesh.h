@@ -19,6 +19,7 @@ namespace benthic {
 struct Material {
   std::string name;
   std::string diffuse_map;  // the texture image (OBJ's map_Kd), relative to the mesh file
+  Eigen::Vector3f diffuse = Eigen::Vector3f::Ones();  // the colour (OBJ's Kd), 0..1
 };
 
 struct TriangleMesh {

@@ -10,7 +10,7 @@
 // re-encoded (^(1/gamma)), plus the colour correction of levelling.h interpolated from the
 // triangle's patch vertices. Texels of the padding get the mean of their filled neighbours,
 // ring by ring, so that a renderer's bilinear and mipmapped lookups near a chart's edge do not
-// bleed in the neighbouring chart. Faces without a view point at a small grey block.
+// bleed in the neighbouring chart. Faces without a view have no texture (texture -1, uv 0 0).
 //
 // Texture coordinates (OBJ's: u right, v up from the bottom row) place each corner where its
 // vertex projects in the chart: u = (X + x - x0) / W, v = 1 - (Y + y - y0) / H, with (x, y)
@@ -58,8 +58,9 @@ struct Atlas {
   };
   std::vector<Texture> textures;
   std::vector<Eigen::Vector2f> uvs;   // per face corner
-  std::vector<int> face_texture;      // per face: its texture
-  std::vector<Eigen::Vector3f> vertex_colours;  // per mesh vertex: its corners' mean, encoded
+  std::vector<int> face_texture;      // per face: its texture, -1 for a face without a view
+  std::vector<Eigen::Vector3f> vertex_colours;  // per mesh vertex: its textured corners' mean,
+                                                // encoded; grey (0.5) with none
 };
 
 // The surface geometry of a point `point` on face `face` seen from `frame` (range, lights,

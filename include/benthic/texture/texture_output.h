@@ -1,7 +1,8 @@
 #pragma once
 // The output of benthic-texture (step 9 of texture.h), in one folder:
 //   mesh.obj           the mesh with a texture coordinate per face corner (geometry/obj.h)
-//   mesh.mtl           one material per texture, its map_Kd the PNG
+//   mesh.mtl           one material per texture, its map_Kd the PNG, and a grey one without a
+//                      texture ("untextured", Kd 0.5) for the faces no view saw
 //   mesh_0.png ...     the textures, 8-bit RGB, encoded like the images (value^(1/gamma))
 //   mesh-colours.ply   the same mesh with each vertex's colour (its corners' mean), no texture
 //   report.json        format benthic-texture-report, version 1: the counts, the seam steps,
