@@ -196,6 +196,59 @@ double SeamStep(const std::vector<SeamEdge>& seams, const std::vector<Eigen::Vec
   return sum / static_cast<double>(seams.size());
 }
 
+// What levelling samples: two per seam edge (its midpoint from each side) first, then each
+// seam patch vertex's: the vertex itself and a quarter of the way along each of its seam edges.
+struct SeamSamples {
+  std::vector<Sample> samples;
+  std::vector<int> owner;     // per sample after the midpoints: the patch vertex it averages into
+  std::size_t midpoints = 0;  // how many samples are midpoints
+};
+
+SeamSamples SamplesOf(const TriangleMesh& mesh, const Patches& patches,
+                      const std::vector<SeamEdge>& seams, const std::vector<std::vector<int>>& at_vertex,
+                      const std::vector<int>& face_of) {
+  SeamSamples out;
+  std::vector<Sample>& samples = out.samples;
+  std::vector<int>& owner = out.owner;
+  const auto view_of = [&](int face) { return patches.patches[patches.face_patch[face]].view; };
+  for (const SeamEdge& s : seams) {
+    const Eigen::Vector3d mid = 0.5 * (mesh.vertices[s.vertices[0]] + mesh.vertices[s.vertices[1]]);
+    for (int side = 0; side < 2; ++side) samples.push_back({view_of(s.faces[side]), s.faces[side], mid});
+  }
+  out.midpoints = samples.size();
+  for (const std::vector<int>& list : at_vertex) {
+    for (int i : list) {
+      samples.push_back({view_of(face_of[i]), face_of[i], mesh.vertices[patches.vertices[i].vertex]});
+      owner.push_back(i);
+    }
+  }
+  for (const SeamEdge& s : seams) {
+    for (int side = 0; side < 2; ++side) {
+      for (int end = 0; end < 2; ++end) {
+        const Eigen::Vector3d& from = mesh.vertices[s.vertices[end]];
+        const Eigen::Vector3d& to = mesh.vertices[s.vertices[1 - end]];
+        samples.push_back({view_of(s.faces[side]), s.faces[side], from + kAlongEdge * (to - from)});
+        owner.push_back(s.ends[side][end]);
+      }
+    }
+  }
+  return out;
+}
+
+// Pass 2's residuals: at each seam vertex, the mean of its patches' levelled colours less each's.
+std::map<int, Eigen::Vector3f> SeamResiduals(const std::vector<std::vector<int>>& at_vertex,
+                                             const std::vector<Eigen::Vector3f>& f,
+                                             const std::vector<Eigen::Vector3f>& g) {
+  std::map<int, Eigen::Vector3f> residual;
+  for (const std::vector<int>& list : at_vertex) {
+    Eigen::Vector3f mean = Eigen::Vector3f::Zero();
+    for (int i : list) mean += f[i] + g[i];
+    mean /= static_cast<float>(list.size());
+    for (int i : list) residual[i] = mean - f[i] - g[i];
+  }
+  return residual;
+}
+
 }  // namespace
 
 Levelling LevelPatches(const TriangleMesh& mesh, const FaceGeometry& geometry,
@@ -217,34 +270,10 @@ Levelling LevelPatches(const TriangleMesh& mesh, const FaceGeometry& geometry,
   }
   std::erase_if(at_vertex, [](const std::vector<int>& list) { return list.size() < 2; });
   out.seam_vertices = at_vertex.size();
-  // The samples: two per seam edge (its midpoint from each side), then each seam patch vertex's.
-  std::vector<Sample> samples;
-  std::vector<int> owner;  // per sample after the midpoints: the patch vertex it averages into
-  for (const SeamEdge& s : seams) {
-    const Eigen::Vector3d mid = 0.5 * (mesh.vertices[s.vertices[0]] + mesh.vertices[s.vertices[1]]);
-    for (int side = 0; side < 2; ++side) {
-      samples.push_back({patches.patches[patches.face_patch[s.faces[side]]].view, s.faces[side], mid});
-    }
-  }
-  const std::size_t midpoint_samples = samples.size();
-  for (const std::vector<int>& list : at_vertex) {
-    for (int i : list) {
-      samples.push_back({patches.patches[patches.vertices[i].patch].view, face_of[i],
-                         mesh.vertices[patches.vertices[i].vertex]});
-      owner.push_back(i);
-    }
-  }
-  for (const SeamEdge& s : seams) {
-    for (int side = 0; side < 2; ++side) {
-      for (int end = 0; end < 2; ++end) {
-        const Eigen::Vector3d& from = mesh.vertices[s.vertices[end]];
-        const Eigen::Vector3d& to = mesh.vertices[s.vertices[1 - end]];
-        samples.push_back({patches.patches[patches.face_patch[s.faces[side]]].view, s.faces[side],
-                           from + kAlongEdge * (to - from)});
-        owner.push_back(s.ends[side][end]);
-      }
-    }
-  }
+  const SeamSamples seam_samples = SamplesOf(mesh, patches, seams, at_vertex, face_of);
+  const std::vector<Sample>& samples = seam_samples.samples;
+  const std::vector<int>& owner = seam_samples.owner;
+  const std::size_t midpoint_samples = seam_samples.midpoints;
   const std::vector<Eigen::Vector3f> colours =
       SampleColours(samples, geometry, views, load, colouring, progress);
   const std::vector<Eigen::Vector3f> midpoints(colours.begin(), colours.begin() + midpoint_samples);
@@ -263,16 +292,9 @@ Levelling LevelPatches(const TriangleMesh& mesh, const FaceGeometry& geometry,
     out.offsets = GlobalCorrections(patches, at_vertex, f, edges);
   }
   if (options.blend_width > 0 && !at_vertex.empty()) {
-    std::map<int, Eigen::Vector3f> residual;
-    for (const std::vector<int>& list : at_vertex) {
-      Eigen::Vector3f mean = Eigen::Vector3f::Zero();
-      for (int i : list) mean += f[i] + out.offsets[i];
-      mean /= static_cast<float>(list.size());
-      for (int i : list) residual[i] = mean - f[i] - out.offsets[i];
-    }
     const std::vector<Eigen::Vector3f> h =
-        LocalBlend(unknowns, edges, ProjectPatchVertices(mesh, views, patches), residual,
-                   options.blend_width);
+        LocalBlend(unknowns, edges, ProjectPatchVertices(mesh, views, patches),
+                   SeamResiduals(at_vertex, f, out.offsets), options.blend_width);
     for (std::size_t i = 0; i < unknowns; ++i) out.offsets[i] += h[i];
   }
   out.step_after = SeamStep(seams, midpoints, &out.offsets);

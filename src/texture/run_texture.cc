@@ -68,6 +68,106 @@ nlohmann::json ReportJson(const TextureResult& r, const std::string& options_jso
   return j;
 }
 
+// Step 2 and 3: the views of each face, outliers dropped. BadInput when no view sees a face.
+FaceObservations ObserveAndCheck(const TriangleMesh& mesh, const std::string& mesh_name,
+                                 const FaceGeometry& geometry, const std::vector<DenseView>& views,
+                                 const ViewImageLoader& load, const TextureOptions& o,
+                                 ProgressSink& progress, TextureSummary& s) {
+  FaceObservations observations =
+      ObserveFaces(mesh, geometry, views, load, ObservationOptionsOf(o), progress);
+  if (observations.visible_pairs == 0) {
+    throw BadInput(mesh_name + ": none of the mesh's " + std::to_string(mesh.faces.size()) +
+                   " faces is seen by any of the model's " + std::to_string(views.size()) +
+                   " cameras: is the mesh in the model's frame (the same survey, the same "
+                   "units)?");
+  }
+  spdlog::info("texture: {} (face, view) pairs visible over {} faces and {} views",
+               observations.visible_pairs, mesh.faces.size(), views.size());
+  if (o.consistency) {
+    ConsistencyOptions c;
+    c.tolerance_factor = o.consistency_tolerance;
+    s.rejected_views = RejectInconsistentViews(observations, c);
+  }
+  return observations;
+}
+
+// Each view's lights in the world (none: a light at each camera).
+std::vector<ViewLights> ViewLightsOf(const TextureOptions& o, const std::vector<DenseView>& views,
+                                     const std::vector<Rigid3d>& world_from_rig) {
+  std::vector<ViewLights> lights;
+  const RigLights rig = o.Lights();
+  if (rig.positions.empty()) return lights;
+  for (std::size_t v = 0; v < views.size(); ++v) {
+    lights.push_back(LightsOfView(rig, world_from_rig.empty() ? views[v].cam_from_world.Inverse()
+                                                              : world_from_rig[v]));
+  }
+  return lights;
+}
+
+// Step 4: the water model, given or fitted, its falloff and the brightness gain.
+void FitTheWater(const TextureOptions& o, const FaceObservations& observations,
+                 const FaceGeometry& geometry, const std::vector<DenseView>& views,
+                 const std::vector<ViewLights>& lights, TextureResult& result) {
+  WaterCompensation start;
+  if (o.water == "model") {
+    start = ModelWater(o);
+  } else {
+    start.mode = "estimate";
+  }
+  WaterFitOptions wf;
+  wf.falloff_degree = o.falloff_degree;
+  wf.gamma = o.gamma;
+  wf.fit_water = o.water == "estimate";
+  const WaterFit fit = FitWater(observations, geometry, views, lights, start, wf);
+  result.water = fit.water;
+  result.falloff = fit.falloff;
+  TexelColouring colouring;
+  colouring.gamma = o.gamma;
+  colouring.falloff = &result.falloff;
+  colouring.lights = lights.empty() ? nullptr : &lights;
+  result.water.scale = BrightnessScale(observations, geometry, views, result.water, colouring);
+  result.summary.fit_observations = fit.observations;
+  result.summary.fit_residual = fit.residual;
+  spdlog::info("texture: water {} ({} observations of {} faces, residual {:.4f}); brightness "
+               "scale {:.3f}", result.water.Describe(), fit.observations, fit.faces, fit.residual,
+               result.water.scale);
+}
+
+// Steps 5 and 6: a view per face, and the patches.
+Patches SelectViewsAndGroup(const TriangleMesh& mesh, const FaceGraph& graph,
+                            const FaceObservations& observations, std::size_t views,
+                            const TextureOptions& o, TextureSummary& s) {
+  ViewSelectionOptions vs;
+  vs.smoothness = o.smoothness;
+  vs.max_views = o.max_views;
+  const ViewSelection selection = SelectViews(observations, graph, static_cast<int>(views), vs);
+  spdlog::info("texture: view selection in {} sweeps, {} faces without a view", selection.sweeps,
+               selection.untextured);
+  Patches patches = BuildPatches(mesh, graph, selection.labels);
+  s.patches = patches.patches.size();
+  s.textured_faces = s.faces - selection.untextured;
+  return patches;
+}
+
+// Step 7, with the seam steps in the summary and the log.
+Levelling LevelAndLog(const TriangleMesh& mesh, const FaceGeometry& geometry,
+                      const FaceGraph& graph, const std::vector<DenseView>& views,
+                      const Patches& patches, const ViewImageLoader& load,
+                      const TexelColouring& colouring, const TextureOptions& o,
+                      ProgressSink& progress, TextureSummary& s) {
+  LevellingOptions lv;
+  lv.global = o.levelling;
+  lv.blend_width = o.blend_width;
+  Levelling levelling =
+      LevelPatches(mesh, geometry, graph, views, patches, load, colouring, lv, progress);
+  s.seam_step_before = levelling.step_before;
+  s.seam_step_after = levelling.step_after;
+  spdlog::info("texture: {} seam vertices; mean colour step across {} seam edges {:.4f} before "
+               "levelling, {:.4f} after", levelling.seam_vertices, levelling.seam_edges,
+               levelling.step_before, levelling.step_after);
+  return levelling;
+}
+
 }  // namespace
 
 ViewImages TextureImages(const TextureOptions& o) {
@@ -99,79 +199,20 @@ TextureResult TextureMesh(const TriangleMesh& mesh, const std::string& mesh_name
   s.faces = mesh.faces.size();
   const FaceGeometry geometry = FaceGeometryOf(mesh);
   const FaceGraph graph = BuildFaceGraph(mesh);
-  FaceObservations observations =
-      ObserveFaces(mesh, geometry, views, load, ObservationOptionsOf(o), progress);
-  if (observations.visible_pairs == 0) {
-    throw BadInput(mesh_name + ": none of the mesh's " + std::to_string(mesh.faces.size()) +
-                   " faces is seen by any of the model's " + std::to_string(views.size()) +
-                   " cameras: is the mesh in the model's frame (the same survey, the same "
-                   "units)?");
-  }
-  spdlog::info("texture: {} (face, view) pairs visible over {} faces and {} views",
-               observations.visible_pairs, mesh.faces.size(), views.size());
-  if (o.consistency) {
-    ConsistencyOptions c;
-    c.tolerance_factor = o.consistency_tolerance;
-    s.rejected_views = RejectInconsistentViews(observations, c);
-  }
-  std::vector<Falloff> falloff;  // per view
-  std::vector<ViewLights> lights;  // per view
-  const RigLights rig_lights = o.Lights();
-  if (!rig_lights.positions.empty()) {
-    for (std::size_t v = 0; v < views.size(); ++v) {
-      lights.push_back(LightsOfView(rig_lights, world_from_rig.empty()
-                                                    ? views[v].cam_from_world.Inverse()
-                                                    : world_from_rig[v]));
-    }
-  }
+  const FaceObservations observations =
+      ObserveAndCheck(mesh, mesh_name, geometry, views, load, o, progress, s);
+  const std::vector<ViewLights> lights = ViewLightsOf(o, views, world_from_rig);
   TexelColouring colouring;
   colouring.gamma = o.gamma;
   colouring.water = &result.water;
   colouring.lights = lights.empty() ? nullptr : &lights;
   if (o.water != "none") {
-    WaterCompensation start;
-    if (o.water == "model") {
-      start = ModelWater(o);
-    } else {
-      start.mode = "estimate";
-    }
-    WaterFitOptions wf;
-    wf.falloff_degree = o.falloff_degree;
-    wf.gamma = o.gamma;
-    wf.fit_water = o.water == "estimate";
-    const WaterFit fit = FitWater(observations, geometry, views, lights, start, wf);
-    result.water = fit.water;
-    falloff = fit.falloff;
-    colouring.falloff = &falloff;
-    result.water.scale = BrightnessScale(observations, geometry, views, result.water, colouring);
-    result.falloff = falloff;
-    s.fit_observations = fit.observations;
-    s.fit_residual = fit.residual;
-    spdlog::info("texture: water {} ({} observations of {} faces, residual {:.4f}); brightness "
-                 "scale {:.3f}", result.water.Describe(), fit.observations, fit.faces, fit.residual,
-                 result.water.scale);
+    FitTheWater(o, observations, geometry, views, lights, result);
+    colouring.falloff = &result.falloff;
   }
-  ViewSelectionOptions vs;
-  vs.smoothness = o.smoothness;
-  vs.max_views = o.max_views;
-  const ViewSelection selection =
-      SelectViews(observations, graph, static_cast<int>(views.size()), vs);
-  spdlog::info("texture: view selection in {} sweeps, {} faces without a view", selection.sweeps,
-               selection.untextured);
-  const Patches patches = BuildPatches(mesh, graph, selection.labels);
-  s.patches = patches.patches.size();
-  s.textured_faces = s.faces - selection.untextured;
-  LevellingOptions lv;
-  lv.global = o.levelling;
-  lv.blend_width = o.blend_width;
-  const Levelling levelling =
-      LevelPatches(mesh, geometry, graph, views, patches, load, colouring, lv, progress);
-  s.seam_step_before = levelling.step_before;
-  s.seam_step_after = levelling.step_after;
-  spdlog::info("texture: {} seam vertices; mean colour step across {} seam edges {:.4f} before "
-               "levelling, {:.4f} after",
-               levelling.seam_vertices, levelling.seam_edges, levelling.step_before,
-               levelling.step_after);
+  const Patches patches = SelectViewsAndGroup(mesh, graph, observations, views.size(), o, s);
+  const Levelling levelling = LevelAndLog(mesh, geometry, graph, views, patches, load, colouring, o,
+                                          progress, s);
   colouring.offsets = &levelling.offsets;
   AtlasOptions atlas;
   atlas.max_size = o.max_texture_size;

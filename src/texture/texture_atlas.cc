@@ -177,11 +177,62 @@ std::vector<Eigen::Vector2d> ProjectPatchVertices(const TriangleMesh& mesh,
   return pixels;
 }
 
+namespace {
+
+// Each face's corners' texture coordinates; (0, 0) for a face without a patch.
+void TextureCoordinates(const Patches& patches, const std::vector<Eigen::Vector2d>& pixels,
+                        const std::vector<Chart>& charts, const Packing& packing, Atlas& atlas) {
+  const std::size_t faces = patches.face_patch.size();
+  atlas.uvs.assign(3 * faces, Eigen::Vector2f::Zero());
+  atlas.face_texture.assign(faces, -1);
+  for (std::size_t f = 0; f < faces; ++f) {
+    const int p = patches.face_patch[f];
+    if (p < 0) continue;
+    const PlacedRect& place = packing.rects[p];
+    const Eigen::Vector2i& size = packing.atlases[place.atlas];
+    atlas.face_texture[f] = place.atlas;
+    for (int k = 0; k < 3; ++k) {
+      const Eigen::Vector2d at = place.origin.cast<double>() + pixels[patches.corners[3 * f + k]] -
+                                 charts[p].origin.cast<double>();
+      atlas.uvs[3 * f + k] = Eigen::Vector2f(static_cast<float>(at.x() / size.x()),
+                                             static_cast<float>(1 - at.y() / size.y()));
+    }
+  }
+}
+
+// Each vertex's colour: the mean of its textured corners', grey without one.
+std::vector<Eigen::Vector3f> VertexColours(const TriangleMesh& mesh, const Patches& patches,
+                                           const std::vector<Eigen::Vector3f>& corner_colours) {
+  std::vector<Eigen::Vector3f> sum(mesh.vertices.size(), Eigen::Vector3f::Zero());
+  std::vector<int> count(mesh.vertices.size(), 0);
+  for (std::size_t f = 0; f < mesh.faces.size(); ++f) {
+    if (patches.face_patch[f] < 0) continue;
+    for (int k = 0; k < 3; ++k) {
+      sum[mesh.faces[f][k]] += corner_colours[3 * f + k];
+      ++count[mesh.faces[f][k]];
+    }
+  }
+  for (std::size_t v = 0; v < sum.size(); ++v) {
+    sum[v] = count[v] ? Eigen::Vector3f(sum[v] / static_cast<float>(count[v]))
+                      : Eigen::Vector3f::Constant(kGrey);
+  }
+  return sum;
+}
+
+Atlas::Texture Quantised(const Canvas& c) {
+  Atlas::Texture t{c.width, c.height, std::vector<std::uint8_t>(c.rgb.size())};
+  for (std::size_t i = 0; i < c.rgb.size(); ++i) {
+    t.rgb[i] = static_cast<std::uint8_t>(std::lround(std::clamp(c.rgb[i], 0.0f, 1.0f) * 255));
+  }
+  return t;
+}
+
+}  // namespace
+
 Atlas BuildAtlas(const TriangleMesh& mesh, const FaceGeometry& geometry,
                  const std::vector<DenseView>& views, const Patches& patches,
                  const ViewImageLoader& load, const TexelColouring& colouring,
                  const AtlasOptions& options, ProgressSink& progress) {
-  const std::size_t faces = mesh.faces.size();
   const std::vector<Eigen::Vector2d> pixels = ProjectPatchVertices(mesh, views, patches);
   const std::vector<Chart> charts = ChartsOf(patches, pixels, options.padding);
   std::vector<Eigen::Vector2i> sizes;
@@ -201,7 +252,7 @@ Atlas BuildAtlas(const TriangleMesh& mesh, const FaceGeometry& geometry,
     patches_of_view[patches.patches[p].view].push_back(static_cast<int>(p));
   }
   std::vector<std::pair<int, std::vector<int>>> work(patches_of_view.begin(), patches_of_view.end());
-  std::vector<Eigen::Vector3f> corner_colours(3 * faces, Eigen::Vector3f::Constant(kGrey));
+  std::vector<Eigen::Vector3f> corner_colours(3 * mesh.faces.size(), Eigen::Vector3f::Constant(kGrey));
   Progress report(progress, "texture", "atlas", work.size());
   tbb::parallel_for(std::size_t{0}, work.size(), [&](std::size_t k) {
     const int v = work[k].first;
@@ -219,44 +270,10 @@ Atlas BuildAtlas(const TriangleMesh& mesh, const FaceGeometry& geometry,
     report.Advance();
   });
   report.Finish();
-
   Atlas atlas;
-  atlas.uvs.resize(3 * faces);
-  atlas.face_texture.assign(faces, -1);
-  for (std::size_t f = 0; f < faces; ++f) {
-    const int p = patches.face_patch[f];
-    if (p < 0) continue;  // untextured: uv (0, 0)
-    const PlacedRect& place = packing.rects[p];
-    const Canvas& canvas = canvases[place.atlas];
-    atlas.face_texture[f] = place.atlas;
-    for (int k = 0; k < 3; ++k) {
-      const Eigen::Vector2d at = place.origin.cast<double>() + pixels[patches.corners[3 * f + k]] -
-                                 charts[p].origin.cast<double>();
-      atlas.uvs[3 * f + k] = Eigen::Vector2f(static_cast<float>(at.x() / canvas.width),
-                                             static_cast<float>(1 - at.y() / canvas.height));
-    }
-  }
-  std::vector<Eigen::Vector3f> sum(mesh.vertices.size(), Eigen::Vector3f::Zero());
-  std::vector<int> count(mesh.vertices.size(), 0);
-  for (std::size_t f = 0; f < faces; ++f) {
-    if (patches.face_patch[f] < 0) continue;
-    for (int k = 0; k < 3; ++k) {
-      sum[mesh.faces[f][k]] += corner_colours[3 * f + k];
-      ++count[mesh.faces[f][k]];
-    }
-  }
-  atlas.vertex_colours.resize(mesh.vertices.size());
-  for (std::size_t v = 0; v < sum.size(); ++v) {
-    atlas.vertex_colours[v] = count[v] ? Eigen::Vector3f(sum[v] / static_cast<float>(count[v]))
-                                       : Eigen::Vector3f::Constant(kGrey);
-  }
-  for (const Canvas& c : canvases) {
-    Atlas::Texture t{c.width, c.height, std::vector<std::uint8_t>(c.rgb.size())};
-    for (std::size_t i = 0; i < c.rgb.size(); ++i) {
-      t.rgb[i] = static_cast<std::uint8_t>(std::lround(std::clamp(c.rgb[i], 0.0f, 1.0f) * 255));
-    }
-    atlas.textures.push_back(std::move(t));
-  }
+  TextureCoordinates(patches, pixels, charts, packing, atlas);
+  atlas.vertex_colours = VertexColours(mesh, patches, corner_colours);
+  for (const Canvas& c : canvases) atlas.textures.push_back(Quantised(c));
   return atlas;
 }
 

@@ -235,6 +235,48 @@ std::vector<Obs> Gather(const FaceObservations& observations, const FaceGeometry
   return out;
 }
 
+// Step 1 of the fit: the linear fit in log space (veil fixed), eta settled by refitting (its
+// shape in the veil term), with Cauchy reweighting; then the refinement's starting point.
+WaterParams LinearStart(const std::vector<Obs>& obs, int faces, int cameras, int terms,
+                        const WaterFitOptions& options, WaterCompensation& water) {
+  Fitter fitter(obs, faces, cameras, terms, options.fit_water);
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(fitter.Params());
+  for (int round = 0; round < kRobustRounds; ++round) {
+    for (int eta_round = 0; eta_round < (options.fit_water ? kEtaRounds : 1); ++eta_round) {
+      const std::array<ChannelSums, 3> sums{fitter.Sums(0, water), fitter.Sums(1, water),
+                                            fitter.Sums(2, water)};
+      x = fitter.Solve(sums);
+      if (!options.fit_water) break;
+      for (int c = 0; c < 3; ++c) water.attenuation[c] = x[cameras * terms + cameras - 1 + c];
+    }
+    fitter.Reweight(x, water);
+  }
+  WaterParams params;
+  params.log_rho = fitter.FaceTerms(x, water);
+  params.falloff.resize(cameras);
+  params.log_gain.assign(cameras, 0.0);
+  for (int j = 0; j < cameras; ++j) {
+    for (int k = 0; k < terms; ++k) params.falloff[j].push_back(x[j * terms + k]);
+    if (j > 0) params.log_gain[j] = x[cameras * terms + j - 1];
+  }
+  params.attenuation = water.attenuation;
+  params.veiling = water.veiling;  // model: the given veil
+  if (options.fit_water) {
+    // Away from eta = 0, where the veil's term vanishes whatever B' (a corner the refinement
+    // cannot leave); B' starts at a tenth of the darkest 5 % of the observations and is at most
+    // as bright as the brightest 1 % (per channel, over the vignetting).
+    for (double& eta : params.attenuation) eta = std::max(eta, kMinStartAttenuation);
+    for (int c = 0; c < 3; ++c) {
+      std::vector<double> level;
+      for (const Obs& o : obs) level.push_back(o.linear[c] / o.vignetting);
+      std::sort(level.begin(), level.end());
+      params.veiling[c] = 0.1 * level[level.size() / 20];
+      params.max_veiling[c] = level[level.size() - 1 - level.size() / 100];
+    }
+  }
+  return params;
+}
+
 }  // namespace
 
 WaterFit FitWater(const FaceObservations& observations, const FaceGeometry& geometry,
@@ -261,44 +303,8 @@ WaterFit FitWater(const FaceObservations& observations, const FaceGeometry& geom
   fit.observations = obs.size();
   fit.water = water;
   if (options.fit_water) fit.water.veiling = {0, 0, 0};  // the linear start has no veil
-  // 1. The linear fit in log space (veil fixed), eta settled by refitting (its shape in the
-  //    veil term), with Cauchy reweighting.
-  Fitter fitter(obs, faces, cameras, terms, options.fit_water);
-  Eigen::VectorXd x = Eigen::VectorXd::Zero(fitter.Params());
-  for (int round = 0; round < kRobustRounds; ++round) {
-    for (int eta_round = 0; eta_round < (options.fit_water ? kEtaRounds : 1); ++eta_round) {
-      const std::array<ChannelSums, 3> sums{fitter.Sums(0, fit.water), fitter.Sums(1, fit.water),
-                                            fitter.Sums(2, fit.water)};
-      x = fitter.Solve(sums);
-      if (!options.fit_water) break;
-      for (int c = 0; c < 3; ++c) fit.water.attenuation[c] = x[cameras * terms + cameras - 1 + c];
-    }
-    fitter.Reweight(x, fit.water);
-  }
-  // 2. Everything at once from there, the veil included (water_refine.h).
-  WaterParams params;
-  params.log_rho = fitter.FaceTerms(x, fit.water);
-  params.falloff.resize(cameras);
-  params.log_gain.assign(cameras, 0.0);
-  for (int j = 0; j < cameras; ++j) {
-    for (int k = 0; k < terms; ++k) params.falloff[j].push_back(x[j * terms + k]);
-    if (j > 0) params.log_gain[j] = x[cameras * terms + j - 1];
-  }
-  params.attenuation = fit.water.attenuation;
-  params.veiling = water.veiling;  // model: the given veil; estimate: from none
-  if (options.fit_water) {
-    // Away from eta = 0, where the veil's term vanishes whatever B' (a corner the refinement
-    // cannot leave); B' starts at a tenth of the darkest observations and is at most as
-    // bright as the brightest (per channel, over the vignetting).
-    for (double& eta : params.attenuation) eta = std::max(eta, kMinStartAttenuation);
-    for (int c = 0; c < 3; ++c) {
-      std::vector<double> level;
-      for (const Obs& o : obs) level.push_back(o.linear[c] / o.vignetting);
-      std::sort(level.begin(), level.end());
-      params.veiling[c] = 0.1 * level[level.size() / 20];
-      params.max_veiling[c] = level[level.size() - 1 - level.size() / 100];
-    }
-  }
+  // 1. The linear fit in log space, then 2. everything at once from there (water_refine.h).
+  WaterParams params = LinearStart(obs, faces, cameras, terms, options, fit.water);
   fit.residual = RefineWater(obs, options.fit_water, params);
   fit.water.attenuation = params.attenuation;
   fit.water.veiling = params.veiling;
@@ -319,19 +325,29 @@ double BrightnessScale(const FaceObservations& observations, const FaceGeometry&
                        const TexelColouring& colouring) {
   WaterCompensation unscaled = water;
   unscaled.scale = 1;
-  double observed = 0, restored = 0;
+  std::vector<ViewFrame> frames;
+  for (const DenseView& v : views) frames.emplace_back(v);
+  // The ratio of the medians: a few faces the lights hardly reach restore far too bright and
+  // would pull a ratio of means.
+  std::vector<double> observed, restored;
   const std::size_t stride = std::max<std::size_t>(1, observations.faces.size() / 100000);
   for (std::size_t f = 0; f < observations.faces.size(); f += stride) {
     if (observations.faces[f].empty()) continue;
     const FaceObservation& o = observations.faces[f].front();
-    const ViewFrame frame(views[o.view]);
-    const TexelGeometry t =
-        colouring.Geometry(o.view, frame, geometry, static_cast<int>(f), geometry.centroids[f]);
-    const Eigen::Vector3f r = unscaled.Restore(o.colour, t).cwiseMax(0.0f);
-    observed += o.colour.sum();
-    restored += r.sum();
+    const TexelGeometry t = colouring.Geometry(o.view, frames[o.view], geometry,
+                                               static_cast<int>(f), geometry.centroids[f]);
+    const Eigen::Vector3f r = unscaled.Restore(o.colour, t);
+    if (!r.allFinite()) continue;
+    observed.push_back(o.colour.sum());
+    restored.push_back(r.sum());
   }
-  return restored > 0 ? observed / restored : 1;
+  if (observed.empty()) return 1;
+  const auto median = [](std::vector<double>& v) {
+    std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+    return v[v.size() / 2];
+  };
+  const double r = median(restored);
+  return r > 0 ? median(observed) / r : 1;
 }
 
 }  // namespace benthic

@@ -72,12 +72,13 @@ TEST_F(TextureCli, WritesTheTexturedMeshAndRecordsTheRun) {
   const TriangleMesh truth = ReadMeshPly(survey_ + "/gt/mesh.ply");
   EXPECT_EQ(textured.faces.size(), truth.faces.size());
   ASSERT_TRUE(textured.HasUvs());
-  ASSERT_GE(textured.materials.size(), 1u);
-  EXPECT_EQ(textured.materials[0].diffuse_map, "mesh_0.png");
-  if (textured.materials.size() > 1) {  // the faces no view saw
-    ASSERT_EQ(textured.materials.size(), 2u);
-    EXPECT_EQ(textured.materials[1].name, "untextured");
-    EXPECT_TRUE(textured.materials[1].diffuse_map.empty());
+  // One texture, and the grey material of the faces no view saw (the board's edge).
+  ASSERT_EQ(textured.materials.size(), 2u);
+  for (const Material& m : textured.materials) {
+    EXPECT_EQ(m.diffuse_map, m.name == "untextured" ? "" : "mesh_0.png") << m.name;
+  }
+  for (const Eigen::Vector2f& uv : textured.uvs) {
+    ASSERT_TRUE(uv.minCoeff() >= 0 && uv.maxCoeff() <= 1) << uv.transpose();
   }
   std::ifstream in(out + "/report.json");
   const nlohmann::json report = nlohmann::json::parse(in);

@@ -99,6 +99,14 @@ TEST(TextureMesh, FacesNoViewSeesHaveNoTextureAndTheRestIsTextured) {
   EXPECT_EQ(r.summary.textured_faces, 200u);
   for (std::size_t f = 0; f < scene.mesh.faces.size(); ++f) {
     EXPECT_EQ(r.atlas.face_texture[f], f < 200 ? 0 : -1) << f;
+    for (int k = 0; k < 3; ++k) {
+      const Eigen::Vector2f& uv = r.atlas.uvs[3 * f + k];
+      if (f >= 200) {
+        EXPECT_EQ(uv, Eigen::Vector2f::Zero()) << f;
+      } else {
+        EXPECT_TRUE(uv.minCoeff() >= 0 && uv.maxCoeff() <= 1) << f << ": " << uv.transpose();
+      }
+    }
   }
   for (std::size_t v = 121; v < scene.mesh.vertices.size(); ++v) {
     EXPECT_EQ(r.atlas.vertex_colours[v], Eigen::Vector3f::Constant(0.5f));

@@ -23,7 +23,7 @@
 // This is benthic-synth's image formation (docs/synth.md) with the lights' intensities equal and
 // their beams cos^m: with the survey's lights given, only F = 1 is left to find.
 // Restore inverts it: rho_c = (I_c - V B'_c (1 - exp(-eta_c d))) / (V F sum_l E_l
-// exp(-eta_c (d + r_l))), times `scale` (one gain for the survey, so that the texture's mean
+// exp(-eta_c (d + r_l))), times `scale` (one gain for the survey, so that the texture's median
 // brightness is the images'); the lights' term is at least 0.05 / d^2 exp(-2 eta_c d) (a point
 // the lights hardly reach is not blown up).
 #include <string>

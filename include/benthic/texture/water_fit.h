@@ -62,7 +62,8 @@ WaterFit FitWater(const FaceObservations& observations, const FaceGeometry& geom
                   const WaterCompensation& water, const WaterFitOptions& options);
 
 // The gain that gives the restored face colours (each face's best view, restored at its
-// centroid with `colouring`'s falloff and lights) the observed colours' mean brightness.
+// centroid with `colouring`'s falloff and lights) the observed colours' median brightness (the
+// sum of the channels).
 double BrightnessScale(const FaceObservations& observations, const FaceGeometry& geometry,
                        const std::vector<DenseView>& views, const WaterCompensation& water,
                        const TexelColouring& colouring);
