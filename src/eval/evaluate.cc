@@ -160,9 +160,21 @@ double ColourAngleDeg(const Eigen::Vector3f& a, const Eigen::Vector3f& b) {
   return std::acos(c) * 180.0 / M_PI;
 }
 
+// The one gain k that brings the model's colours nearest the ground truth's (least squares,
+// sum |g - k m|^2): k = sum m.g / sum m.m.
+double ColourGain(const std::vector<std::pair<Eigen::Vector3f, Eigen::Vector3f>>& colours) {
+  double mg = 0, mm = 0;
+  for (const auto& [model, gt] : colours) {
+    mg += model.cast<double>().dot(gt.cast<double>());
+    mm += model.cast<double>().squaredNorm();
+  }
+  return mm > 0 ? mg / mm : 1;
+}
+
 struct Measured {
   std::vector<double> vertex_errors;  // NaN where cropped out
   std::vector<double> model_to_gt, gt_to_model, photometric, photometric_angle;
+  std::vector<std::pair<Eigen::Vector3f, Eigen::Vector3f>> colours;  // (model, gt) per sample
   std::vector<double> gt_to_model_seen;  // --gt-visible: gt_to_model of the samples seen
 };
 
@@ -220,6 +232,7 @@ Measured Measure(const EvalOptions& o, const Inputs& in, const TriangleSurface& 
       const Eigen::Vector3f model_colour =
           samples.colours[i].cwiseMax(0.0f).array().pow(static_cast<float>(o.model_gamma));
       m.photometric.push_back((gt_colour - model_colour).norm());
+      m.colours.emplace_back(model_colour, gt_colour);
       const double angle = ColourAngleDeg(gt_colour, model_colour);
       if (std::isfinite(angle)) m.photometric_angle.push_back(angle);
     }
@@ -336,7 +349,15 @@ EvalSummary Evaluate(const EvalOptions& o, const ToolContext& context) {
   result.hausdorff = std::max(result.model_to_gt.max, result.gt_to_model.max);
   for (double t : o.ThresholdsMetres()) result.scores.push_back(ScoreAt(m.model_to_gt, m.gt_to_model, t));
   if (!in.survey_cameras.empty()) result.gt_visible = VisibleFigures(o, in, m);
-  if (!m.photometric.empty()) result.photometric = Summarise(m.photometric);
+  if (!m.photometric.empty()) {
+    result.photometric = Summarise(m.photometric);
+    result.photometric_gain = ColourGain(m.colours);
+    std::vector<double> scaled;
+    for (const auto& [model, gt] : m.colours) {
+      scaled.push_back((gt - static_cast<float>(result.photometric_gain) * model).norm());
+    }
+    result.photometric_scaled = Summarise(scaled);
+  }
   if (!m.photometric_angle.empty()) result.photometric_angle = Summarise(m.photometric_angle);
   if (!in.poses.empty()) result.poses = ComparePoses(in.poses, result.gt_from_model);
   WriteReports(o, result, aligned, m);

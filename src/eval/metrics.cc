@@ -109,6 +109,12 @@ std::string MetricsJson(const EvalResult& r) {
   j["gt_visible"] = r.gt_visible ? VisibleJson(*r.gt_visible) : json(nullptr);
   j["photometric"] = r.photometric ? StatsJson(*r.photometric) : json(nullptr);
   j["photometric_angle_deg"] = r.photometric_angle ? StatsJson(*r.photometric_angle) : json(nullptr);
+  if (r.photometric_scaled) {
+    j["photometric_scaled"] = StatsJson(*r.photometric_scaled);
+    j["photometric_scaled"]["gain"] = r.photometric_gain;
+  } else {
+    j["photometric_scaled"] = nullptr;
+  }
   if (r.poses) {
     j["poses"] = {{"cameras", r.poses->cameras},
                   {"position_m", {{"mean", r.poses->position_mean},

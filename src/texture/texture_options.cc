@@ -1,5 +1,6 @@
+#include <algorithm>
 #include <cmath>
-#include <limits>
+#include <optional>
 #include <sstream>
 
 #include "benthic/core/error.h"
@@ -9,32 +10,35 @@
 namespace benthic {
 namespace {
 
-// "R,G,B" as three finite numbers, not negative; BadInput naming the option otherwise.
-Rgb ParseRgb(const std::string& text, const std::string& option) {
-  Rgb rgb{};
+// The finite numbers of a list separated by `separator`; nothing when an item is not one.
+std::optional<std::vector<double>> Numbers(const std::string& text, char separator) {
+  std::vector<double> numbers;
   std::istringstream in(text);
   std::string item;
-  int n = 0;
-  while (std::getline(in, item, ',')) {
+  while (std::getline(in, item, separator)) {
     std::size_t used = 0;
     double value = 0;
     try {
       value = std::stod(item, &used);
     } catch (const std::exception&) {
-      used = 0;
+      return std::nullopt;
     }
-    if (n >= 3 || used == 0 || item.find_first_not_of(" \t", used) != std::string::npos ||
-        !std::isfinite(value) || value < 0) {
-      n = -1;
-      break;
+    if (item.find_first_not_of(" \t", used) != std::string::npos || !std::isfinite(value)) {
+      return std::nullopt;
     }
-    rgb[n++] = value;
+    numbers.push_back(value);
   }
-  if (n != 3) {
+  return numbers;
+}
+
+// "R,G,B" as three finite numbers, not negative; BadInput naming the option otherwise.
+Rgb ParseRgb(const std::string& text, const std::string& option) {
+  const std::optional<std::vector<double>> n = Numbers(text, ',');
+  if (!n || n->size() != 3 || *std::min_element(n->begin(), n->end()) < 0) {
     throw BadInput("--" + option + " " + text + ": expected three finite numbers, not negative, "
                    "as R,G,B (e.g. 0.35,0.036,0.015)");
   }
-  return rgb;
+  return {(*n)[0], (*n)[1], (*n)[2]};
 }
 
 }  // namespace
@@ -109,29 +113,12 @@ RigLights TextureOptions::Lights() const {
   std::istringstream in(lights);
   std::string light;
   while (std::getline(in, light, ';')) {
-    std::istringstream xyz(light);
-    std::string item;
-    Eigen::Vector3d p;
-    int n = 0;
-    while (std::getline(xyz, item, ',')) {
-      std::size_t used = 0;
-      double v = std::numeric_limits<double>::quiet_NaN();
-      try {
-        v = std::stod(item, &used);
-      } catch (const std::exception&) {
-        used = 0;
-      }
-      if (n >= 3 || used == 0 || !std::isfinite(v)) {
-        n = -1;
-        break;
-      }
-      p[n++] = v;
-    }
-    if (n != 3 || static_cast<int>(rig.positions.size()) == kMaxLights) {
+    const std::optional<std::vector<double>> xyz = Numbers(light, ',');
+    if (!xyz || xyz->size() != 3 || static_cast<int>(rig.positions.size()) == kMaxLights) {
       throw BadInput("--lights " + lights + ": expected up to " + std::to_string(kMaxLights) +
                      " lights as X,Y,Z;X,Y,Z (finite numbers, metres in the left camera's frame)");
     }
-    rig.positions.push_back(p);
+    rig.positions.emplace_back((*xyz)[0], (*xyz)[1], (*xyz)[2]);
   }
   return rig;
 }

@@ -10,11 +10,21 @@ namespace fs = std::filesystem;
 
 namespace benthic {
 
-TriangleMesh TexturedMesh(const TriangleMesh& mesh, const Atlas& atlas) {
+namespace {
+
+// The mesh's geometry alone.
+TriangleMesh GeometryOf(const TriangleMesh& mesh) {
   TriangleMesh out;
   out.vertices = mesh.vertices;
   out.normals = mesh.normals;
   out.faces = mesh.faces;
+  return out;
+}
+
+}  // namespace
+
+TriangleMesh TexturedMesh(const TriangleMesh& mesh, const Atlas& atlas) {
+  TriangleMesh out = GeometryOf(mesh);
   out.uvs = atlas.uvs;
   out.face_materials = atlas.face_texture;
   for (std::size_t t = 0; t < atlas.textures.size(); ++t) {
@@ -34,10 +44,7 @@ TriangleMesh TexturedMesh(const TriangleMesh& mesh, const Atlas& atlas) {
 }
 
 TriangleMesh ColouredMesh(const TriangleMesh& mesh, const Atlas& atlas) {
-  TriangleMesh out;
-  out.vertices = mesh.vertices;
-  out.normals = mesh.normals;
-  out.faces = mesh.faces;
+  TriangleMesh out = GeometryOf(mesh);
   out.colours = atlas.vertex_colours;
   return out;
 }

@@ -119,6 +119,34 @@ TEST(RemoveStaleTemporaries, RemovesOnlyDeadProcessesTemporariesOfThatFile) {
   EXPECT_EQ(ReadTextFile(path), "keep");
 }
 
+TEST(StagingFolder, ReplacesTheFolderWholeAndClearsDeadProcessesLeftovers) {
+  ScratchDir dir;
+  const std::string out = dir / "texture";
+  WriteTextFile(out + "/old.txt", "the previous run's");
+  const std::string dead = dir / (".texture.partial-" + std::to_string(DeadPid()));
+  const std::string live = dir / (".texture.partial-" + std::to_string(getppid()));
+  WriteTextFile(dead + "/half.txt", "a killed run's");
+  WriteTextFile(live + "/half.txt", "a running process's");
+  const std::string staging = StagingFolderFor(out);
+  EXPECT_EQ(staging, dir / (".texture.partial-" + std::to_string(getpid())));
+  EXPECT_FALSE(fs::exists(dead));
+  EXPECT_TRUE(fs::exists(live));
+  WriteTextFile(staging + "/new.txt", "this run's");
+  EXPECT_EQ(ReadTextFile(out + "/old.txt"), "the previous run's");  // untouched until put in place
+  PutFolderInPlace(staging, out);
+  EXPECT_EQ(FileNames(out), std::set<std::string>{"new.txt"});
+  EXPECT_FALSE(fs::exists(staging));
+  EXPECT_EQ(FileNames(dir.Path()).count("texture"), 1u);
+  for (const std::string& name : FileNames(dir.Path())) {
+    EXPECT_EQ(name.find(".texture.old-"), std::string::npos) << name;
+  }
+  // Into a place where nothing was: a rename.
+  const std::string fresh = StagingFolderFor(dir / "survey");
+  WriteTextFile(fresh + "/a.txt", "a");
+  PutFolderInPlace(fresh, dir / "survey");
+  EXPECT_EQ(ReadTextFile(dir / "survey/a.txt"), "a");
+}
+
 TEST(RemoveStaleTemporaries, MissingFolderIsNoError) {
   ScratchDir dir;
   EXPECT_NO_THROW(RemoveStaleTemporaries(dir / "absent/database.db"));

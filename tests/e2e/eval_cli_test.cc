@@ -350,6 +350,9 @@ TEST_F(EvalCli, TexturedObjIsJudgedByItsTextureInTheGroundTruthsUnits) {
   EXPECT_LT(g["photometric"]["mean"].get<double>(), 0.005);
   EXPECT_NEAR(g["photometric_angle_deg"]["max"].get<double>(), 0, 1e-2);
   EXPECT_GT(l["photometric"]["mean"].get<double>(), 0.3);  // 0.66 against 0.4, per channel
+  // A grey against a grey: one gain makes them equal (0.4 / 0.663), whatever the encoding.
+  EXPECT_NEAR(l["photometric_scaled"]["gain"].get<double>(), (102 / 255.0) / (encoded / 255.0), 1e-5);
+  EXPECT_LT(l["photometric_scaled"]["max"].get<double>(), 1e-5);
 }
 
 TEST_F(EvalCli, BadInputExitsTwoNamingTheFileAndWritesNothing) {

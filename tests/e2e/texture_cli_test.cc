@@ -12,6 +12,7 @@
 #include "benthic/core/project.h"
 #include "benthic/geometry/obj.h"
 #include "benthic/model/colmap_model.h"
+#include "benthic/model/poses_file.h"
 #include "benthic/model/true_model.h"
 #include "testing/testing.h"
 
@@ -92,6 +93,20 @@ TEST_F(TextureCli, WritesTheTexturedMeshAndRecordsTheRun) {
   for (const auto& entry : fs::directory_iterator(project_)) {
     EXPECT_EQ(entry.path().filename().string().find(".texture."), std::string::npos)
         << "left behind: " << entry.path();
+  }
+}
+
+TEST_F(TextureCli, TheTrueModelPosesEveryImageAsTheSurveyDid) {
+  const Reconstruction model = ReadColmapModel(project_ + "/sparse");
+  const std::vector<Rigid3d> poses = ReadSynthPoses(survey_ + "/gt/poses.txt");
+  ASSERT_EQ(model.images.size(), 8u);
+  ASSERT_EQ(model.frames.size(), 4u);
+  for (const auto& [id, frame] : model.frames) {
+    const ModelImage& left = model.images.at(frame.left_image_id);
+    const int number = std::stoi(fs::path(left.name).stem().string());
+    EXPECT_LT((left.cam_from_world.translation - poses[number].translation).norm(), 1e-12);
+    EXPECT_LT(left.cam_from_world.rotation.angularDistance(poses[number].rotation), 1e-12);
+    EXPECT_EQ(model.images.at(frame.right_image_id).name, "right/" + fs::path(left.name).filename().string());
   }
 }
 

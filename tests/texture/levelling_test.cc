@@ -15,34 +15,18 @@ namespace {
 
 using namespace benthic::testing;
 
-constexpr double kSize = 1.0;
-
-struct Scene {
-  TriangleMesh mesh = Board(kSize, 10);
-  std::vector<DenseView> views;
-  std::vector<Shot> shots;
-  Scene() {
-    for (int i = 0; i < 3; ++i) {
-      // 0.6 x 0.9 m footprints over x in [0.05, 0.95], y in [0.05, 0.95]: the board's edge is
-      // out of view (its outer faces untextured), so every seam lies on the board. The middle
-      // camera is lower (0.48 x 0.72 m), so it is the best view of the board's middle.
-      const double height = i == 1 ? 0.8 : 1.0;
-      views.push_back(DownView(i, {0.35 + 0.15 * i, 0.5, height}, 60, 90, 100));
-      shots.emplace_back();
-    }
-    shots[1].offset = 0.1;
+// Three cameras over the board, the middle one recording everything 0.1 brighter: 0.6 x 0.9 m
+// footprints over x in [0.05, 0.95], y in [0.05, 0.95], so the board's edge is out of view (its
+// outer faces untextured) and every seam lies on the board. The middle camera is lower (0.48 x
+// 0.72 m): the best view of the board's middle.
+BoardScene Scene(double step = 0.1) {
+  BoardScene scene;
+  for (int i = 0; i < 3; ++i) {
+    Shot shot;
+    if (i == 1) shot.offset = step;
+    scene.Add(DownView(i, {0.35 + 0.15 * i, 0.5, i == 1 ? 0.8 : 1.0}, 60, 90, 100), shot);
   }
-  ViewImageLoader Loader() const {
-    return [this](const DenseView& v) { return RenderBoard(v, kSize, shots[v.image_id.value - 1]); };
-  }
-};
-
-Eigen::Vector3d TexelAt(const Atlas& atlas, int texture, const Eigen::Vector2f& uv) {
-  const Atlas::Texture& t = atlas.textures[texture];
-  const int x = std::clamp(static_cast<int>(uv.x() * t.width), 0, t.width - 1);
-  const int y = std::clamp(static_cast<int>((1 - uv.y()) * t.height), 0, t.height - 1);
-  const std::uint8_t* p = &t.rgb[3 * (static_cast<std::size_t>(y) * t.width + x)];
-  return Eigen::Vector3d(p[0], p[1], p[2]) / 255.0;
+  return scene;
 }
 
 // The largest difference, over the board's inner edges, between what the two faces' texture
@@ -74,7 +58,7 @@ double WorstStepInTheAtlas(const TriangleMesh& mesh, const Atlas& atlas) {
   return worst;
 }
 
-TextureResult Texture(const Scene& scene, bool levelling, double blend_width) {
+TextureResult Texture(const BoardScene& scene, bool levelling, double blend_width) {
   TextureOptions o;
   o.levelling = levelling;
   o.blend_width = blend_width;
@@ -82,7 +66,7 @@ TextureResult Texture(const Scene& scene, bool levelling, double blend_width) {
 }
 
 TEST(Levelling, RemovesAKnownExposureStep) {
-  const Scene scene;
+  const BoardScene scene = Scene();
   const TextureResult plain = Texture(scene, false, 0);
   ASSERT_GE(plain.summary.patches, 2u);
   // A seam between the brighter view and another steps by (0.1, 0.1, 0.1), 0.173 apart; most
@@ -102,8 +86,7 @@ TEST(Levelling, RemovesAKnownExposureStep) {
 }
 
 TEST(Levelling, LeavesASeamlessTextureAlone) {
-  Scene scene;
-  scene.shots[1].offset = 0;
+  const BoardScene scene = Scene(0);
   const TextureResult r = Texture(scene, true, 20);
   // The two sides of a seam see the same colours (to the interpolation of the board's colour
   // between pixels): levelling moves nothing by more than an 8-bit step (measured: 0.0017).

@@ -18,11 +18,11 @@ namespace {
 using namespace benthic::testing;
 
 TEST(Open3dReader, LoadsTheTexturedMeshAndUsesItsTextureCoordinates) {
-  const TriangleMesh mesh = Board(1.0, 10);
-  std::vector<DenseView> views;
-  for (int i = 0; i < 3; ++i) views.push_back(DownView(i, {0.3 + 0.2 * i, 0.5, 1.0}, 120, 100, 100));
-  const ViewImageLoader load = [](const DenseView& v) { return RenderBoard(v, 1.0); };
-  const TextureResult r = TextureMesh(mesh, "board", views, load, TextureOptions(), NoProgress());
+  BoardScene scene;
+  for (int i = 0; i < 3; ++i) scene.Add(DownView(i, {0.3 + 0.2 * i, 0.5, 1.0}, 120, 100, 100));
+  const TriangleMesh& mesh = scene.mesh;
+  const TextureResult r =
+      TextureMesh(mesh, "board", scene.views, scene.Loader(), TextureOptions(), NoProgress());
   const ScratchDir dir;
   const std::string out = dir / "texture";
   WriteTextureOutput(out, mesh, r.atlas, "{}\n");

@@ -5,10 +5,12 @@
 // gamma 2.2, as a camera records it), optionally with a per-view gain and offset (exposure
 // differences: seams to level) or through the water model of water/water.h.
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
 #include "benthic/geometry/triangle_mesh.h"
+#include "benthic/texture/texture_atlas.h"
 #include "benthic/mvs/workspace.h"
 #include "benthic/texture/texture_input.h"
 #include "benthic/water/water.h"
@@ -97,6 +99,33 @@ inline RgbImage RenderBoard(const DenseView& v, double size, const Shot& shot = 
     }
   }
   return image;
+}
+
+// A board of `size` metres, `n` x `n` squares, and the views over it with their shots; the
+// loader renders each view's image by hand.
+struct BoardScene {
+  double size = 1.0;
+  TriangleMesh mesh;
+  std::vector<DenseView> views;
+  std::vector<Shot> shots;
+
+  explicit BoardScene(double board_size = 1.0, int n = 10) : size(board_size), mesh(Board(board_size, n)) {}
+  void Add(const DenseView& view, const Shot& shot = {}) {
+    views.push_back(view);
+    shots.push_back(shot);
+  }
+  ViewImageLoader Loader() const {
+    return [this](const DenseView& v) { return RenderBoard(v, size, shots[v.image_id.value - 1]); };
+  }
+};
+
+// The atlas texel under texture coordinates `uv` (nearest), [0, 1].
+inline Eigen::Vector3d TexelAt(const Atlas& atlas, int texture, const Eigen::Vector2f& uv) {
+  const Atlas::Texture& t = atlas.textures[texture];
+  const int x = std::clamp(static_cast<int>(uv.x() * t.width), 0, t.width - 1);
+  const int y = std::clamp(static_cast<int>((1 - uv.y()) * t.height), 0, t.height - 1);
+  const std::uint8_t* p = &t.rgb[3 * (static_cast<std::size_t>(y) * t.width + x)];
+  return Eigen::Vector3d(p[0], p[1], p[2]) / 255.0;
 }
 
 }  // namespace benthic::testing

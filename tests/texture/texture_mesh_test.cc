@@ -17,32 +17,15 @@ using namespace benthic::testing;
 
 constexpr double kSize = 1.0;
 
-struct Scene {
-  TriangleMesh mesh = Board(kSize, 10);
-  std::vector<DenseView> views;
-  std::vector<Shot> shots;
-  Scene() {
-    for (int i = 0; i < 3; ++i) {
-      views.push_back(DownView(i, {0.3 + 0.2 * i, 0.5, 1.0}, 120, 100, 100));
-      shots.emplace_back();
-    }
-  }
-  ViewImageLoader Loader() const {
-    return [this](const DenseView& v) { return RenderBoard(v, kSize, shots[v.image_id.value - 1]); };
-  }
-};
+// Three cameras 1 m over the board, each seeing 1.2 x 1.0 m of it.
+BoardScene Scene() {
+  BoardScene scene(kSize);
+  for (int i = 0; i < 3; ++i) scene.Add(DownView(i, {0.3 + 0.2 * i, 0.5, 1.0}, 120, 100, 100));
+  return scene;
+}
 
 Eigen::Vector3d Encoded(const Eigen::Vector3d& linear) {
   return linear.array().pow(1 / kGamma);
-}
-
-// The atlas texel under texture coordinates `uv` (nearest), [0, 1].
-Eigen::Vector3d TexelAt(const Atlas& atlas, int texture, const Eigen::Vector2f& uv) {
-  const Atlas::Texture& t = atlas.textures[texture];
-  const int x = std::clamp(static_cast<int>(uv.x() * t.width), 0, t.width - 1);
-  const int y = std::clamp(static_cast<int>((1 - uv.y()) * t.height), 0, t.height - 1);
-  const std::uint8_t* p = &t.rgb[3 * (static_cast<std::size_t>(y) * t.width + x)];
-  return Eigen::Vector3d(p[0], p[1], p[2]) / 255.0;
 }
 
 // The largest difference between the atlas and the board's colour over points spread on every
@@ -68,7 +51,7 @@ double WorstTexelError(const TriangleMesh& mesh, const Atlas& atlas) {
 }
 
 TEST(TextureMesh, TheAtlasHoldsTheBoardsColourAtEveryTextureCoordinate) {
-  const Scene scene;
+  const BoardScene scene = Scene();
   TextureOptions o;
   const TextureResult r = TextureMesh(scene.mesh, "board", scene.views, scene.Loader(), o, NoProgress());
   EXPECT_EQ(r.summary.faces, 200u);
@@ -88,7 +71,7 @@ TEST(TextureMesh, TheAtlasHoldsTheBoardsColourAtEveryTextureCoordinate) {
 }
 
 TEST(TextureMesh, FacesNoViewSeesHaveNoTextureAndTheRestIsTextured) {
-  Scene scene;
+  BoardScene scene = Scene();
   // A second board far to the side, which no camera sees.
   const TriangleMesh far = Board(kSize, 2);
   const int base = static_cast<int>(scene.mesh.vertices.size());
@@ -114,7 +97,7 @@ TEST(TextureMesh, FacesNoViewSeesHaveNoTextureAndTheRestIsTextured) {
 }
 
 TEST(TextureMesh, AMeshNoCameraSeesIsBadInput) {
-  Scene scene;
+  BoardScene scene = Scene();
   for (Eigen::Vector3d& v : scene.mesh.vertices) v.z() += 2;  // above the cameras
   EXPECT_NE(BadInputMessage([&] {
               TextureMesh(scene.mesh, "board.ply", scene.views, scene.Loader(), TextureOptions(),
@@ -124,7 +107,7 @@ TEST(TextureMesh, AMeshNoCameraSeesIsBadInput) {
 }
 
 TEST(TextureMesh, ATextureLimitSmallerThanAChartIsBadInput) {
-  const Scene scene;
+  const BoardScene scene = Scene();
   TextureOptions o;
   o.max_texture_size = 16;
   EXPECT_NE(BadInputMessage([&] {

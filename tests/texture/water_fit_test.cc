@@ -4,6 +4,7 @@
 #include "benthic/texture/water_fit.h"
 
 #include "benthic/core/error.h"
+#include "plane_views.h"
 
 #include <gtest/gtest.h>
 
@@ -17,21 +18,8 @@ namespace {
 constexpr int kWidth = 400, kHeight = 300;
 constexpr double kFocal = 300;
 
-// A camera at `centre` looking straight down, image x along world +x.
 DenseView DownCamera(const Eigen::Vector3d& centre) {
-  DenseView v;
-  Camera& c = v.source_camera;
-  c.camera_id = CameraId(1);
-  c.model = CameraModel::kPinhole;
-  c.width = kWidth;
-  c.height = kHeight;
-  c.params = {kFocal, kFocal, kWidth / 2.0, kHeight / 2.0};
-  v.camera = c;
-  Eigen::Matrix3d r;
-  r << 1, 0, 0, 0, -1, 0, 0, 0, -1;
-  const Eigen::Quaterniond q(r);
-  v.cam_from_world = Rigid3d(q, -(q * centre));
-  return v;
+  return testing::DownView(0, centre, kWidth, kHeight, kFocal);
 }
 
 // A falloff like a pair of lights beside a camera: darker towards the corners, brighter right.

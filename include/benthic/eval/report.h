@@ -41,6 +41,8 @@ struct EvalResult {
   std::optional<VisibleGtResult> gt_visible;
   std::optional<ErrorStats> photometric;        // RGB distance
   std::optional<ErrorStats> photometric_angle;  // angle between the colours, degrees
+  std::optional<ErrorStats> photometric_scaled; // RGB distance after the best gain on the model's
+  double photometric_gain = 1;                  // colours (an unknown exposure), and the gain
   std::optional<PoseErrors> poses;
   double clip = 0.12;
   bool model_is_mesh = false;
