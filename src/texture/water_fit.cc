@@ -16,6 +16,7 @@ namespace {
 
 constexpr double kMinLit = 0.3;
 constexpr double kMinStartAttenuation = 0.02;  // per metre
+constexpr double kVeilStart = 0.1;             // of the darkest observations
 constexpr double kSaturated = 0.98;      // encoded
 constexpr double kDark = 1e-4;           // linear
 constexpr int kMaxViewsPerFace = 24;     // spread over the face's ranges
@@ -270,11 +271,33 @@ WaterParams LinearStart(const std::vector<Obs>& obs, int faces, int cameras, int
       std::vector<double> level;
       for (const Obs& o : obs) level.push_back(o.linear[c] / o.vignetting);
       std::sort(level.begin(), level.end());
-      params.veiling[c] = 0.1 * level[level.size() / 20];
+      params.veiling[c] = kVeilStart * level[level.size() / 20];
       params.max_veiling[c] = level[level.size() - 1 - level.size() / 100];
     }
   }
   return params;
+}
+
+// Further starting points of the refinement (estimate only): the linear start with the veil at
+// half and at nine tenths of what would make the darkest 5 % of the observations all veil at the
+// median range.
+std::vector<WaterParams> VeilStarts(const std::vector<Obs>& obs, const WaterParams& linear,
+                                    const WaterFitOptions& options) {
+  if (!options.fit_water) return {};
+  std::vector<double> ranges;
+  for (const Obs& o : obs) ranges.push_back(o.d);
+  std::nth_element(ranges.begin(), ranges.begin() + ranges.size() / 2, ranges.end());
+  const double d = ranges[ranges.size() / 2];
+  std::vector<WaterParams> starts;
+  for (double share : {0.5, 0.9}) {
+    WaterParams p = linear;
+    for (int c = 0; c < 3; ++c) {
+      const double dark = linear.veiling[c] / kVeilStart;  // LinearStart's darkest 5 %
+      p.veiling[c] = std::min(p.max_veiling[c], share * dark / (1 - std::exp(-p.attenuation[c] * d)));
+    }
+    starts.push_back(p);
+  }
+  return starts;
 }
 
 }  // namespace
@@ -304,8 +327,22 @@ WaterFit FitWater(const FaceObservations& observations, const FaceGeometry& geom
   fit.water = water;
   if (options.fit_water) fit.water.veiling = {0, 0, 0};  // the linear start has no veil
   // 1. The linear fit in log space, then 2. everything at once from there (water_refine.h).
-  WaterParams params = LinearStart(obs, faces, cameras, terms, options, fit.water);
+  const WaterParams linear = LinearStart(obs, faces, cameras, terms, options, fit.water);
+  WaterParams params = linear;
   fit.residual = RefineWater(obs, options.fit_water, params);
+  for (const WaterParams& start : VeilStarts(obs, linear, options)) {
+    // The veil's term and the surface's decay can trade against each other (most in turbid
+    // water): the refinement from other veils, the least residual kept.
+    WaterParams p = start;
+    const double residual = RefineWater(obs, true, p);
+    spdlog::debug("texture: water fit from the veil ({:.4f}, {:.4f}, {:.4f}): residual {:.6f}, "
+                  "attenuation ({:.4f}, {:.4f}, {:.4f})", start.veiling[0], start.veiling[1],
+                  start.veiling[2], residual, p.attenuation[0], p.attenuation[1], p.attenuation[2]);
+    if (residual < fit.residual) {
+      fit.residual = residual;
+      params = p;
+    }
+  }
   fit.water.attenuation = params.attenuation;
   fit.water.veiling = params.veiling;
   std::vector<Falloff> per_camera(cameras);

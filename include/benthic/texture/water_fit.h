@@ -19,8 +19,11 @@
 // 2. every unknown at once (the a_pc, the falloff, eta, B') by Ceres's Levenberg-Marquardt on
 //    the relative errors model / I - 1 with a Cauchy loss (scale 0.05), the faces' a_pc
 //    eliminated by the Schur complement (water_refine.h). eta starts at least 0.02 per metre
-//    and B' at a tenth of the darkest 5 % of the observations (I / V): at eta = 0 the veil's
-//    term vanishes whatever B', a corner the refinement does not leave. B' is kept between 0
+//    (at eta = 0 the veil's term vanishes whatever B', a corner the refinement does not leave)
+//    and B' at a tenth of the darkest 5 % of the observations (I / V); with --water estimate
+//    the refinement is run again from B' at half and at nine tenths of what would make those
+//    darkest observations all veil at the median range, and the least residual is kept (the
+//    veil and the surface's decay trade against each other, most in turbid water). B' is kept between 0
 //    and the brightest 1 % of I / V: where eta_c d is small the veil's term is B' eta_c d,
 //    which a large B' with a small eta_c would otherwise trade against the surface's decay.
 // Pure water leaves the veil of green and blue nearly undetermined (only B' eta counts, and
