@@ -3,4 +3,4 @@ benthic_module(run
           stages.cc subprocess.cc
   PUBLIC_DEPS benthic::core
   PRIVATE_DEPS benthic::init benthic::colour benthic::features benthic::matching benthic::sfm
-               benthic::mvs benthic::mesh benthic::eval benthic::geometry nlohmann_json::nlohmann_json yaml-cpp)
+               benthic::mvs benthic::mesh benthic::texture benthic::eval benthic::geometry nlohmann_json::nlohmann_json yaml-cpp)

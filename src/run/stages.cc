@@ -13,6 +13,7 @@
 #include "benthic/mesh/mesh.h"
 #include "benthic/mvs/mvs.h"
 #include "benthic/sfm/sfm.h"
+#include "benthic/texture/texture.h"
 #include "subprocess.h"
 
 namespace benthic::run_detail {
@@ -100,6 +101,7 @@ StageStatus StatusOfStage(const std::string& stage, const std::vector<std::strin
   if (stage == "sfm") return StatusIn<SfmOptions>(args, SfmToolInfo);
   if (stage == "mvs") return StatusIn<MvsOptions>(args, MvsToolInfo);
   if (stage == "mesh") return StatusIn<MeshOptions>(args, MeshToolInfo);
+  if (stage == "texture") return StatusIn<TextureOptions>(args, TextureToolInfo);
   if (stage == "eval") return StatusIn<EvalOptions>(args, EvalToolInfo);
   throw InternalError("benthic-run cannot ask stage '" + stage + "' its status");
 }
