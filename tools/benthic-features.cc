@@ -5,12 +5,7 @@
 
 int main(int argc, char** argv) {
   benthic::FeaturesOptions options;
-  const benthic::ToolInfo info{
-      "benthic-features", "features",
-      "Finds SIFT features (OpenCV) in every image of a project, on benthic-colour's corrected "
-      "copies where they exist, and stores them in the database's COLMAP keypoints and "
-      "descriptors tables. Images already done are skipped unless --force.\n"
-      "  benthic-features --project P [--max-features N] [--root-sift] [--upright]"};
+  const benthic::ToolInfo info = benthic::FeaturesToolInfo(options);
   return benthic::RunTool(argc, argv, info, options, [&](benthic::ToolContext& context) {
     const benthic::FeaturesSummary s = benthic::ExtractFeatures(options, context);
     spdlog::info("features: {} image(s) done ({} features, {} without any), {} already done",

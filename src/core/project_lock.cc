@@ -37,8 +37,9 @@ bool StillThere(int fd, const std::string& path) {
 
 }  // namespace
 
-ProjectLock::ProjectLock(const std::string& project_dir, const std::string& holder, bool create)
-    : dir_(project_dir) {
+ProjectLock::ProjectLock(const std::string& project_dir, const std::string& holder, bool create,
+                         const char* file_name)
+    : dir_(project_dir), file_name_(file_name) {
   std::error_code ec;
   if (!fs::is_directory(dir_, ec)) {
     if (!create) return;
@@ -46,7 +47,7 @@ ProjectLock::ProjectLock(const std::string& project_dir, const std::string& hold
     made_dir_ = fs::create_directories(dir_, ec);
     if (ec) ThrowFileError(dir_ + ": cannot make the project folder", ec.value());
   }
-  const std::string path = (fs::path(dir_) / kProjectLockFileName).string();
+  const std::string path = (fs::path(dir_) / file_name_).string();
   for (int attempt = 0; attempt < 10 && fd_ < 0; ++attempt) {
     int fd = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
     const int open_error = errno;
@@ -82,10 +83,10 @@ ProjectLock::~ProjectLock() {
   if (fd_ < 0) return;
   if (made_dir_) {  // a new project's folder that the run left empty: no trace of it
     std::error_code ec;
-    const fs::path lock = fs::path(dir_) / kProjectLockFileName;
+    const fs::path lock = fs::path(dir_) / file_name_;
     bool only_lock = true;
     for (const auto& entry : fs::directory_iterator(dir_, ec)) {
-      only_lock = only_lock && entry.path().filename() == kProjectLockFileName;
+      only_lock = only_lock && entry.path().filename() == file_name_;
     }
     if (!ec && only_lock) {
       fs::remove(lock, ec);

@@ -139,10 +139,10 @@ void CheckNamesHaveNoSpaces(const std::vector<InputImage>& images, const std::st
 }
 
 // What the stages wrote from the project's previous database: stale once a new one replaces it
-// (benthic-init --force), so removed with it.
+// (benthic-init --force), so removed with it. logs/ stays: benthic-run is writing this run's
+// init.log there, and the logs are the project's history.
 void RemoveStageOutputs(const std::string& dir) {
-  for (const char* folder : {"images/colour", "sparse", "dense", "mesh", "texture", "report",
-                             "logs"}) {
+  for (const char* folder : {"images/colour", "sparse", "dense", "mesh", "texture", "report"}) {
     const fs::path path = fs::path(dir) / folder;
     std::error_code ec;
     if (!fs::exists(path, ec)) continue;

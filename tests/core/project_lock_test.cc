@@ -33,6 +33,18 @@ TEST(ProjectLock, ASecondHolderIsRefusedWithTheFirstsName) {
   EXPECT_TRUE(fs::exists(dir / kProjectLockFileName));
 }
 
+// benthic-run holds its own lock while each stage it starts takes the project's; a second
+// benthic-run is refused by the first's.
+TEST(ProjectLock, TheRunsLockLeavesTheProjectsLockToItsStages) {
+  ScratchDir dir;
+  ProjectLock run(dir.Path(), "benthic-run", false, kRunLockFileName);
+  { ProjectLock stage(dir.Path(), "benthic-sfm", false); }
+  const std::string message = BadInputMessage(
+      [&] { ProjectLock second(dir.Path(), "benthic-run", false, kRunLockFileName); });
+  EXPECT_NE(message.find("in use by benthic-run pid"), std::string::npos) << message;
+  EXPECT_NE(message.find(kRunLockFileName), std::string::npos) << message;
+}
+
 TEST(ProjectLock, MissingFolderIsMadeOnlyToCreateAndRemovedWhenLeftEmpty) {
   ScratchDir dir;
   { ProjectLock none(dir / "p", "benthic-sfm", false); }

@@ -238,7 +238,7 @@ TEST_F(InitCli, ExistingProjectNeedsForce) {
   // What the stages wrote from the old database goes with it (it was left, stale); other files
   // in the folder stay.
   for (const char* file : {"images/colour/cam0/img_0000.png", "sparse/images.txt",
-                           "dense/fused.ply", "notes.txt"}) {
+                           "dense/fused.ply", "notes.txt", "logs/init.log"}) {
     WriteTextFile(project_ + "/" + file, "old");
   }
   ASSERT_EQ(Init("--force --translation-unit cm").exit_code, 0);
@@ -247,6 +247,7 @@ TEST_F(InitCli, ExistingProjectNeedsForce) {
     EXPECT_FALSE(fs::exists(project_ + "/" + folder)) << folder;
   }
   EXPECT_TRUE(fs::exists(project_ + "/notes.txt"));
+  EXPECT_TRUE(fs::exists(project_ + "/logs/init.log"));  // the history, and benthic-run's log
 }
 
 // Two runs at once: the second writer refuses (exit 2) and says who holds the project, where two

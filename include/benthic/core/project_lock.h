@@ -12,19 +12,25 @@
 namespace benthic {
 
 inline constexpr const char* kProjectLockFileName = ".benthic.lock";
+// benthic-run's own lock: one benthic-run per project at a time, while its stages, each a process
+// of its own, take the project's lock in turn.
+inline constexpr const char* kRunLockFileName = ".benthic-run.lock";
 
 class ProjectLock {
  public:
   // Locks `project_dir` for `holder` (the executable). A missing folder is made when `create`
   // (benthic-init), else nothing is locked (the stage then refuses the missing project). Throws
-  // BadInput naming the folder and the holder when another process holds the lock.
-  ProjectLock(const std::string& project_dir, const std::string& holder, bool create);
+  // BadInput naming the folder and the holder when another process holds the lock. `file_name`
+  // is the lock file in the folder.
+  ProjectLock(const std::string& project_dir, const std::string& holder, bool create,
+              const char* file_name = kProjectLockFileName);
   ~ProjectLock();
   ProjectLock(const ProjectLock&) = delete;
   ProjectLock& operator=(const ProjectLock&) = delete;
 
  private:
   std::string dir_;
+  const char* file_name_;
   int fd_ = -1;
   bool made_dir_ = false;  // this lock made the folder: removed again if left empty
 };

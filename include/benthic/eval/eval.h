@@ -14,7 +14,8 @@
 //      SeenByCameras                 --gt-visible: the gt samples >= 2 of the survey's
 //                                    cameras see (projection, Embree rays)        (visibility.h)
 //   7. Summarise, ScoreAt            statistics, Hausdorff, accuracy / completeness / F-score,
-//                                    photometric distance                        (statistics.h)
+//                                    photometric distance and angle (colours from the model's
+//                                    vertices or its texture)                     (statistics.h)
 //   8. ComparePoses                  camera-pose errors when both sides have poses (poses.h)
 //   9. WriteReports                  metrics.json, table.md/csv, errors.ply, histogram.svg,
 //                                    heatmap.png                                  (report.h)
@@ -50,6 +51,8 @@ struct EvalOptions {
                                     // least 2 of the survey's cameras (needs --gt-poses, --gt-rig)
   int heatmap_size = 1024;          // pixels along the heatmap's longer side
   int bins = 60;                    // histogram bins between 0 and --clip
+  double model_gamma = 1;           // the model's colours are value^model_gamma in the ground
+                                    // truth's (linear) units: 2.2 for benthic-texture's output
 
   void Register(OptionRegistry& registry);
   void Check() const;
@@ -82,5 +85,10 @@ struct TableOptions {
 // Writes the Markdown table and its CSV twin; returns the number of rows. An existing table (or
 // CSV) is replaced only with `force`.
 std::size_t AssembleTable(const TableOptions& options, bool force);
+
+// benthic-eval as a tool: its name, stage, --help summary and, for --status, the digest of its
+// inputs and what of its output is missing (`options` must outlive the result). The tool's main
+// and benthic-run (which asks every stage --status in its own process) both use it.
+ToolInfo EvalToolInfo(const EvalOptions& options);
 
 }  // namespace benthic

@@ -1,0 +1,8 @@
+benthic_test(texture alpha_expansion DEPS benthic::texture)
+benthic_test(texture atlas_packing DEPS benthic::texture)
+benthic_test(texture photo_consistency DEPS benthic::texture)
+benthic_test(texture texture_mesh DEPS benthic::texture)
+benthic_test(texture levelling DEPS benthic::texture)
+benthic_test(texture water_fit DEPS benthic::texture)
+benthic_test(texture open3d_reader DEPS benthic::texture Open3D::Open3D)
+benthic_test(texture texture_options DEPS benthic::texture)
