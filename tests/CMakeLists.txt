@@ -32,6 +32,7 @@ include(features/tests.cmake OPTIONAL)
 include(matching/tests.cmake OPTIONAL)
 include(sfm/tests.cmake OPTIONAL)
 include(mvs/tests.cmake OPTIONAL)
+include(mesh/tests.cmake OPTIONAL)
 include(eval/tests.cmake OPTIONAL)
 include(e2e/tests.cmake OPTIONAL)
 

@@ -1,0 +1,1 @@
+benthic_test(mesh octree_isosurface DEPS benthic::mesh)
