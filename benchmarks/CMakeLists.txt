@@ -26,3 +26,7 @@ add_executable(bench_patchmatch mvs/bench_patchmatch.cc)
 target_link_libraries(bench_patchmatch PRIVATE benthic::mvs benthic::model benthic::camera
                       benthic::image opencv_core opencv_imgcodecs opencv_calib3d)
 benthic_warnings(bench_patchmatch)
+
+add_executable(bench_fssr mesh/bench_fssr.cc)
+target_link_libraries(bench_fssr PRIVATE benthic::mesh)
+benthic_warnings(bench_fssr)

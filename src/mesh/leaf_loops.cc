@@ -29,24 +29,25 @@ Eigen::Vector3i Unit(int axis, int length = 1) {
   return u;
 }
 
-std::uint32_t CornerAt(const LinearOctree& octree, const Eigen::Vector3i& grid) {
-  const std::uint32_t index = octree.FindCorner(grid);
-  Ensure(index != KeyIndex::kAbsent, "octree isosurface: a leaf's corner is not in the octree");
+std::uint32_t CornerAt(OctreeLookup& lookup, const Eigen::Vector3i& grid) {
+  const std::uint32_t index = lookup.Corner(grid);
+  Ensure(index != OctreeLookup::kAbsent, "octree isosurface: a leaf's corner is not in the octree");
   return index;
 }
 
 // The faces of the subdivided node `cell` (at `level`) that touch the plane of its side
 // `near_bit` (0: low, 1: high), down to its leaves.
-void AppendDescendantFaces(const LinearOctree& octree, int level, const Eigen::Vector3i& cell,
+void AppendDescendantFaces(OctreeLookup& lookup, int level, const Eigen::Vector3i& cell,
                            int axis, int near_bit, std::vector<Face>& faces) {
+  const LinearOctree& octree = lookup.Octree();
   const int u = (axis + 1) % 3, v = (axis + 2) % 3;
   for (int k = 0; k < 4; ++k) {
     Eigen::Vector3i child = 2 * cell;
     child[axis] += near_bit;
     child[u] += k & 1;
     child[v] += k >> 1;
-    if (octree.internal_index.Contains(MakeNodeKey(level + 1, child))) {
-      AppendDescendantFaces(octree, level + 1, child, axis, near_bit, faces);
+    if (lookup.Internal(MakeNodeKey(level + 1, child))) {
+      AppendDescendantFaces(lookup, level + 1, child, axis, near_bit, faces);
       continue;
     }
     Face face{axis, child * octree.GridSize(level + 1), octree.GridSize(level + 1)};
@@ -56,13 +57,14 @@ void AppendDescendantFaces(const LinearOctree& octree, int level, const Eigen::V
 }
 
 // The minimal faces that tile the leaf's face on `axis`, low (side 0) or high (side 1).
-void AppendMinimalFaces(const LinearOctree& octree, int level, const Eigen::Vector3i& cell,
+void AppendMinimalFaces(OctreeLookup& lookup, int level, const Eigen::Vector3i& cell,
                         int axis, int side, std::vector<Face>& faces) {
+  const LinearOctree& octree = lookup.Octree();
   Eigen::Vector3i neighbour = cell;
   neighbour[axis] += side ? 1 : -1;
   const bool inside_cube = neighbour[axis] >= 0 && neighbour[axis] < (1 << level);
-  if (inside_cube && octree.internal_index.Contains(MakeNodeKey(level, neighbour))) {
-    AppendDescendantFaces(octree, level, neighbour, axis, side ? 0 : 1, faces);
+  if (inside_cube && lookup.Internal(MakeNodeKey(level, neighbour))) {
+    AppendDescendantFaces(lookup, level, neighbour, axis, side ? 0 : 1, faces);
     return;
   }
   Face face{axis, cell * octree.GridSize(level), octree.GridSize(level)};
@@ -72,19 +74,19 @@ void AppendMinimalFaces(const LinearOctree& octree, int level, const Eigen::Vect
 
 // Appends the corners strictly between a and b on their line (in order from a), found by
 // halving: a corner inside an edge of a leaf implies one at its midpoint.
-void AppendInterior(const LinearOctree& octree, const Eigen::Vector3i& a, const Eigen::Vector3i& b,
+void AppendInterior(OctreeLookup& lookup, const Eigen::Vector3i& a, const Eigen::Vector3i& b,
                     std::vector<std::uint32_t>& points) {
   if ((b - a).cwiseAbs().sum() < 2) return;
   const Eigen::Vector3i mid = (a + b) / 2;
-  const std::uint32_t index = octree.FindCorner(mid);
-  if (index == KeyIndex::kAbsent) return;
-  AppendInterior(octree, a, mid, points);
+  const std::uint32_t index = lookup.Corner(mid);
+  if (index == OctreeLookup::kAbsent) return;
+  AppendInterior(lookup, a, mid, points);
   points.push_back(index);
-  AppendInterior(octree, mid, b, points);
+  AppendInterior(lookup, mid, b, points);
 }
 
 // The face's sign changes going round its boundary counter-clockwise seen from +axis.
-void FaceCrossings(const LinearOctree& octree, std::span<const float> values, const Face& face,
+void FaceCrossings(OctreeLookup& lookup, std::span<const float> values, const Face& face,
                    std::vector<std::uint32_t>& points, std::vector<Crossing>& crossings) {
   const int u = (face.axis + 1) % 3, v = (face.axis + 2) % 3;
   const Eigen::Vector3i c[4] = {face.lo, face.lo + Unit(u, face.length),
@@ -92,8 +94,8 @@ void FaceCrossings(const LinearOctree& octree, std::span<const float> values, co
                                 face.lo + Unit(v, face.length)};
   points.clear();
   for (int k = 0; k < 4; ++k) {
-    points.push_back(CornerAt(octree, c[k]));
-    AppendInterior(octree, c[k], c[(k + 1) % 4], points);
+    points.push_back(CornerAt(lookup, c[k]));
+    AppendInterior(lookup, c[k], c[(k + 1) % 4], points);
   }
   crossings.clear();
   for (std::size_t j = 0; j < points.size(); ++j) {
@@ -149,20 +151,21 @@ void ChainLoops(std::vector<Segment>& segments, LeafLoops& loops) {
 
 }  // namespace
 
-bool LeafMayCross(const LinearOctree& octree, std::span<const float> values, NodeKey leaf) {
+bool LeafMayCross(OctreeLookup& lookup, std::span<const float> values, NodeKey leaf) {
+  const LinearOctree& octree = lookup.Octree();
   const int level = NodeLevel(leaf), side = octree.GridSize(level);
   const Eigen::Vector3i cell = NodeCell(leaf), lo = cell * side;
-  const bool first_in = values[CornerAt(octree, lo)] < 0;
+  const bool first_in = values[CornerAt(lookup, lo)] < 0;
   for (int k = 1; k < 8; ++k) {
     const Eigen::Vector3i corner = lo + side * Eigen::Vector3i(k & 1, (k >> 1) & 1, k >> 2);
-    if ((values[CornerAt(octree, corner)] < 0) != first_in) return true;
+    if ((values[CornerAt(lookup, corner)] < 0) != first_in) return true;
   }
   for (int axis = 0; axis < 3; ++axis) {
     for (int step : {-1, 1}) {
       Eigen::Vector3i neighbour = cell;
       neighbour[axis] += step;
       if (neighbour[axis] < 0 || neighbour[axis] >= (1 << level)) continue;
-      if (octree.internal_index.Contains(MakeNodeKey(level, neighbour))) return true;
+      if (lookup.Internal(MakeNodeKey(level, neighbour))) return true;
     }
   }
   if (side < 2) return false;
@@ -171,13 +174,13 @@ bool LeafMayCross(const LinearOctree& octree, std::span<const float> values, Nod
     for (int k = 0; k < 4; ++k) {
       const Eigen::Vector3i mid = lo + Unit(axis, side / 2) + Unit(u, (k & 1) * side) +
                                   Unit(v, (k >> 1) * side);
-      if (octree.FindCorner(mid) != KeyIndex::kAbsent) return true;
+      if (lookup.Corner(mid) != OctreeLookup::kAbsent) return true;
     }
   }
   return false;
 }
 
-void FindLeafLoops(const LinearOctree& octree, std::span<const float> values, NodeKey leaf,
+void FindLeafLoops(OctreeLookup& lookup, std::span<const float> values, NodeKey leaf,
                    LeafLoops& loops) {
   thread_local std::vector<Face> faces;
   thread_local std::vector<std::uint32_t> points;
@@ -190,9 +193,9 @@ void FindLeafLoops(const LinearOctree& octree, std::span<const float> values, No
   for (int axis = 0; axis < 3; ++axis) {
     for (int side = 0; side < 2; ++side) {
       const std::size_t before = faces.size();
-      AppendMinimalFaces(octree, level, cell, axis, side, faces);
+      AppendMinimalFaces(lookup, level, cell, axis, side, faces);
       for (std::size_t f = before; f < faces.size(); ++f) {
-        FaceCrossings(octree, values, faces[f], points, crossings);
+        FaceCrossings(lookup, values, faces[f], points, crossings);
         AppendSegments(crossings, side == 1, segments);
       }
     }

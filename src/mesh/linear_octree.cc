@@ -11,6 +11,9 @@
 namespace benthic {
 namespace {
 
+// Bricks of 16 x 16 x 16 cells: a few hundred corners of a surface each.
+constexpr int kBrickShift = 12;
+
 std::uint64_t Spread21(std::uint64_t v) {
   v &= 0x1fffff;
   v = (v | v << 32) & 0x1f00000000ffffULL;
@@ -111,28 +114,37 @@ Eigen::Vector3i UnMorton3(std::uint64_t code) {
 
 int NodeLevel(NodeKey key) { return (63 - std::countl_zero(key)) / 3; }
 
-KeyIndex::KeyIndex(std::span<const std::uint64_t> keys) {
-  Ensure(keys.size() < kAbsent, "KeyIndex: too many keys");
-  const std::uint64_t capacity = std::max<std::uint64_t>(16, std::bit_ceil(keys.size() + keys.size() / 2));
-  slots_.assign(capacity, ~std::uint64_t{0});
-  values_.assign(capacity, kAbsent);
-  mask_ = capacity - 1;
+SortedKeyIndex::SortedKeyIndex(std::span<const std::uint64_t> keys, int shift) : shift_(shift) {
+  Ensure(keys.size() < kAbsent, "SortedKeyIndex: too many keys");
+  std::vector<std::uint64_t> bricks;
   for (std::size_t i = 0; i < keys.size(); ++i) {
-    std::uint64_t slot = Hash(keys[i]) & mask_;
-    while (slots_[slot] != ~std::uint64_t{0}) slot = (slot + 1) & mask_;
-    slots_[slot] = keys[i];
-    values_[slot] = static_cast<std::uint32_t>(i);
+    const std::uint64_t brick = keys[i] >> shift_;
+    if (bricks.empty() || bricks.back() != brick) {
+      bricks.push_back(brick);
+      begin_.push_back(static_cast<std::uint32_t>(i));
+    }
+  }
+  begin_.push_back(static_cast<std::uint32_t>(keys.size()));
+  const std::uint64_t capacity = std::max<std::uint64_t>(16, std::bit_ceil(2 * bricks.size()));
+  slots_.assign(capacity, Slot{});
+  mask_ = capacity - 1;
+  for (std::size_t k = 0; k < bricks.size(); ++k) {
+    std::uint64_t slot = Hash(bricks[k]) & mask_;
+    while (slots_[slot].brick != ~std::uint64_t{0}) slot = (slot + 1) & mask_;
+    slots_[slot] = {bricks[k], static_cast<std::uint32_t>(k)};
   }
 }
 
-std::uint32_t KeyIndex::Find(std::uint64_t key) const {
+std::uint32_t SortedKeyIndex::Find(std::span<const std::uint64_t> keys, std::uint64_t key) const {
   if (slots_.empty()) return kAbsent;
-  std::uint64_t slot = Hash(key) & mask_;
-  while (true) {
-    const std::uint64_t held = slots_[slot];
-    if (held == key) return values_[slot];
-    if (held == ~std::uint64_t{0}) return kAbsent;
-    slot = (slot + 1) & mask_;
+  const std::uint64_t brick = key >> shift_;
+  for (std::uint64_t slot = Hash(brick) & mask_;; slot = (slot + 1) & mask_) {
+    const Slot& held = slots_[slot];
+    if (held.brick == ~std::uint64_t{0}) return kAbsent;
+    if (held.brick != brick) continue;
+    const auto begin = keys.begin() + begin_[held.index], end = keys.begin() + begin_[held.index + 1];
+    const auto it = std::lower_bound(begin, end, key);
+    return it != end && *it == key ? static_cast<std::uint32_t>(it - keys.begin()) : kAbsent;
   }
 }
 
@@ -168,9 +180,9 @@ LinearOctree BuildLinearOctree(const Eigen::Vector3d& origin, double size,
     if (level == 0 && internal[0].empty()) octree.leaves.push_back(1);
     if (level < octree.depth) AppendLeafChildren(internal[level], internal[level + 1], octree.leaves);
   }
-  octree.internal_index = KeyIndex(octree.internal);
+  octree.internal_index = SortedKeyIndex(octree.internal, kBrickShift);
   octree.corners = LeafCorners(octree);
-  octree.corner_index = KeyIndex(octree.corners);
+  octree.corner_index = SortedKeyIndex(octree.corners, kBrickShift);
   return octree;
 }
 

@@ -164,11 +164,12 @@ IsoSurface ExtractIsoSurface(const LinearOctree& octree, std::span<const float> 
   Progress step(progress, "mesh", "fssr: surface on the octree", chunk_count);
   tbb::parallel_for(std::size_t{0}, chunk_count, [&](std::size_t c) {
     thread_local LeafLoops loops;
+    OctreeLookup lookup(octree);
     const std::size_t end = std::min(octree.leaves.size(), (c + 1) * kChunk);
     for (std::size_t i = c * kChunk; i < end; ++i) {
       const NodeKey leaf = octree.leaves[i];
-      if (!LeafMayCross(octree, values, leaf)) continue;
-      FindLeafLoops(octree, values, leaf, loops);
+      if (!LeafMayCross(lookup, values, leaf)) continue;
+      FindLeafLoops(lookup, values, leaf, loops);
       for (std::size_t k = 0; k < loops.Count(); ++k) {
         const std::span<const EdgeId> loop(loops.vertices.data() + loops.offsets[k],
                                            loops.offsets[k + 1] - loops.offsets[k]);

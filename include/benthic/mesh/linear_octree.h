@@ -39,22 +39,31 @@ inline CornerKey MakeCornerKey(const Eigen::Vector3i& grid) {
   return Morton3(grid.x(), grid.y(), grid.z());
 }
 
-// A read-only open-addressing hash from distinct keys (any value but ~0) to their positions in
-// the array it was built from. Lookups are safe from any number of threads.
-class KeyIndex {
+// An index over a sorted array of distinct keys (any value but ~0): the keys are grouped into
+// bricks by their bits above `shift` (for Morton codes a cube of 2^(shift/3) cells a side), a
+// small hash table gives each brick's range of the array, and bisection finds the key in it.
+// It holds no copy of the keys (Find takes the array it was built from) and a few bytes per
+// brick, and lookups of nearby keys touch nearby memory. Lookups are safe from any number of
+// threads.
+class SortedKeyIndex {
  public:
   static constexpr std::uint32_t kAbsent = 0xffffffffu;
 
-  KeyIndex() = default;
-  explicit KeyIndex(std::span<const std::uint64_t> keys);
-  std::uint32_t Find(std::uint64_t key) const;
-  bool Contains(std::uint64_t key) const { return Find(key) != kAbsent; }
-  std::size_t Bytes() const { return slots_.size() * (sizeof(std::uint64_t) + sizeof(std::uint32_t)); }
+  SortedKeyIndex() = default;
+  SortedKeyIndex(std::span<const std::uint64_t> sorted_keys, int shift);
+  // The position of `key` in `keys` (the array given to the constructor), or kAbsent.
+  std::uint32_t Find(std::span<const std::uint64_t> keys, std::uint64_t key) const;
+  std::size_t Bytes() const { return slots_.size() * sizeof(Slot) + begin_.size() * sizeof(std::uint32_t); }
 
  private:
-  std::vector<std::uint64_t> slots_;   // a key, or ~0 when the slot is empty
-  std::vector<std::uint32_t> values_;  // its position
+  struct Slot {
+    std::uint64_t brick = ~std::uint64_t{0};  // ~0: empty
+    std::uint32_t index = 0;                  // the brick's position in begin_
+  };
+  int shift_ = 12;
+  std::vector<Slot> slots_;           // open addressing, linear probing
   std::uint64_t mask_ = 0;
+  std::vector<std::uint32_t> begin_;  // brick k holds keys [begin_[k], begin_[k + 1])
 };
 
 struct LinearOctree {
@@ -64,8 +73,8 @@ struct LinearOctree {
   std::vector<NodeKey> internal;                     // sorted
   std::vector<NodeKey> leaves;                       // sorted
   std::vector<CornerKey> corners;                    // sorted: each corner of each leaf once
-  KeyIndex internal_index;                           // over `internal`
-  KeyIndex corner_index;                             // over `corners`
+  SortedKeyIndex internal_index;                     // over `internal`
+  SortedKeyIndex corner_index;                       // over `corners`
 
   std::size_t NodeCount() const { return internal.size() + leaves.size(); }
   // The side of a node at `level` in finest-grid units and in metres.
@@ -77,9 +86,12 @@ struct LinearOctree {
   Eigen::Vector3d Position(const Eigen::Vector3i& grid) const {
     return origin + grid.cast<double>() * (size / (1 << depth));
   }
-  // The corner's index in `corners`, KeyIndex::kAbsent when no leaf has it.
+  // The corner's index in `corners`, SortedKeyIndex::kAbsent when no leaf has it.
   std::uint32_t FindCorner(const Eigen::Vector3i& grid) const {
-    return corner_index.Find(MakeCornerKey(grid));
+    return corner_index.Find(corners, MakeCornerKey(grid));
+  }
+  bool IsInternal(NodeKey key) const {
+    return internal_index.Find(internal, key) != SortedKeyIndex::kAbsent;
   }
   std::size_t Bytes() const;  // memory held
 };
