@@ -36,6 +36,25 @@ std::string Arg(int argc, char** argv, const char* name, const std::string& fall
   return fallback;
 }
 
+// The mesh without the vertices no face uses.
+TriangleMesh UsedPart(const TriangleMesh& mesh) {
+  std::vector<int> index(mesh.vertices.size(), -1);
+  TriangleMesh used;
+  for (const Eigen::Vector3i& f : mesh.faces) {
+    Eigen::Vector3i g;
+    for (int k = 0; k < 3; ++k) {
+      if (index[f[k]] < 0) {
+        index[f[k]] = static_cast<int>(used.vertices.size());
+        used.vertices.push_back(mesh.vertices[f[k]]);
+        if (mesh.HasColour()) used.colours.push_back(mesh.colours[f[k]]);
+      }
+      g[k] = index[f[k]];
+    }
+    used.faces.push_back(g);
+  }
+  return used;
+}
+
 int Sample(int argc, char** argv) {
   const std::string out = Arg(argc, argv, "--out", "");
   const TriangleMesh gt = ReadMeshPly(Arg(argc, argv, "--gt", ""));
@@ -81,7 +100,7 @@ int Sample(int argc, char** argv) {
     if (p.name == "scale") p.name = "value";
   }
   WritePly(out + "/cloud-mve.ply", mve);
-  WriteMeshPly(out + "/gt.ply", kept);
+  WriteMeshPly(out + "/gt.ply", UsedPart(kept));
   std::printf("points %zu\narea_m2 %.4f\n", cloud.size(), area);
   return 0;
 }

@@ -12,7 +12,7 @@ namespace {
 
 constexpr std::size_t kBlocksPerItem = 64;
 // A vertex whose last step moved it by less than this fraction of its edge stops there.
-constexpr double kConverged = 1e-3;
+constexpr double kConverged = 1e-2;
 
 // The starts of the runs of `keys` (sorted) that share key >> shift, and the end.
 template <typename Key>

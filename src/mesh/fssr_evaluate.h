@@ -33,7 +33,7 @@ struct FssrVertexData {
 
 // Moves each edge vertex of `surface` along its edge towards F's zero set by up to `steps` steps
 // of regula falsi (Illinois; bisection while an end of the bracket has only a sign) on F
-// evaluated there, fewer once a step moves it by less than a thousandth of its edge; updates its
+// evaluated there, fewer once a step moves it by less than a hundredth of its edge; updates its
 // t and position (and the centroids'). The vertex's confidence, gradient and colour are F's at
 // the last point evaluated. With `steps` 0 vertices keep their place, no gradient, the smaller
 // confidence of their corners and their interpolated colour.

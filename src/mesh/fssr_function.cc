@@ -63,45 +63,65 @@ struct Sums {
   }
 };
 
-// One level's candidates at p. In a sample's frame (u along its normal, rho across it, both in
-// scales) the weight is wx(u) wyz(rho) times the sample's confidence: wx = (1 + u/3)^2 behind the
-// sample (u < 0), 1 - u^2/3 + 2u^3/27 in front, wyz = 1 - rho^2/3 + 2 rho^3/27, zero from 3 on.
-// The colour weight is the weight times the basis function's Gaussian.
+// One candidate i at p, d2 its squared distance in scales (below 18). In a sample's frame (u
+// along its normal, rho across it, both in scales) the weight is wx(u) wyz(rho) times the
+// sample's confidence: wx = (1 + u/3)^2 behind the sample (u < 0), 1 - u^2/3 + 2u^3/27 in front,
+// wyz = 1 - rho^2/3 + 2 rho^3/27, zero from 3 on. The colour weight is the weight times the
+// basis function's Gaussian.
+template <bool kGradient>
+void AddCandidate(const FssrCandidates& c, std::size_t i, const Eigen::Vector3f& p, float d2, Sums& s) {
+  const float dx = p.x() - c.x[i], dy = p.y() - c.y[i], dz = p.z() - c.z[i];
+  const float is = c.inv_scale[i];
+  const float u = (c.nx[i] * dx + c.ny[i] * dy + c.nz[i] * dz) * is;
+  const float rho2 = std::max(d2 - u * u, 0.0f);
+  if (u <= -3.0f || u >= 3.0f || rho2 >= 9.0f) return;
+  const float rho = std::sqrt(rho2);
+  const float wx = u < 0 ? (1 + u / 3) * (1 + u / 3) : 1 - u * u / 3 + 2 * u * u * u / 27;
+  const float wyz = 1 - rho2 / 3 + 2 * rho2 * rho / 27;
+  const float w = c.confidence[i] * wx * wyz;
+  const float gauss = std::exp(-0.5f * d2);
+  const float f = u * gauss * c.basis[i];
+  s.w += w;
+  s.fw += w * f;
+  if constexpr (kGradient) {  // in world units: grad u = n / s, grad of d^2 / 2 = d / s^2
+    const Eigen::Vector3f n(c.nx[i], c.ny[i], c.nz[i]), d(dx, dy, dz);
+    const Eigen::Vector3f across = (d - (u / is) * n) * (is * is);  // grad of rho^2 / 2
+    const float dwx = u < 0 ? 2.0f / 3 * (1 + u / 3) : -2 * u / 3 + 2 * u * u / 9;
+    const float dwyz = -2.0f / 3 + 2 * rho / 9;  // d wyz / d(rho^2 / 2)
+    const Eigen::Vector3f dw = c.confidence[i] * (dwx * wyz * is * n + wx * dwyz * across);
+    const Eigen::Vector3f df = c.basis[i] * gauss * (is * n - u * (is * is) * d);
+    s.dw += dw.cast<double>();
+    s.dfw += (dw * f + w * df).cast<double>();
+  }
+  if (c.colours) {
+    const float cw = w * gauss;
+    s.cw += cw;
+    s.r += cw * c.r[i];
+    s.g += cw * c.g[i];
+    s.b += cw * c.b[i];
+  }
+}
+
+// One level's candidates [begin, end) at p: the squared distances of a run of candidates first
+// (a loop the compiler vectorises), then the few within the support's ball (3 sqrt 2 scales).
 template <bool kGradient>
 Sums SumGroup(const FssrCandidates& c, std::size_t begin, std::size_t end, const Eigen::Vector3f& p) {
+  constexpr std::size_t kRun = 64;
   Sums s;
-  for (std::size_t i = begin; i < end; ++i) {
-    const float dx = p.x() - c.x[i], dy = p.y() - c.y[i], dz = p.z() - c.z[i];
-    const float is = c.inv_scale[i];
-    const float d2 = (dx * dx + dy * dy + dz * dz) * (is * is);
-    if (d2 >= 18.0f) continue;
-    const float u = (c.nx[i] * dx + c.ny[i] * dy + c.nz[i] * dz) * is;
-    const float rho2 = std::max(d2 - u * u, 0.0f);
-    if (u <= -3.0f || u >= 3.0f || rho2 >= 9.0f) continue;
-    const float rho = std::sqrt(rho2);
-    const float wx = u < 0 ? (1 + u / 3) * (1 + u / 3) : 1 - u * u / 3 + 2 * u * u * u / 27;
-    const float wyz = 1 - rho2 / 3 + 2 * rho2 * rho / 27;
-    const float w = c.confidence[i] * wx * wyz;
-    const float gauss = std::exp(-0.5f * d2);
-    const float f = u * gauss * c.basis[i];
-    s.w += w;
-    s.fw += w * f;
-    if constexpr (kGradient) {  // in world units: grad u = n / s, grad of d^2 / 2 = d / s^2
-      const Eigen::Vector3f n(c.nx[i], c.ny[i], c.nz[i]), d(dx, dy, dz);
-      const Eigen::Vector3f across = (d - (u / is) * n) * (is * is);  // grad of rho^2 / 2
-      const float dwx = u < 0 ? 2.0f / 3 * (1 + u / 3) : -2 * u / 3 + 2 * u * u / 9;
-      const float dwyz = -2.0f / 3 + 2 * rho / 9;  // d wyz / d(rho^2 / 2)
-      const Eigen::Vector3f dw = c.confidence[i] * (dwx * wyz * is * n + wx * dwyz * across);
-      const Eigen::Vector3f df = c.basis[i] * gauss * (is * n - u * (is * is) * d);
-      s.dw += dw.cast<double>();
-      s.dfw += (dw * f + w * df).cast<double>();
+  float d2[kRun];
+  const float* __restrict x = c.x.data();
+  const float* __restrict y = c.y.data();
+  const float* __restrict z = c.z.data();
+  const float* __restrict is = c.inv_scale.data();
+  for (std::size_t base = begin; base < end; base += kRun) {
+    const std::size_t n = std::min(kRun, end - base);
+    for (std::size_t j = 0; j < n; ++j) {
+      const std::size_t i = base + j;
+      const float dx = p.x() - x[i], dy = p.y() - y[i], dz = p.z() - z[i];
+      d2[j] = (dx * dx + dy * dy + dz * dz) * (is[i] * is[i]);
     }
-    if (c.colours) {
-      const float cw = w * gauss;
-      s.cw += cw;
-      s.r += cw * c.r[i];
-      s.g += cw * c.g[i];
-      s.b += cw * c.b[i];
+    for (std::size_t j = 0; j < n; ++j) {
+      if (d2[j] < 18.0f) AddCandidate<kGradient>(c, base + j, p, d2[j], s);
     }
   }
   return s;

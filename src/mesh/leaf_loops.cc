@@ -131,12 +131,13 @@ void ChainLoops(std::vector<Segment>& segments, LeafLoops& loops) {
     Ensure(segments[i].from != segments[i - 1].from,
            "octree isosurface: a leaf's iso-segments do not form loops");
   }
-  std::vector<bool> used(segments.size(), false);
+  thread_local std::vector<char> used;
+  used.assign(segments.size(), 0);
   for (std::size_t start = 0; start < segments.size(); ++start) {
     if (used[start]) continue;
     std::size_t at = start;
     do {
-      used[at] = true;
+      used[at] = 1;
       loops.vertices.push_back(segments[at].from);
       const EdgeId next = segments[at].to;
       auto it = std::lower_bound(segments.begin(), segments.end(), next,

@@ -47,7 +47,8 @@ bool TriangulateLeastArea(std::span<const Eigen::Vector3d> points,
     }
   }
   if (cost[at(0, n - 1)] == kNone) return false;
-  std::vector<std::array<int, 2>> stack{{0, n - 1}};
+  thread_local std::vector<std::array<int, 2>> stack;
+  stack.assign(1, {0, n - 1});
   while (!stack.empty()) {
     const auto [i, j] = stack.back();
     stack.pop_back();
