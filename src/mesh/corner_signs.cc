@@ -58,26 +58,32 @@ std::vector<std::uint64_t> UnreachedEdges(const LinearOctree& octree, std::span<
   return edges;
 }
 
+// Both directions of every edge, by corner: corner c's neighbours are
+// neighbours[offsets[c] .. offsets[c + 1]).
+void Adjacency(std::size_t n, const std::vector<std::uint64_t>& edges,
+               std::vector<std::uint32_t>& offsets, std::vector<std::uint32_t>& neighbours) {
+  offsets.assign(n + 1, 0);
+  neighbours.resize(2 * edges.size());
+  for (std::uint64_t e : edges) ++offsets[(e >> 32) + 1], ++offsets[static_cast<std::uint32_t>(e) + 1];
+  for (std::size_t i = 0; i < n; ++i) offsets[i + 1] += offsets[i];
+  std::vector<std::uint32_t> fill(offsets.begin(), offsets.end() - 1);
+  for (std::uint64_t e : edges) {
+    const std::uint32_t a = static_cast<std::uint32_t>(e >> 32), b = static_cast<std::uint32_t>(e);
+    neighbours[fill[a]++] = b;
+    neighbours[fill[b]++] = a;
+  }
+}
+
 }  // namespace
 
 std::size_t SpreadSigns(const LinearOctree& octree, std::span<const float> weights,
                         std::span<float> values) {
   const std::size_t n = octree.corners.size();
   const std::vector<std::uint64_t> edges = UnreachedEdges(octree, weights);
-  // Both directions of every edge, by corner (compressed rows).
-  std::vector<std::uint32_t> offsets(n + 1, 0), neighbours(2 * edges.size());
-  for (std::uint64_t e : edges) ++offsets[(e >> 32) + 1], ++offsets[static_cast<std::uint32_t>(e) + 1];
-  for (std::size_t i = 0; i < n; ++i) offsets[i + 1] += offsets[i];
-  {
-    std::vector<std::uint32_t> fill(offsets.begin(), offsets.end() - 1);
-    for (std::uint64_t e : edges) {
-      const std::uint32_t a = static_cast<std::uint32_t>(e >> 32), b = static_cast<std::uint32_t>(e);
-      neighbours[fill[a]++] = b;
-      neighbours[fill[b]++] = a;
-    }
-  }
+  std::vector<std::uint32_t> offsets, neighbours;
+  Adjacency(n, edges, offsets, neighbours);
   auto position = [&](std::uint32_t c) { return Eigen::Vector3f(UnMorton3(octree.corners[c]).cast<float>()); };
-  // Dijkstra from every reached corner with an unreached neighbour. A queue entry is the
+  // Dijkstra from every unreached corner with a sign (a sample near). A queue entry is the
   // distance's bits (a non-negative float orders as its bits) above the corner's index.
   constexpr float kFar = std::numeric_limits<float>::infinity();
   std::vector<float> distance(n, kFar);

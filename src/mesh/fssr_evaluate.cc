@@ -61,6 +61,24 @@ struct Bracket {
   }
 };
 
+// The t in [0, 1] where F vanishes on the edge from pa (value fa) to pb (fb), after up to `steps`
+// evaluations; `last` is F where it was last evaluated.
+double Refine(const FssrCandidates& candidates, const Eigen::Vector3f& pa, const Eigen::Vector3f& pb,
+              float fa, float fb, int steps, FssrValue& last) {
+  Bracket bracket{0, 1, fa, fb};
+  double t = bracket.Next();
+  for (int step = 0; step < steps; ++step) {
+    last = EvaluateFssrAt(candidates, pa + static_cast<float>(t) * (pb - pa), true);
+    if (last.value == 0) break;
+    bracket.Update(t, last.value);
+    const double next = bracket.Next();
+    const bool converged = std::abs(next - t) < kConverged;
+    t = next;
+    if (converged) break;
+  }
+  return t;
+}
+
 }  // namespace
 
 FssrField EvaluateFssr(const LinearOctree& octree, const FssrSamples& samples,
@@ -116,21 +134,9 @@ FssrVertexData RefineFssrVertices(const LinearOctree& octree, const FssrSamples&
     GatherFssrCandidates(samples, buckets, lo, hi, candidates);
     for (std::size_t i = begin[k]; i < begin[k + 1]; ++i) {
       IsoSurface::EdgeVertex& v = surface.edge_vertices[i];
-      const Eigen::Vector3f pa = corner(v.a), pb = corner(v.b);
-      Bracket bracket{0, 1, field.values[v.a], field.values[v.b]};
-      double t = bracket.Next();
       FssrValue last;
-      bool evaluated = false;
-      for (int step = 0; step < steps; ++step) {
-        last = EvaluateFssrAt(candidates, pa + static_cast<float>(t) * (pb - pa), true);
-        evaluated = true;
-        if (last.value == 0) break;
-        bracket.Update(t, last.value);
-        const double next = bracket.Next();
-        const bool converged = std::abs(next - t) < kConverged;
-        t = next;
-        if (converged) break;
-      }
+      const double t = Refine(candidates, corner(v.a), corner(v.b), field.values[v.a], field.values[v.b], steps, last);
+      const bool evaluated = steps > 0;
       v.t = static_cast<float>(t);
       const Eigen::Vector3d a = octree.Position(UnMorton3(octree.corners[v.a]));
       const Eigen::Vector3d b = octree.Position(UnMorton3(octree.corners[v.b]));
