@@ -6,9 +6,10 @@
 // Each sample is inserted into an octree at the level whose node size matches its scale; every
 // sample's compactly supported basis function (a derivative-of-Gaussian along its normal,
 // Gaussian across it, weighted by its scale) is summed into an implicit function and a
-// confidence at the corners of the octree's leaves (where no sample reaches, the sign spreads
-// from the corners around); the zero set is extracted on the octree without cracks between
-// leaves of different sizes; faces whose confidence is low are removed.
+// confidence at the corners of the octree's leaves (where no sample reaches, the sign is the
+// nearest sample's side, or spreads from corners that have one); the zero set is extracted on
+// the octree without cracks between leaves of different sizes (octree_isosurface.h) and its
+// vertices moved onto the function's zero set; faces whose confidence is low are removed.
 #include <cstddef>
 
 #include "benthic/core/progress.h"
@@ -50,8 +51,8 @@ struct FssrStats {
 // `cloud` must have normals and scales (BadInput otherwise, naming what is missing); its
 // confidences, when it has them, weight the samples. The mesh has per-vertex normals (the
 // implicit function's gradient, pointing to the front of the samples), colours when the cloud
-// has them (weighted like the function) and confidences (the smaller of the summed weights at the
-// two corners of the vertex's octree edge). The same for any number of threads.
+// has them (weighted like the function) and confidences (the summed weight at the vertex; with
+// refine_steps 0 the smaller of its octree edge's corners'). The same for any number of threads.
 TriangleMesh ReconstructFssr(const PointCloud& cloud, const FssrOptions& options,
                              ProgressSink& progress = NoProgress(), FssrStats* stats = nullptr);
 
