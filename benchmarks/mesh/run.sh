@@ -6,7 +6,7 @@
 # 1 and 4 million points (16 million with SIZES="1 4 16").
 #
 #   benchmarks/mesh/run.sh                  (results in build/benchmarks/mesh/, summary on stdout)
-#   METHODS="poisson" benchmarks/mesh/run.sh   (benthic-mesh's methods to run; fssr once it lands)
+#   METHODS="poisson" benchmarks/mesh/run.sh   (benthic-mesh's methods to run; default both)
 #   SIZES="1 4 16" benchmarks/mesh/run.sh   (the scaling runs, millions of points; "" for none)
 #   SPACING=0.004 OUT=build/benchmarks/mesh-4mm benchmarks/mesh/run.sh   (the side by side at
 #                                           another spacing, into another folder)
@@ -23,7 +23,7 @@ bench="$root/build/benchmarks/bench_mesh"
 out=$(realpath -m "${OUT:-$root/build/benchmarks/mesh}")
 spacing=${SPACING:-0.002}
 threads=${THREADS:-2}
-methods=${METHODS:-poisson}
+methods=${METHODS:-poisson fssr}
 sizes=${SIZES-1 4}
 quiet=(--progress none --log-level warn)
 export OMP_WAIT_POLICY=${OMP_WAIT_POLICY:-passive}

@@ -2,8 +2,8 @@ benthic_module(mesh
   SOURCES mesh_tool.cc clean.cc components.cc decimate.cc mesh_arrays.cc mesh_input.cc mesh_options.cc
           non_manifold.cc openmesh_mesh.cc poisson.cc run_mesh.cc sample_index.cc
           sample_scale.cc surface_samples.cc thin_faces.cc trim.cc vertex_attributes.cc
-          # FSSR's call: fssr_method.cc once ReconstructFssr is in the build.
-          fssr_method_unavailable.cc
+          fssr_method.cc corner_signs.cc fssr.cc fssr_evaluate.cc fssr_function.cc fssr_samples.cc
+          leaf_loops.cc linear_octree.cc octree_isosurface.cc polygon_triangulation.cc
   PUBLIC_DEPS benthic::core benthic::geometry Eigen3::Eigen
   PRIVATE_DEPS OpenMeshCore OpenMeshTools TBB::tbb)
 # Open3D is heavy: only poisson.cc and sample_index.cc see its headers.

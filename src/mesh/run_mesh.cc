@@ -103,9 +103,6 @@ MeshSummary RunMesh(const MeshOptions& o, const ToolContext& tool) {
   s.input = MeshInputPath(project, o);
   const fs::path dir = fs::path(project.Dir()) / "mesh";
   s.output = (dir / "mesh.ply").string();
-  if (o.method == "fssr" && !FssrAvailable()) {
-    throw BadInput("--method fssr: this build of benthic-mesh has no FSSR yet; use --method poisson");
-  }
   const std::string hint = o.points.empty() ? "run benthic-mvs first, or give --points FILE" : "";
   if (!fs::is_regular_file(s.input)) ReadMeshInput(s.input, hint);  // names what is missing
   if (fs::is_directory(dir)) RemoveStaleTemporaries(s.output);  // a killed run's partial file

@@ -99,6 +99,32 @@ TEST_F(MeshCli, TheMeshOfTheDenseCloudLiesOnTheTrueSurface) {
   EXPECT_LT(to_gt["mean"].get<double>(), 0.02) << m.dump(2);
 }
 
+// FSSR on the same dense cloud (benthic-mvs's per-point scales): open, on the true surface.
+TEST_F(MeshCli, FssrOfTheDenseCloudLiesOnTheTrueSurface) {
+  const std::string p = Copy("fssr");
+  const CommandResult r = RunCommand(Stage("benthic-mesh", p, "--method fssr --force"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("mesh: fssr: "), std::string::npos) << r.err;
+  const TriangleMesh mesh = ReadMeshPly(p + "/mesh/mesh.ply");
+  ASSERT_GT(mesh.faces.size(), 20000u) << r.err;
+  EXPECT_TRUE(mesh.HasNormals() && mesh.HasColour() && mesh.HasConfidences());
+  const std::vector<StageRunRow> runs = MeshRuns(p);
+  ASSERT_EQ(runs.size(), 2u);
+  EXPECT_NE(runs.back().message.find("fssr: "), std::string::npos) << runs.back().message;
+  const std::string out = scratch_ / "eval";
+  RunOk(Quote(Tool("benthic-eval")) + " --progress none --model " + Quote(p + "/mesh/mesh.ply") +
+        " --gt " + Quote(survey_ + "/gt/mesh.ply") + " --init poses --model-poses " +
+        Quote(p + "/dense/sparse/images.txt") + " --gt-visible --out " + Quote(out));
+  const nlohmann::json m = nlohmann::json::parse(ReadTextFile(out + "/metrics.json"));
+  const nlohmann::json& to_gt = m["model_to_gt"];
+  std::printf("fssr: median %.4f m, mean %.4f m, p95 %.4f m, max %.4f m\n",
+              to_gt["median"].get<double>(), to_gt["mean"].get<double>(),
+              to_gt["p95"].get<double>(), to_gt["max"].get<double>());
+  // The same bounds as Poisson's on this cloud (above).
+  EXPECT_LT(to_gt["median"].get<double>(), 0.005) << m.dump(2);
+  EXPECT_LT(to_gt["mean"].get<double>(), 0.02) << m.dump(2);
+}
+
 TEST_F(MeshCli, Open3DReadsTheMesh) {
   open3d::geometry::TriangleMesh mesh;
   ASSERT_TRUE(open3d::io::ReadTriangleMesh(project_ + "/mesh/mesh.ply", mesh));
@@ -182,7 +208,7 @@ TEST_F(MeshCli, BadInputIsRefusedNamingItAndNothingIsWritten) {
            {"--depth 17", "--depth"},
            {"--faces 2", "--faces 2"},
            {"--needle-ratio 0.6", "--needle-ratio"},
-           {"--method fssr", "--method fssr"},
+           {"--method fssr --scale-factor 0", "--scale-factor"},
            {"--method marching", "--method"}}) {
     const CommandResult r = RunCommand(Stage("benthic-mesh", p, c.options + " --force"));
     EXPECT_EQ(r.exit_code, 2) << c.options << "\n" << r.err;
