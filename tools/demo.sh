@@ -2,14 +2,13 @@
 # Installs what is missing, builds benthic, runs the main job on the built-in synthetic survey,
 # and prints where the results are.
 #
-# Today's main job is what exists of the pipeline, in one benthic-run: benthic-synth renders a
-# small tank survey with exact ground truth; benthic-run then runs benthic-init, -colour,
-# -features, -match, -sfm (a metric model with the stereo rig), -mvs (dense depth maps fused
-# into an oriented cloud) and -mesh (screened Poisson, trimmed and cleaned), each as its own
-# process, evaluates the mesh against the ground-truth mesh with benthic-eval (the scale held:
-# the model is metric) and writes the survey report. benthic-texture is still to come. The real
-# colmap program then reads benthic's model (model_analyzer), showing that COLMAP reads our
-# format.
+# The main job is the whole pipeline in one benthic-run: benthic-synth renders a small tank
+# survey with exact ground truth; benthic-run then runs benthic-init, -colour, -features, -match,
+# -sfm (a metric model with the stereo rig), -mvs (dense depth maps fused into an oriented cloud),
+# -mesh (screened Poisson, trimmed and cleaned) and -texture (a textured OBJ), each as its own
+# process, evaluates the textured mesh against the ground-truth mesh with benthic-eval (the scale
+# held: the model is metric) and writes the survey report. The real colmap program then reads
+# benthic's model (model_analyzer), showing that COLMAP reads our format.
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 "$root/tools/setup.sh"
@@ -29,11 +28,11 @@ echo "== benthic-synth: a tank survey, high-end rig, 12 stereo pairs at half siz
 "$bin/benthic-synth" --scene tank --rig highend --scale 0.5 --frames 12 --out "$survey" --force
 
 echo
-echo "== benthic-run: init, colour, features, match, sfm, mvs, mesh, then eval of the mesh"
-echo "   against the ground truth and the report (a second run skips what is up to date)"
+echo "== benthic-run: init, colour, features, match, sfm, mvs, mesh, texture, then eval of the"
+echo "   textured mesh against the ground truth and the report (a second run skips what is up to date)"
 "$bin/benthic-run" --project "$project" --force --left "$survey/left" --right "$survey/right" \
   --calibration "$survey/calibration.yaml" --config "$root/configs/pipelines/stereo.yaml" \
-  --gt "$survey/gt/mesh.ply" --until mesh
+  --gt "$survey/gt/mesh.ply"
 cat "$project/eval/table.md"
 
 sparse="$project/sparse"
@@ -58,6 +57,8 @@ Results:
   dense cloud       $project/dense/fused.ply  (COLMAP's dense workspace layout: docs/mvs.md)
   mesh              $project/mesh/mesh.ply  (binary PLY, metres, normals, colours, confidence:
                     docs/mesh.md)
+  textured mesh     $project/texture/mesh.obj  (+ mesh.mtl, mesh_N.png; mesh-colours.ply:
+                    docs/texture.md; MeshLab, Blender and Open3D open it)
   evaluation        $project/eval/  (metrics.json, table.md, errors.ply, histogram.svg,
                     heatmap.png: docs/eval.md)
   report            $project/report/index.html  (open it in a browser: docs/run.md)

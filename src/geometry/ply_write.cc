@@ -58,9 +58,12 @@ class BodyWriter {
       char buffer[32];
       // A float as the shortest text of its exact double value: read back as a double, it is
       // that float again, to the last bit.
-      const auto end = std::is_floating_point_v<T>
-                           ? std::to_chars(buffer, buffer + sizeof buffer, double{value}).ptr
-                           : std::to_chars(buffer, buffer + sizeof buffer, +value).ptr;
+      char* end = nullptr;
+      if constexpr (std::is_floating_point_v<T>) {
+        end = std::to_chars(buffer, buffer + sizeof buffer, double{value}).ptr;
+      } else {
+        end = std::to_chars(buffer, buffer + sizeof buffer, +value).ptr;
+      }
       out_.append(buffer, end);
       out_ += ' ';
       return;

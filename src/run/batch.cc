@@ -8,6 +8,7 @@
 
 #include "benthic/core/error.h"
 #include "benthic/core/logging.h"
+#include "benthic/core/project_lock.h"
 #include "benthic/geometry/ply.h"
 #include "benthic/run/run.h"
 
@@ -144,6 +145,8 @@ std::vector<DiveResult> RunBatch(const Batch& batch, const BatchOptions& options
     run.until = options.until;
     try {
       run.Check();
+      // The dive's run lock, as benthic-run takes it (its stages take the project's in turn).
+      const ProjectLock lock(dive.project, "benthic-run batch", false, kRunLockFileName);
       r.run = RunPipeline(run, dive_context);
       r.ok = r.run.ok;
       for (const StageOutcome& o : r.run.stages) {

@@ -27,6 +27,9 @@ std::size_t StageRuns(const std::string& project) {
 }
 
 // One 8-frame tank survey for the suite, and a pipeline config whose match section suits it.
+constexpr const char* kEveryStage[] = {"init", "colour", "features", "match", "sfm",
+                                       "mvs",  "mesh",   "texture",  "eval"};
+
 class RunCli : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
@@ -37,8 +40,10 @@ class RunCli : public ::testing::Test {
         RunCommand(Quote(Tool("benthic-synth")) + " --progress none --scene tank --rig highend "
                    "--scale 0.25 --frames 8 --out " + Quote(survey_));
     ASSERT_EQ(r.exit_code, 0) << r.err;
-    // eval without ICP: the poses align the model well enough here, at a third of the time.
-    WriteTextFile(config_, "match:\n  pairs: sequential\n  overlap: 4\neval:\n  icp: false\n");
+    // eval without ICP: the poses align the model well enough here, at a third of the time;
+    // Poisson at depth 9 (its automatic depth, 10, takes twice as long for the same test).
+    WriteTextFile(config_, "match:\n  pairs: sequential\n  overlap: 4\nmesh:\n  depth: 9\n"
+                           "eval:\n  icp: false\n");
   }
   static void TearDownTestSuite() { delete dir_; }
 
@@ -53,12 +58,12 @@ class RunCli : public ::testing::Test {
 
   static std::string Gt() { return "--gt " + Quote(survey_ + "/gt/mesh.ply"); }
 
-  // The suite's project, made by benthic-run --until mvs --gt (so it ends with eval) when a
-  // test first needs it; `first` gets that run's stderr.
-  static std::string MvsProject(std::string* first = nullptr) {
+  // The suite's project, made by the whole pipeline (benthic-run --until texture --gt, so it
+  // ends with eval) when a test first needs it; `first` gets that run's stderr.
+  static std::string PipelineProject(std::string* first = nullptr) {
     static CommandResult made;
-    const std::string p = *dir_ / "mvs";
-    if (made.exit_code < 0) made = RunCommand(Run(p, "mvs", Gt()));
+    const std::string p = *dir_ / "pipeline";
+    if (made.exit_code < 0) made = RunCommand(Run(p, "texture", Gt()));
     EXPECT_EQ(made.exit_code, 0) << made.err;
     if (first) *first = made.err;
     return p;
@@ -73,35 +78,42 @@ std::string RunCli::survey_, RunCli::config_;
 
 TEST_F(RunCli, RunsTheStagesThenSkipsThemAndRerunsFromAChangedOption) {
   CommandResult r;
-  const std::string p = MvsProject(&r.err);
+  const std::string p = PipelineProject(&r.err);
   ASSERT_FALSE(HasFailure());
   EXPECT_NE(r.err.find("run: the report is " + (fs::absolute(p) / "report/index.html").string()),
             std::string::npos) << r.err;
   EXPECT_TRUE(fs::is_regular_file(p + "/report/index.html"));
-  for (const char* stage : {"init", "colour", "features", "match", "sfm", "mvs", "eval"}) {
+  for (const char* stage : kEveryStage) {
     EXPECT_NE(r.err.find(std::string("run: ") + stage + " runs"), std::string::npos) << stage;
     const std::string log = ReadTextFile(p + "/logs/" + stage + ".log");
     EXPECT_NE(log.find("benthic-" + std::string(stage)), std::string::npos) << log;
     EXPECT_NE(log.find("== exit 0"), std::string::npos) << log;
   }
-  // eval measured the furthest product, the dense cloud, against the true surface.
+  // The product: a textured mesh (an OBJ with its materials and textures), which eval measured
+  // against the true surface, its colours included.
+  for (const char* file : {"texture/mesh.obj", "texture/mesh.mtl", "texture/mesh_0.png",
+                           "texture/mesh-colours.ply", "mesh/mesh.ply"}) {
+    EXPECT_TRUE(fs::is_regular_file(p + "/" + file)) << file;
+  }
   std::ifstream metrics(p + "/eval/metrics.json");
   const nlohmann::json m = nlohmann::json::parse(metrics);
-  EXPECT_NE(m["model"].dump().find("fused.ply"), std::string::npos) << m["model"].dump();
-  EXPECT_LT(m["model_to_gt"]["median"].get<double>(), 0.003) << m.dump(2);
-  const std::string fused = ReadTextFile(p + "/dense/fused.ply");
-  ASSERT_FALSE(fused.empty());
+  EXPECT_NE(m["model"].dump().find("texture/mesh.obj"), std::string::npos) << m["model"].dump();
+  // The mesh's bound on this survey (mesh_cli_test.cc: median 3.5 mm at depth 10).
+  EXPECT_LT(m["model_to_gt"]["median"].get<double>(), 0.005) << m.dump(2);
+  EXPECT_TRUE(m.contains("photometric")) << m.dump(2);
+  const std::string obj = ReadTextFile(p + "/texture/mesh.obj");
+  ASSERT_FALSE(obj.empty());
   const std::size_t runs = StageRuns(p);
 
   // Nothing changed: every stage says it is up to date, nothing is recorded or rewritten.
-  r = RunCommand(Run(p, "mvs", Gt()));
+  r = RunCommand(Run(p, "texture", Gt()));
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  for (const char* stage : {"init", "colour", "features", "match", "sfm", "mvs", "eval"}) {
+  for (const char* stage : kEveryStage) {
     EXPECT_NE(r.err.find(std::string("run: ") + stage + " skipped: up to date"),
               std::string::npos) << stage << "\n" << r.err;
   }
   EXPECT_EQ(StageRuns(p), runs);
-  EXPECT_TRUE(ReadTextFile(p + "/dense/fused.ply") == fused);
+  EXPECT_TRUE(ReadTextFile(p + "/texture/mesh.obj") == obj);
   EXPECT_NE(r.err.find("run: report skipped: up to date"), std::string::npos) << r.err;
 
   // A changed sfm option: init to match are skipped, sfm and mvs run again.
@@ -153,25 +165,21 @@ std::vector<std::string> PageRequests(const std::string& net_log) {
   return urls;
 }
 
-// The report of the suite's project, with benthic-run's ground-truth evaluation of its dense
-// cloud in P/eval and benthic-synth's ground-truth mesh as a stand-in for P/mesh/mesh.ply (until
-// benthic-mesh lands; it is in the ground truth's frame, not the model's, so it is seen from
-// below), loaded by headless Chromium: every section, image and plot is there, every image
-// loaded, and the page asks for nothing remote.
+// The report of the suite's project (the whole pipeline, with benthic-run's ground-truth
+// evaluation of its textured mesh in P/eval), loaded by headless Chromium: every section, image
+// and plot is there, every image loaded, and the page asks for nothing remote.
 TEST_F(RunCli, ReportOpensInHeadlessChromiumWithEverySection) {
   const std::string chromium = Chromium();
   if (chromium.empty()) GTEST_SKIP() << "chromium is not installed (tools/setup.sh installs it)";
-  const std::string built = MvsProject();
+  const std::string built = PipelineProject();
   ASSERT_FALSE(HasFailure());
   // A copy of what the report reads, so that the suite's project stays as benthic-run left it.
   const std::string p = scratch_ / "p";
   for (const char* part : {"database.db", "sparse", "dense/fused.ply", "dense/fused.ply.vis",
-                           "images", "logs", "eval"}) {
+                           "images", "logs", "eval", "mesh", "texture"}) {
     fs::create_directories(fs::path(p + "/" + part).parent_path());
     fs::copy(built + "/" + part, p + "/" + part, fs::copy_options::recursive);
   }
-  fs::create_directories(p + "/mesh");
-  fs::create_symlink(survey_ + "/gt/mesh.ply", p + "/mesh/mesh.ply");
   CommandResult r;
   r = RunCommand(Quote(Tool("benthic-run")) + " report --progress none --project " + Quote(p));
   ASSERT_EQ(r.exit_code, 0) << r.err;

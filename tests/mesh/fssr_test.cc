@@ -164,8 +164,12 @@ TEST(Fssr, ColoursArePureAwayFromTheBorderAndMixedAcrossIt) {
     const double a = AlongE1(mesh.vertices[i]);
     EXPECT_NEAR(c.x() + c.z(), 1.0f, 1e-5);
     EXPECT_EQ(c.y(), 0.0f);
-    if (a < -4.5 * h) EXPECT_NEAR(c.x(), 1.0f, 1e-6);
-    if (a > 4.5 * h) EXPECT_NEAR(c.z(), 1.0f, 1e-6);
+    if (a < -4.5 * h) {
+      EXPECT_NEAR(c.x(), 1.0f, 1e-6);
+    }
+    if (a > 4.5 * h) {
+      EXPECT_NEAR(c.z(), 1.0f, 1e-6);
+    }
     if (std::abs(a) < 0.5 * h) {
       EXPECT_GT(c.x(), 0.05f);
       EXPECT_GT(c.z(), 0.05f);
