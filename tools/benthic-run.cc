@@ -84,6 +84,7 @@ int main(int argc, char** argv) {
           "  benthic-run batch dives.yaml [--config FILE]\n"
           "  benthic-run report --project P"};
   info.lock_file = benthic::kRunLockFileName;  // its stages take the project's lock
+  info.creates_project = true;  // a new project's folder is locked too (init makes the rest)
   int code = 0;
   const int tool_code = benthic::RunTool(argc, argv, info, options, [&](benthic::ToolContext& context) {
     const benthic::RunSummary s = benthic::RunPipeline(options, context);

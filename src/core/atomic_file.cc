@@ -56,16 +56,28 @@ std::string HiddenName(const fs::path& path, const char* suffix) {
 
 }  // namespace
 
+// Killed runs' staging folders go, and so do their moved-aside folders (PutFolderInPlace's
+// ".<name>.old-<pid>"), which are put back instead when `dir` is missing: a run killed between
+// PutFolderInPlace's two renames.
 std::string StagingFolderFor(const std::string& dir) {
   const fs::path out(dir);
   const fs::path parent = out.parent_path().empty() ? fs::path(".") : out.parent_path();
   const std::string prefix = HiddenName(out, ".partial-");
+  const std::string old_prefix = HiddenName(out, ".old-");
   std::error_code ec;
   for (const auto& entry : fs::directory_iterator(parent, ec)) {  // leftovers of killed runs
     const std::string name = entry.path().filename().string();
-    if (name.rfind(prefix, 0) != 0) continue;
-    const long pid = std::strtol(name.c_str() + prefix.size(), nullptr, 10);
-    if (pid > 0 && !IsAlive(pid)) fs::remove_all(entry.path(), ec);  // a running process may still be writing it
+    const bool partial = name.rfind(prefix, 0) == 0;
+    if (!partial && name.rfind(old_prefix, 0) != 0) continue;
+    const long pid =
+        std::strtol(name.c_str() + (partial ? prefix : old_prefix).size(), nullptr, 10);
+    if (pid <= 0 || IsAlive(pid)) continue;  // a running process may still be writing it
+    std::error_code removing;
+    if (!partial && !fs::exists(out, removing)) {
+      fs::rename(entry.path(), out, removing);  // killed between PutFolderInPlace's renames
+    } else {
+      fs::remove_all(entry.path(), removing);
+    }
   }
   return (parent / (prefix + std::to_string(::getpid()))).string();
 }

@@ -139,13 +139,16 @@ void CheckNamesHaveNoSpaces(const std::vector<InputImage>& images, const std::st
 }
 
 // What the stages wrote from the project's previous database: stale once a new one replaces it
-// (benthic-init --force), so removed with it. logs/ stays: benthic-run is writing this run's
-// init.log there, and the logs are the project's history.
+// (benthic-init --force), so removed with it; so is eval/ when benthic-run wrote it (its key is
+// there). logs/ stays: benthic-run is writing this run's init.log there, and the logs are the
+// project's history.
 void RemoveStageOutputs(const std::string& dir) {
-  for (const char* folder : {"images/colour", "sparse", "dense", "mesh", "texture", "report"}) {
+  for (const char* folder :
+       {"images/colour", "sparse", "dense", "mesh", "texture", "report", "eval"}) {
     const fs::path path = fs::path(dir) / folder;
     std::error_code ec;
     if (!fs::exists(path, ec)) continue;
+    if (path.filename() == "eval" && !fs::exists(path / "benthic-run.key", ec)) continue;
     fs::remove_all(path);
     spdlog::info("removed {}: it belonged to the project this one replaces", path.string());
   }

@@ -105,7 +105,6 @@ MeshSummary RunMesh(const MeshOptions& o, const ToolContext& tool) {
   s.output = (dir / "mesh.ply").string();
   const std::string hint = o.points.empty() ? "run benthic-mvs first, or give --points FILE" : "";
   if (!fs::is_regular_file(s.input)) ReadMeshInput(s.input, hint);  // names what is missing
-  if (fs::is_directory(dir)) RemoveStaleTemporaries(s.output);  // a killed run's partial file
   const std::string digest = MeshInputsDigest(project, o);
   if (!tool.common.force && UpToDate(project, tool, digest, s.output)) {
     s.up_to_date = true;
@@ -113,8 +112,8 @@ MeshSummary RunMesh(const MeshOptions& o, const ToolContext& tool) {
   }
   PointCloud cloud = ReadMeshInput(s.input, hint);
   s.points = cloud.size();
+  CheckDirectoryCanBeWritten(dir.string());  // names a file in the way, or a read-only project
   fs::create_directories(dir);
-  CheckDirectoryCanBeWritten(dir.string());
   RecordStageRun(project.Db(), tool.run, digest, [&](StageRunId run) {
     const SampleIndex index(cloud.positions);
     TriangleMesh mesh = Surface(o, tool, cloud, index, s);

@@ -146,7 +146,7 @@ std::vector<DiveResult> RunBatch(const Batch& batch, const BatchOptions& options
     try {
       run.Check();
       // The dive's run lock, as benthic-run takes it (its stages take the project's in turn).
-      const ProjectLock lock(dive.project, "benthic-run batch", false, kRunLockFileName);
+      const ProjectLock lock(dive.project, "benthic-run batch", true, kRunLockFileName);
       r.run = RunPipeline(run, dive_context);
       r.ok = r.run.ok;
       for (const StageOutcome& o : r.run.stages) {

@@ -1,11 +1,14 @@
 #include "stages.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 
 #include "benthic/colour/colour.h"
 #include "benthic/core/digest.h"
 #include "benthic/core/error.h"
+#include "benthic/core/logging.h"
 #include "benthic/eval/eval.h"
 #include "benthic/features/features.h"
 #include "benthic/init/init.h"
@@ -30,11 +33,28 @@ void AddEach(std::vector<std::string>& args, const char* flag,
   for (const std::string& v : values) args.insert(args.end(), {flag, v});
 }
 
+// The gamma benthic-texture encoded its texture with (its report.json's options), for eval's
+// --model-gamma; 1 when the model is not the texture or the report says nothing.
+double ModelGamma(const std::string& project, const std::string& model) {
+  if (fs::path(model).filename() != "mesh.obj") return 1;
+  std::ifstream in(fs::path(project) / "texture" / "report.json");
+  const nlohmann::json report = nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false);
+  if (!report.is_object() || !report.contains("options") || !report.at("options").is_object()) {
+    return 1;
+  }
+  const nlohmann::json& options = report.at("options");
+  const auto gamma = options.find("gamma");
+  return gamma != options.end() && gamma->is_number() ? gamma->get<double>() : 1;
+}
+
+// eval of the furthest product; a texture's colours decoded with the gamma it was encoded with.
 std::vector<std::string> EvalArguments(const RunOptions& options, const CommonOptions& common) {
   const fs::path project(common.project);
-  return {"--model", FinalProduct(common.project), "--gt", options.gt,
+  const std::string model = FinalProduct(common.project, options.until);
+  return {"--model", model, "--gt", options.gt,
           "--out", (project / "eval").string(), "--init", "poses",
           "--model-poses", (project / "sparse" / "images.txt").string(),
+          "--model-gamma", fmt::format("{}", ModelGamma(common.project, model)),
           "--label", fs::absolute(project).lexically_normal().filename().string()};
 }
 
@@ -60,13 +80,26 @@ std::vector<std::string> StageArguments(const std::string& stage, const RunOptio
   return args;
 }
 
-std::string FinalProduct(const std::string& project) {
-  for (const char* product : {"texture/mesh.obj", "mesh/mesh.ply", "dense/fused.ply"}) {
-    const fs::path path = fs::path(project) / product;
+std::string FinalProduct(const std::string& project, const std::string& until) {
+  struct Product {
+    const char* stage;
+    const char* file;
+  };
+  static constexpr Product kProducts[] = {
+      {"texture", "texture/mesh.obj"}, {"mesh", "mesh/mesh.ply"}, {"mvs", "dense/fused.ply"}};
+  const std::vector<std::string>& stages = PipelineStageNames();
+  const auto index = [&](const std::string& s) {
+    return std::find(stages.begin(), stages.end(), s) - stages.begin();
+  };
+  const bool all = until == "auto" || until == "eval";
+  for (const Product& product : kProducts) {
+    if (!all && index(product.stage) > index(until)) continue;
+    const fs::path path = fs::path(project) / product.file;
     if (fs::is_regular_file(path)) return path.string();
   }
   return (fs::path(project) / "sparse" / "points3D.txt").string();
 }
+
 
 std::string EvalRecordPath(const std::string& project) {
   return (fs::path(project) / "eval" / "benthic-run.key").string();
@@ -77,7 +110,7 @@ std::string EvalKey(const std::vector<std::string>& arguments, const RunOptions&
   Digest digest;
   for (const std::string& a : arguments) digest.Update(a).Update(std::string_view("\0", 1));
   if (!common.config.empty()) digest.UpdateFile(common.config);
-  digest.UpdateFileStamp(FinalProduct(common.project));
+  digest.UpdateFileStamp(FinalProduct(common.project, options.until));
   digest.UpdateFileStamp(options.gt);
   return digest.Hex();
 }

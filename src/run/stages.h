@@ -17,9 +17,10 @@ std::string StageExecutable(const std::string& tools_dir, const std::string& sta
 std::vector<std::string> StageArguments(const std::string& stage, const RunOptions& options,
                                         const CommonOptions& common);
 
-// What eval measures: the furthest product of the pipeline in the project (the textured OBJ,
-// the mesh, the dense cloud or the sparse points), relative to nothing: a path in the project.
-std::string FinalProduct(const std::string& project);
+// What eval measures: the furthest product in the project of the stages up to `until` (a stage,
+// or auto/eval: all of them): the textured OBJ, the mesh, the dense cloud or the sparse points,
+// so that a run --until mesh measures the mesh, never an older texture. A path in the project.
+std::string FinalProduct(const std::string& project, const std::string& until);
 
 struct StatusAnswer {
   StageStatus status;

@@ -223,11 +223,25 @@ TextureResult TextureMesh(const TriangleMesh& mesh, const std::string& mesh_name
   return result;
 }
 
-std::string TextureInputsDigest(const Project& project, const TextureOptions& o) {
-  const DenseInput input = ReadDenseInput(project, TextureImages(o));
+namespace {
+
+// What a texture run consumes, from what was read: the model's files and images and the mesh.
+std::string DigestOf(const DenseInput& model, const std::string& mesh_path) {
   Digest digest;
-  digest.Update(DenseInputDigest(input)).UpdateFileStamp(MeshPathOf(project, o));
+  digest.Update(DenseInputDigest(model)).UpdateFileStamp(mesh_path);
   return digest.Hex();
+}
+
+}  // namespace
+
+const std::vector<std::string>& TextureOutputFiles() {
+  static const std::vector<std::string> files{"texture/mesh.obj", "texture/mesh.mtl",
+                                              "texture/mesh-colours.ply", "texture/report.json"};
+  return files;
+}
+
+std::string TextureInputsDigest(const Project& project, const TextureOptions& o) {
+  return DigestOf(ReadDenseInput(project, TextureImages(o)), MeshPathOf(project, o));
 }
 
 TextureSummary RunTexture(const TextureOptions& o, const ToolContext& tool) {
@@ -236,19 +250,18 @@ TextureSummary RunTexture(const TextureOptions& o, const ToolContext& tool) {
   const TextureInput input = ReadTextureInput(project, MeshPathOf(project, o), TextureImages(o));
   const std::string out_dir = (fs::path(project.Dir()) / "texture").string();
   CheckDirectoryCanBeWritten(out_dir);
-  Digest digest;
-  digest.Update(DenseInputDigest(input.model)).UpdateFileStamp(input.mesh_path);
+  const std::string digest = DigestOf(input.model, input.mesh_path);
   TextureSummary summary;
   summary.out_dir = out_dir;
   const std::optional<StageRunRow> last = LastSuccessfulRun(project.Db(), "texture");
-  if (!tool.common.force && last && IsUpToDate(*last, tool.run.options_json, digest.Hex()) &&
-      fs::exists(fs::path(out_dir) / "mesh.obj")) {
+  if (!tool.common.force && last && IsUpToDate(*last, tool.run.options_json, digest) &&
+      FirstMissingFile(project, TextureOutputFiles()).empty()) {
     spdlog::info("texture: {} is up to date (the same mesh, model, images and options as run "
                  "{}); --force redoes it", out_dir, IdText(last->run_id));
     summary.up_to_date = true;
     return summary;
   }
-  RecordStageRun(project.Db(), tool.run, digest.Hex(), [&](StageRunId) {
+  RecordStageRun(project.Db(), tool.run, digest, [&](StageRunId) {
     const TextureResult result = TextureMesh(input.mesh, input.mesh_path, input.model.views,
                                              LoadViewImage, o, tool.progress,
                                              RigPosesOf(input.model));

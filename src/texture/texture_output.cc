@@ -52,18 +52,24 @@ TriangleMesh ColouredMesh(const TriangleMesh& mesh, const Atlas& atlas) {
 void WriteTextureOutput(const std::string& dir, const TriangleMesh& mesh, const Atlas& atlas,
                         const std::string& report_json) {
   const std::string staging = StagingFolderFor(dir);
-  fs::create_directories(staging);
   const fs::path s(staging);
-  for (std::size_t t = 0; t < atlas.textures.size(); ++t) {
-    const Atlas::Texture& texture = atlas.textures[t];
-    WriteImage8((s / ("mesh_" + std::to_string(t) + ".png")).string(), texture.rgb.data(),
-                texture.width, texture.height, 3);
+  try {  // a failed write (a full disk) leaves the previous texture/ and no staging folder
+    fs::create_directories(staging);
+    for (std::size_t t = 0; t < atlas.textures.size(); ++t) {
+      const Atlas::Texture& texture = atlas.textures[t];
+      WriteImage8((s / ("mesh_" + std::to_string(t) + ".png")).string(), texture.rgb.data(),
+                  texture.width, texture.height, 3);
+    }
+    WriteObj((s / "mesh.obj").string(), TexturedMesh(mesh, atlas));
+    WriteMeshPly((s / "mesh-colours.ply").string(), ColouredMesh(mesh, atlas),
+                 {"benthic-texture: vertex colours encoded like the images (value^(1/gamma))"});
+    WriteFileAtomic((s / "report.json").string(), report_json);
+    PutFolderInPlace(staging, dir);
+  } catch (...) {
+    std::error_code ec;
+    fs::remove_all(s, ec);
+    throw;
   }
-  WriteObj((s / "mesh.obj").string(), TexturedMesh(mesh, atlas));
-  WriteMeshPly((s / "mesh-colours.ply").string(), ColouredMesh(mesh, atlas),
-               {"benthic-texture: vertex colours encoded like the images (value^(1/gamma))"});
-  WriteFileAtomic((s / "report.json").string(), report_json);
-  PutFolderInPlace(staging, dir);
 }
 
 }  // namespace benthic

@@ -16,9 +16,7 @@ ToolInfo TextureToolInfo(const TextureOptions& options) {
       "(vertex colours) and report.json, replaced whole once complete.\n"
       "  benthic-texture --project P [--mesh FILE] [--water none|model|estimate]"};
   info.inputs_digest = [&options](const Project& p) { return TextureInputsDigest(p, options); };
-  info.missing_output = [](const Project& p) {
-    return FirstMissingFile(p, {"texture/mesh.obj", "texture/mesh.mtl", "texture/mesh-colours.ply"});
-  };
+  info.missing_output = [](const Project& p) { return FirstMissingFile(p, TextureOutputFiles()); };
   return info;
 }
 

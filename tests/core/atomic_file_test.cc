@@ -193,6 +193,26 @@ TEST(StagingFolder, ReplacesTheFolderWholeAndClearsDeadProcessesLeftovers) {
   EXPECT_EQ(ReadTextFile(dir / "survey/a.txt"), "a");
 }
 
+// A run killed between PutFolderInPlace's two renames left the previous folder moved aside and
+// none in its place: the next run puts it back; beside a folder in place it is removed.
+TEST(StagingFolder, AKilledRunsMovedAsideFolderIsPutBackOrRemoved) {
+  ScratchDir dir;
+  const std::string out = dir / "texture";
+  const std::string aside = dir / (".texture.old-" + std::to_string(DeadPid()));
+  WriteTextFile(aside + "/mesh.obj", "the previous run's");
+  StagingFolderFor(out);
+  EXPECT_EQ(ReadTextFile(out + "/mesh.obj"), "the previous run's");
+  EXPECT_FALSE(fs::exists(aside));
+  WriteTextFile(aside + "/mesh.obj", "an older run's");
+  StagingFolderFor(out);
+  EXPECT_FALSE(fs::exists(aside));
+  EXPECT_EQ(ReadTextFile(out + "/mesh.obj"), "the previous run's");
+  const std::string live = dir / (".texture.old-" + std::to_string(getppid()));
+  WriteTextFile(live + "/mesh.obj", "a running process's");
+  StagingFolderFor(out);
+  EXPECT_TRUE(fs::exists(live));
+}
+
 TEST(RemoveStaleTemporaries, MissingFolderIsNoError) {
   ScratchDir dir;
   EXPECT_NO_THROW(RemoveStaleTemporaries(dir / "absent/database.db"));

@@ -238,16 +238,18 @@ TEST_F(InitCli, ExistingProjectNeedsForce) {
   // What the stages wrote from the old database goes with it (it was left, stale); other files
   // in the folder stay.
   for (const char* file : {"images/colour/cam0/img_0000.png", "sparse/images.txt",
-                           "dense/fused.ply", "notes.txt", "logs/init.log"}) {
+                           "dense/fused.ply", "notes.txt", "logs/init.log",
+                           "eval/benthic-run.key", "mine/eval/metrics.json"}) {
     WriteTextFile(project_ + "/" + file, "old");
   }
   ASSERT_EQ(Init("--force --translation-unit cm").exit_code, 0);
   EXPECT_DOUBLE_EQ(Database::Open(DatabasePathOf(project_)).ReadRigs()[0].baseline_m, 0.0012);
-  for (const char* folder : {"images", "sparse", "dense"}) {
+  for (const char* folder : {"images", "sparse", "dense", "eval"}) {
     EXPECT_FALSE(fs::exists(project_ + "/" + folder)) << folder;
   }
   EXPECT_TRUE(fs::exists(project_ + "/notes.txt"));
   EXPECT_TRUE(fs::exists(project_ + "/logs/init.log"));  // the history, and benthic-run's log
+  EXPECT_TRUE(fs::exists(project_ + "/mine/eval/metrics.json"));
 }
 
 // Two runs at once: the second writer refuses (exit 2) and says who holds the project, where two

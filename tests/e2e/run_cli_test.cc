@@ -40,10 +40,8 @@ class RunCli : public ::testing::Test {
         RunCommand(Quote(Tool("benthic-synth")) + " --progress none --scene tank --rig highend "
                    "--scale 0.25 --frames 8 --out " + Quote(survey_));
     ASSERT_EQ(r.exit_code, 0) << r.err;
-    // eval without ICP: the poses align the model well enough here, at a third of the time;
-    // Poisson at depth 9 (its automatic depth, 10, takes twice as long for the same test).
-    WriteTextFile(config_, "match:\n  pairs: sequential\n  overlap: 4\nmesh:\n  depth: 9\n"
-                           "eval:\n  icp: false\n");
+    // eval without ICP: the poses align the model well enough here, at a third of the time.
+    WriteTextFile(config_, "match:\n  pairs: sequential\n  overlap: 4\neval:\n  icp: false\n");
   }
   static void TearDownTestSuite() { delete dir_; }
 
@@ -101,6 +99,8 @@ TEST_F(RunCli, RunsTheStagesThenSkipsThemAndRerunsFromAChangedOption) {
   // The mesh's bound on this survey (mesh_cli_test.cc: median 3.5 mm at depth 10).
   EXPECT_LT(m["model_to_gt"]["median"].get<double>(), 0.005) << m.dump(2);
   EXPECT_TRUE(m.contains("photometric")) << m.dump(2);
+  // The texture's colours decoded as benthic-texture encoded them (its --gamma, 2.2).
+  EXPECT_DOUBLE_EQ(m["options"]["model-gamma"].get<double>(), 2.2) << m["options"].dump();
   const std::string obj = ReadTextFile(p + "/texture/mesh.obj");
   ASSERT_FALSE(obj.empty());
   const std::size_t runs = StageRuns(p);

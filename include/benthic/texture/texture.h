@@ -24,6 +24,7 @@
 //      texture/report.json, written into a staging folder that replaces texture/ once complete
 //      (texture_output.h)
 #include <string>
+#include <vector>
 
 #include "benthic/core/options.h"
 #include "benthic/core/project.h"
@@ -113,6 +114,9 @@ TextureSummary RunTexture(const TextureOptions& options, const ToolContext& cont
 // What a texture run consumes: the mesh file and the model's files and images (path, size and
 // modification time of each).
 std::string TextureInputsDigest(const Project& project, const TextureOptions& options);
+
+// What of texture/ a complete run leaves, relative to the project (the textures beside them).
+const std::vector<std::string>& TextureOutputFiles();
 
 // benthic-texture as a tool: its name, stage, --help summary and, for --status, the digest of
 // its inputs and what of its output is missing (`options` must outlive the result).
