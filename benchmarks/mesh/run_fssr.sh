@@ -20,7 +20,7 @@
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
 "$root/tools/setup.sh" >/dev/null
-"$root/tools/build.sh" benthic-synth benthic-eval bench_fssr >/dev/null
+"$root/tools/build.sh" benthic-synth benthic-init benthic-mesh benthic-eval bench_fssr >/dev/null
 bin="$root/build/tools"
 bench="$root/build/benchmarks/bench_fssr"
 out="$root/build/benchmarks/mesh"
@@ -54,6 +54,11 @@ survey="$out/tank"
 [[ -f "$survey/gt/mesh.ply" ]] || "$bin/benthic-synth" --scene tank --rig highend --scale 0.25 --frames 2 \
   --out "$survey" --force "${quiet[@]}"
 
+# A project for benthic-mesh --points (the whole stage: FSSR, then cleaning and the attributes).
+project="$out/project"
+[[ -f "$project/database.db" ]] || "$bin/benthic-init" --project "$project" --left "$survey/left" \
+  --right "$survey/right" --calibration "$survey/calibration.yaml" "${quiet[@]}"
+
 printf "%-6s %9s %8s %8s %8s %8s %8s %8s %8s %7s\n" case points wall_s cpu_s peak_GB GB/Mpt mean_mm p95_mm max_mm F@5mm
 for c in $cases; do
   case $c in
@@ -68,6 +73,12 @@ for c in $cases; do
   per=$(awk -v p="$peak" -v n="$points" 'BEGIN { printf "%.2f", p / (n / 1e6) }')
   printf "%-6s %9s %8s %8s %8s %8s %s\n" "$c" "$points" "$wall" "$cpu" "$peak" "$per" "$(evaluate "$dir/fssr.ply" "$dir/gt.ply" "$dir/eval")"
   grep -E "_s |faces|corners|leaves" "$dir/fssr.log" | tr '\n' ' ' | sed 's/^/       steps: /'; echo
+  if [[ $c != dense ]]; then  # benthic-mesh --method fssr: the same, then cleaned
+    read -r wall cpu peak < <(measure "$dir/benthic-mesh.log" "$bin/benthic-mesh" --project "$project" \
+      --points "$dir/cloud.ply" --method fssr --threads $threads --force --log-level info --progress none)
+    printf "%-6s %9s %8s %8s %8s %8s %s\n" "+clean" "$points" "$wall" "$cpu" "$peak" "-" \
+      "$(evaluate "$project/mesh/mesh.ply" "$dir/gt.ply" "$dir/eval-mesh")"
+  fi
   if [[ $c == crop && -n "${BENTHIC_PEERS:-}" ]]; then
     read -r wall cpu peak < <(OMP_NUM_THREADS=$threads measure "$dir/fssrecon.log" "$BENTHIC_PEERS/bin/fssrecon" "$dir/cloud-mve.ply" "$dir/mve-fssr.ply")
     read -r cwall ccpu cpeak < <(measure "$dir/meshclean.log" "$BENTHIC_PEERS/bin/meshclean" "$dir/mve-fssr.ply" "$dir/mve-clean.ply")

@@ -2,22 +2,27 @@
 # benthic-run killed with SIGKILL at a random moment of each stage, then rerun: does the run
 # complete, and are its products those of an uninterrupted run?
 #
-#   benchmarks/run/kill.sh            (about 30 minutes on 2 cores; results in
+#   benchmarks/run/kill.sh            (about 20 minutes on 2 cores; results in
 #                                      build/benchmarks/run/, the table on stdout)
 #   STAGES="mvs mesh" benchmarks/run/kill.sh      (only these stages)
 #   SEED=7 benchmarks/run/kill.sh                 (another draw of the kill moments)
 #   BENTHIC_NO_BUILD=1 ...                        (use the built binaries as they are)
 #
-# The survey: benthic-synth's tank, high-end rig, 8 stereo pairs at quarter size. The reference
-# is one uninterrupted benthic-run of the whole pipeline (configs/pipelines/stereo.yaml). For
-# each stage S: a copy of the reference project reruns S and everything after it (--from S
-# --force); once S has run for a random share (10 % to 90 %) of its reference time, both
-# benthic-run and the stage's own process get SIGKILL at once (nothing of either can clean up);
-# then benthic-run is started again without --force and must finish, resuming S. Each product is
-# compared with the reference's, byte for byte: the colour-corrected images, the database's
-# keypoints, descriptors, matches and two-view geometries (sqlite3 dumps, in id order), the
-# sparse model's text files, the fused cloud, the mesh, the textured OBJ, its material and
-# textures.
+# The survey: benthic-synth's tank, high-end rig, 8 stereo pairs at quarter size, in one project
+# (a copy of a project is no test: every stage's inputs digest holds its files' paths, so a copy
+# redoes everything). First the whole pipeline (configs/pipelines/stereo.yaml) runs
+# uninterrupted, then once more from colour with --force (the control: the products that differ
+# between two uninterrupted runs are not deterministic, whatever a kill does). Then, for each
+# stage S in turn: S's successful runs are deleted from stage_runs (so that S has work to do
+# with the same inputs and options, as on a first run) and benthic-run starts; once S has run for
+# a random share (10 % to 90 %) of its uninterrupted time, benthic-run and the stage's own
+# process both get SIGKILL (neither can clean up); then benthic-run again, which must finish,
+# resuming S. The products after that are compared, byte for byte, with those before the kill (the last
+# uninterrupted state): the colour-corrected images, the database's keypoints, descriptors,
+# matches and two-view geometries (sqlite3 dumps in id order), the sparse model's text files,
+# the fused cloud and its visibility file, the mesh, the textured OBJ, its material, textures
+# and vertex-coloured PLY. S's own products must be identical where the control's are; the
+# stages after S rerun on S's products, and may differ only where the control's differ.
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
 if [[ -z ${BENTHIC_NO_BUILD:-} ]]; then
@@ -40,16 +45,16 @@ survey="$out/survey"
 inputs=(--left "$survey/left" --right "$survey/right" --calibration "$survey/calibration.yaml"
         --config "$config")
 
-reference="$out/reference"
-rm -rf "$reference"
-"$bin/benthic-run" --project "$reference" "${inputs[@]}" "${quiet[@]}"
+p="$out/project"
+rm -rf "$p"
+"$bin/benthic-run" --project "$p" "${inputs[@]}" "${quiet[@]}"
+cp "$p/logs/run.json" "$out/uninterrupted-run.json"
 
-# The reference run's seconds for a stage (logs/run.json).
-seconds_of() {  # PROJECT STAGE
-  python3 -c "import json, sys; print(next(s['seconds'] for s in json.load(open(sys.argv[1]))['stages'] if s['stage'] == sys.argv[2]))" \
-    "$1/logs/run.json" "$2"
+# The seconds a stage took in the uninterrupted run.
+seconds_of() {  # STAGE
+  python3 -c "import json, sys; print(round(next(s['seconds'] for s in json.load(open(sys.argv[1]))['stages'] if s['stage'] == sys.argv[2]), 2))" \
+    "$out/uninterrupted-run.json" "$1"
 }
-
 # Every product of the pipeline as files in DIR (the database's tables dumped in id order). What
 # names the run that wrote a file is left out: PLY header comments, OBJ/MTL comment lines, and
 # the times in sparse/statistics.json.
@@ -85,7 +90,7 @@ for f in files:
     target.write_bytes(data)
 EOF
 }
-products "$reference" "$out/reference-products"
+products "$p" "$out/products-first"
 
 # The products that differ between two product folders, as "name name ..." (or "none").
 differences() {  # DIR-A DIR-B
@@ -96,32 +101,38 @@ differences() {  # DIR-A DIR-B
   if ((${#list[@]} == 0)); then echo none; else echo "${list[*]}"; fi
 }
 
-# The control: the whole pipeline again, uninterrupted, on a copy (--from colour --force): the
-# products that differ here are not deterministic, whatever a kill does.
-control="$out/control"
-rm -rf "$control"; cp -a "$reference" "$control"
-"$bin/benthic-run" --project "$control" "${inputs[@]}" --from colour --force "${quiet[@]}"
-products "$control" "$out/control-products"
+# A stage's own products, as names in a product folder (a pattern for grep -E).
+own() {  # STAGE
+  case $1 in
+    colour) echo '^images/colour/' ;;
+    features) echo '^db-(keypoints|descriptors)' ;;
+    match) echo '^db-(matches|two_view_geometries)' ;;
+    sfm) echo '^sparse/' ;;
+    mvs) echo '^dense/' ;;
+    mesh) echo '^mesh/' ;;
+    texture) echo '^texture/' ;;
+  esac
+}
 
+"$bin/benthic-run" --project "$p" "${inputs[@]}" --from colour --force "${quiet[@]}"
+products "$p" "$out/products-control"
+control=$(differences "$out/products-first" "$out/products-control")
 echo
-echo "Uninterrupted rerun (--from colour --force): products that differ from the reference:" \
-     "$(differences "$out/reference-products" "$out/control-products")"
+echo "Two uninterrupted runs (the second --from colour --force): products that differ: $control"
 echo
-echo "| stage | reference [s] | killed after [s] | rerun | rerun's stage outcome | products that differ from the reference |"
-echo "|---|---:|---:|---|---|---|"
+echo "| stage | uninterrupted [s] | killed after [s] | rerun | the stage on the rerun | its own products | the others that differ |"
+echo "|---|---:|---:|---|---|---|---|"
+before="$out/products-control"
 RANDOM=$seed
 for stage in $stages; do
-  p="$out/killed-$stage"
-  rm -rf "$p"; cp -a "$reference" "$p"
-  total=$(seconds_of "$reference" "$stage")
+  total=$(seconds_of "$stage")
   share=$((10 + RANDOM % 81))
   delay=$(python3 -c "print(round($total * $share / 100, 2))")
-  "$bin/benthic-run" --project "$p" "${inputs[@]}" --from "$stage" --force "${quiet[@]}" \
-    >"$out/killed-$stage.log" 2>&1 &
+  sqlite3 "$p/database.db" "DELETE FROM stage_runs WHERE stage = '$stage' AND outcome = 'success';"
+  "$bin/benthic-run" --project "$p" "${inputs[@]}" "${quiet[@]}" >"$out/killed-$stage.log" 2>&1 &
   run_pid=$!
-  # The stage's own process, once it has started.
   stage_pid=""
-  for _ in $(seq 1 600); do
+  for _ in $(seq 1 600); do  # the stage's own process, once it has started
     stage_pid=$(pgrep -f -n -- "benthic-$stage --project $p" || true)
     [[ -n "$stage_pid" ]] && break
     sleep 0.1
@@ -129,14 +140,18 @@ for stage in $stages; do
   sleep "$delay"
   kill -9 "$run_pid" ${stage_pid:+"$stage_pid"} 2>/dev/null || true
   wait "$run_pid" 2>/dev/null || true
-  sleep 0.5  # the stages after S, if the kill came after S ended, got SIGTERM from the parent
-  if "$bin/benthic-run" --project "$p" "${inputs[@]}" "${quiet[@]}" >"$out/rerun-$stage.log" 2>&1; then
+  sleep 0.5  # a later stage, if S had ended, got SIGTERM as its parent died
+  if "$bin/benthic-run" --project "$p" "${inputs[@]}" --progress none >"$out/rerun-$stage.log" 2>&1; then
     rerun=completed
   else
     rerun="FAILED (exit $?, $out/rerun-$stage.log)"
   fi
-  outcome=$(python3 -c "import json, sys; print(next(s['outcome'] + ': ' + s['reason'] for s in json.load(open(sys.argv[1]))['stages'] if s['stage'] == sys.argv[2]))" \
-    "$p/logs/run.json" "$stage" 2>/dev/null || echo "-")
-  products "$p" "$out/killed-$stage-products"
-  echo "| $stage | $total | $delay | $rerun | $outcome | $(differences "$out/reference-products" "$out/killed-$stage-products") |"
+  # What the rerun said of S (its log, at info level: "run: S runs: ..." or "resumes: ...").
+  outcome=$(grep -oE "run: $stage (runs|resumes|skipped)[^\"]*" "$out/rerun-$stage.log" | head -1 || true)
+  products "$p" "$out/products-$stage"
+  diff_list=$(differences "$before" "$out/products-$stage" | tr ' ' '\n' | grep -v '^none$' || true)
+  mine=$(grep -E "$(own "$stage")" <<<"$diff_list" | tr '\n' ' ' || true)
+  others=$(grep -vE "$(own "$stage")" <<<"$diff_list" | tr '\n' ' ' || true)
+  echo "| $stage | $total | $delay | $rerun | $outcome | ${mine:-identical} | ${others:-none} |"
+  before="$out/products-$stage"
 done
