@@ -1,5 +1,6 @@
 #include <tbb/parallel_for.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <map>
 #include <mutex>
@@ -66,6 +67,23 @@ void KeepOnlyTheSameWork(Database& db, const RunInfo& run, const std::string& di
   transaction.Commit();
 }
 
+template <typename T>
+T Median(std::vector<T> v) {
+  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+  return v[v.size() / 2];
+}
+
+// The features per image and the contrast thresholds that found them (they differ from image
+// to image when the threshold adapts).
+void LogCounts(const std::vector<int>& counts, const std::vector<double>& thresholds) {
+  if (counts.empty()) return;
+  const auto [low, high] = std::minmax_element(thresholds.begin(), thresholds.end());
+  spdlog::info("features: {} per image (median; fewest {}, most {}), contrast threshold {:.4g} "
+               "(median; {:.4g} to {:.4g})",
+               Median(counts), *std::min_element(counts.begin(), counts.end()),
+               *std::max_element(counts.begin(), counts.end()), Median(thresholds), *low, *high);
+}
+
 }  // namespace
 
 FeaturesSummary ExtractFeatures(const FeaturesOptions& o, const ToolContext& context) {
@@ -98,6 +116,8 @@ FeaturesSummary ExtractFeatures(const FeaturesOptions& o, const ToolContext& con
     }
     std::mutex mutex;
     std::vector<std::string> problems;
+    std::vector<int> counts;
+    std::vector<double> thresholds;
     Progress progress(context.progress, kStage, "extract", todo.size());
     tbb::parallel_for(std::size_t{0}, todo.size(), std::size_t{1}, [&](std::size_t i) {
       const ImageRow& image = todo[i];
@@ -111,6 +131,8 @@ FeaturesSummary ExtractFeatures(const FeaturesOptions& o, const ToolContext& con
         transaction.Commit();
         summary.features += features.keypoints.rows;
         ++summary.extracted;
+        counts.push_back(features.keypoints.rows);
+        thresholds.push_back(features.contrast_threshold);
         if (features.keypoints.rows == 0) {
           ++summary.featureless;
           spdlog::warn("{}: no features found (an image without texture?)", path);
@@ -122,6 +144,7 @@ FeaturesSummary ExtractFeatures(const FeaturesOptions& o, const ToolContext& con
       progress.Advance();
     });
     progress.Finish();
+    LogCounts(counts, thresholds);
     if (!problems.empty()) {
       std::string list;
       for (const auto& p : problems) list += "\n  " + p;

@@ -7,9 +7,18 @@ void SiftOptions::Register(OptionRegistry& r) {
       .AtLeast(0);
   r.Add("octave-layers", &octave_layers, "SIFT layers per octave of the scale space").Range(1, 10);
   r.Add("contrast-threshold", &contrast_threshold,
-        "SIFT contrast threshold (OpenCV's; 0.02 is COLMAP's default): smaller finds more, "
-        "weaker features")
-      .Positive();
+        "SIFT contrast threshold (OpenCV's; 0.02 is COLMAP's default), fixed for every image: "
+        "smaller finds more, weaker features; 0: adaptive per image, from 0.04 down by steps of "
+        "sqrt(2) until --target-features are found or --min-contrast-threshold is reached")
+      .AtLeast(0);
+  r.Add("target-features", &target_features,
+        "adaptive threshold (--contrast-threshold 0): the features an image should give (at "
+        "most --max-features); images with fewer at 0.04 are searched again at lower thresholds")
+      .AtLeast(1);
+  r.Add("min-contrast-threshold", &min_contrast_threshold,
+        "adaptive threshold (--contrast-threshold 0): the lowest threshold tried")
+      .Above(0)
+      .AtMost(kAdaptiveContrastStart);
   r.Add("edge-threshold", &edge_threshold, "SIFT edge threshold; larger keeps more edge-like features")
       .Positive();
   // Above 20 pixels the first octave's Gaussian kernel overflows OpenCV's (an assertion).

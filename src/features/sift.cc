@@ -67,21 +67,19 @@ void MakeUpright(std::vector<cv::KeyPoint>& keypoints) {
                   keypoints.end());
 }
 
-}  // namespace
+// OpenCV keeps an extremum at contrast threshold t when its response (the refined |DoG|)
+// times the layers per octave reaches t (float arithmetic, as in its adjustLocalExtrema).
+bool KeptAt(const cv::KeyPoint& k, int octave_layers, double threshold) {
+  return k.response * static_cast<float>(octave_layers) >= static_cast<float>(threshold);
+}
 
-FeatureSet ExtractSift(const GreyImage8& image, const SiftOptions& o) {
-  Ensure(image.pixels.size() == static_cast<std::size_t>(image.width) * image.height,
-         "ExtractSift: image size does not match its pixels");
-  FeatureSet out;
-  out.keypoints.cols = 6;
-  out.descriptors.cols = 128;
-  if (image.pixels.empty()) return out;
-  const cv::Mat grey(image.height, image.width, CV_8UC1,
-                     const_cast<unsigned char*>(image.pixels.data()));
-  auto sift = cv::SIFT::create(o.max_features, o.octave_layers, o.contrast_threshold,
-                               o.edge_threshold, o.sigma, CV_32F);
-  std::vector<cv::KeyPoint> keypoints;
-  cv::Mat descriptors;
+// SIFT at one contrast threshold: the keypoints and their descriptors (rows), OpenCV's cap
+// applied (it keeps ties with the last).
+void RunSift(const cv::Mat& grey, const SiftOptions& o, double threshold,
+             std::vector<cv::KeyPoint>& keypoints, cv::Mat& descriptors) {
+  auto sift = cv::SIFT::create(o.max_features, o.octave_layers, threshold, o.edge_threshold,
+                               o.sigma, CV_32F);
+  keypoints.clear();
   if (o.upright) {
     sift->detect(grey, keypoints);
     MakeUpright(keypoints);
@@ -89,14 +87,26 @@ FeatureSet ExtractSift(const GreyImage8& image, const SiftOptions& o) {
   } else {
     sift->detectAndCompute(grey, cv::noArray(), keypoints, descriptors);
   }
-  // retainBest keeps every keypoint tied with the last one; the limit is a limit.
-  std::size_t n = keypoints.size();
-  if (o.max_features > 0) n = std::min<std::size_t>(n, o.max_features);
-  std::vector<std::size_t> order(keypoints.size());
-  std::iota(order.begin(), order.end(), 0);
+}
+
+// The keypoints that reach `threshold`, at most max_features, strongest first, in COLMAP's
+// layout.
+FeatureSet Convert(const std::vector<cv::KeyPoint>& keypoints, const cv::Mat& descriptors,
+                   const SiftOptions& o, double threshold) {
+  FeatureSet out;
+  out.keypoints.cols = 6;
+  out.descriptors.cols = 128;
+  out.contrast_threshold = threshold;
+  std::vector<std::size_t> order;
+  for (std::size_t i = 0; i < keypoints.size(); ++i) {
+    if (KeptAt(keypoints[i], o.octave_layers, threshold)) order.push_back(i);
+  }
   std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
     return keypoints[a].response > keypoints[b].response;
   });
+  // retainBest keeps every keypoint tied with the last one; the limit is a limit.
+  std::size_t n = order.size();
+  if (o.max_features > 0) n = std::min<std::size_t>(n, o.max_features);
   out.keypoints.data.reserve(n * 6);
   out.descriptors.data.reserve(n * 128);
   for (std::size_t i = 0; i < n; ++i) {
@@ -106,6 +116,48 @@ FeatureSet ExtractSift(const GreyImage8& image, const SiftOptions& o) {
   }
   out.keypoints.rows = out.descriptors.rows = static_cast<int>(n);
   return out;
+}
+
+}  // namespace
+
+std::vector<double> AdaptiveContrastThresholds(double lowest) {
+  std::vector<double> steps;
+  for (double t = kAdaptiveContrastStart; t > lowest * (1 + 1e-9); t /= std::sqrt(2.0)) {
+    steps.push_back(t);
+  }
+  steps.push_back(std::min(lowest, kAdaptiveContrastStart));
+  return steps;
+}
+
+FeatureSet ExtractSift(const GreyImage8& image, const SiftOptions& o) {
+  Ensure(image.pixels.size() == static_cast<std::size_t>(image.width) * image.height,
+         "ExtractSift: image size does not match its pixels");
+  const double first = o.contrast_threshold > 0 ? o.contrast_threshold : kAdaptiveContrastStart;
+  if (image.pixels.empty()) return Convert({}, cv::Mat(), o, first);
+  const cv::Mat grey(image.height, image.width, CV_8UC1,
+                     const_cast<unsigned char*>(image.pixels.data()));
+  std::vector<cv::KeyPoint> keypoints;
+  cv::Mat descriptors;
+  RunSift(grey, o, first, keypoints, descriptors);
+  const int target = o.max_features > 0 ? std::min(o.target_features, o.max_features)
+                                        : o.target_features;
+  if (o.contrast_threshold > 0 || static_cast<int>(keypoints.size()) >= target) {
+    return Convert(keypoints, descriptors, o, first);
+  }
+  // Adaptive, short of the target at 0.04: one run at the lowest threshold holds the extrema of
+  // every step (those of a higher threshold are the ones whose response reaches it), so each
+  // step's count is read from it, and the first step that reaches the target is kept.
+  const double lowest = std::min(o.min_contrast_threshold, kAdaptiveContrastStart);
+  RunSift(grey, o, lowest, keypoints, descriptors);
+  for (double threshold : AdaptiveContrastThresholds(lowest)) {
+    const auto reached = std::count_if(keypoints.begin(), keypoints.end(), [&](const auto& k) {
+      return KeptAt(k, o.octave_layers, threshold);
+    });
+    if (reached >= target || threshold == lowest) {
+      return Convert(keypoints, descriptors, o, threshold);
+    }
+  }
+  return Convert(keypoints, descriptors, o, lowest);  // not reached: the last step is `lowest`
 }
 
 }  // namespace benthic

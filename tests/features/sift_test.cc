@@ -9,15 +9,16 @@
 namespace benthic {
 namespace {
 
-// Grey noise blobs at many scales: plenty of SIFT features.
-GreyImage8 Textured(int width, int height, unsigned seed) {
+// Grey noise blobs at many scales: plenty of SIFT features (fewer, weaker ones at a lower
+// contrast).
+GreyImage8 Textured(int width, int height, unsigned seed, double contrast = 1) {
   GreyImage8 image{width, height, std::vector<unsigned char>(std::size_t(width) * height, 128)};
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> u(0, 1);
   std::vector<double> v(image.pixels.size(), 0.5);
   for (int blob = 0; blob < 300; ++blob) {
     const double cx = u(rng) * width, cy = u(rng) * height, r = 2 + 10 * u(rng);
-    const double amplitude = u(rng) - 0.5;
+    const double amplitude = contrast * (u(rng) - 0.5);
     for (int y = std::max(0, int(cy - 3 * r)); y < std::min(height, int(cy + 3 * r)); ++y) {
       for (int x = std::max(0, int(cx - 3 * r)); x < std::min(width, int(cx + 3 * r)); ++x) {
         v[std::size_t(y) * width + x] +=
@@ -127,11 +128,80 @@ TEST(Sift, SameImageSameFeatures) {
   EXPECT_EQ(a.descriptors.data, b.descriptors.data);
 }
 
+// The case in small: a small, low-contrast image gives few features at OpenCV's 0.04
+// (76 per 340 x 256 tank image); the default threshold adapts until the target is found.
+TEST(Sift, AdaptiveThresholdFindsTheTargetInAFaintSmallImage) {
+  const GreyImage8 image = Textured(320, 240, 6, 0.3);
+  SiftOptions fixed;
+  fixed.contrast_threshold = 0.04;
+  const FeatureSet strict = ExtractSift(image, fixed);
+  SiftOptions adaptive;
+  adaptive.target_features = 90;  // measured: 45 at 0.04, 84 at 0.02, 99 at 0.0141
+  ASSERT_LT(strict.keypoints.rows, adaptive.target_features);
+  const FeatureSet f = ExtractSift(image, adaptive);
+  EXPECT_GE(f.keypoints.rows, adaptive.target_features);
+  EXPECT_LT(f.contrast_threshold, 0.04);
+  // Exactly the features of that threshold held fixed: the first step that reaches the target.
+  const std::vector<double> steps = AdaptiveContrastThresholds(adaptive.min_contrast_threshold);
+  const auto at = std::find(steps.begin(), steps.end(), f.contrast_threshold);
+  ASSERT_NE(at, steps.end());
+  ASSERT_NE(at, steps.begin());
+  fixed.contrast_threshold = *at;
+  const FeatureSet same = ExtractSift(image, fixed);
+  EXPECT_EQ(same.keypoints.data, f.keypoints.data);
+  EXPECT_EQ(same.descriptors.data, f.descriptors.data);
+  fixed.contrast_threshold = *(at - 1);
+  EXPECT_LT(ExtractSift(image, fixed).keypoints.rows, adaptive.target_features);
+}
+
+TEST(Sift, AdaptiveThresholdKeepsOpenCvsDefaultWhereItFindsTheTarget) {
+  const GreyImage8 image = Textured(320, 240, 7);
+  SiftOptions fixed;
+  fixed.contrast_threshold = 0.04;
+  const FeatureSet strict = ExtractSift(image, fixed);
+  SiftOptions adaptive;
+  adaptive.target_features = strict.keypoints.rows;
+  const FeatureSet f = ExtractSift(image, adaptive);
+  EXPECT_EQ(f.contrast_threshold, 0.04);
+  EXPECT_EQ(f.keypoints.data, strict.keypoints.data);
+  // The target never exceeds the cap: 50 of them at 0.04, not a lower threshold's 50.
+  adaptive.target_features = 100000;
+  adaptive.max_features = 50;
+  EXPECT_EQ(ExtractSift(image, adaptive).contrast_threshold, 0.04);
+  // A blank image tries every step and ends at the lowest, with nothing.
+  const GreyImage8 blank{64, 48, std::vector<unsigned char>(64 * 48, 90)};
+  const FeatureSet none = ExtractSift(blank, SiftOptions{});
+  EXPECT_EQ(none.keypoints.rows, 0);
+  EXPECT_EQ(none.contrast_threshold, SiftOptions{}.min_contrast_threshold);
+}
+
+TEST(Sift, AdaptiveThresholdsStepBySqrtTwo) {
+  const std::vector<double> steps = AdaptiveContrastThresholds(0.005);
+  ASSERT_EQ(steps.size(), 7u);
+  EXPECT_EQ(steps.front(), 0.04);
+  for (std::size_t i = 1; i < steps.size(); ++i) EXPECT_NEAR(steps[i - 1] / steps[i], std::sqrt(2.0), 1e-9);
+  EXPECT_EQ(steps.back(), 0.005);
+  EXPECT_EQ(AdaptiveContrastThresholds(0.03), (std::vector<double>{0.04, 0.03}));
+  EXPECT_EQ(AdaptiveContrastThresholds(0.04), (std::vector<double>{0.04}));
+}
+
 }  // namespace
 }  // namespace benthic
 
 namespace benthic {
 namespace {
+
+TEST(SiftOptions, AdaptiveThresholdsRanges) {
+  SiftOptions options;
+  OptionRegistry registry;
+  options.Register(registry);
+  options.contrast_threshold = -0.01;
+  EXPECT_EQ(ValueProblem(*registry.Find("contrast-threshold")), "must be at least 0, got -0.01");
+  options.min_contrast_threshold = 0.05;
+  EXPECT_EQ(ValueProblem(*registry.Find("min-contrast-threshold")), "must be in (0, 0.04], got 0.05");
+  options.target_features = 0;
+  EXPECT_EQ(ValueProblem(*registry.Find("target-features")), "must be at least 1, got 0");
+}
 
 // --sigma 1e308 reached OpenCV, whose Gaussian kernel assertion ended the run with exit 1: the
 // option's range now stops it (exit 2, naming it), up to the largest blur OpenCV takes.
