@@ -86,8 +86,8 @@ Camera ScaleCamera(const Camera& camera, double scale) {
 }
 
 RigPreset MakeRigPreset(const std::string& name, double scale) {
-  if (!(scale > 0 && scale <= 1)) {
-    throw BadInput("--scale must be in (0, 1], got " + std::to_string(scale));
+  if (!(scale > 0 && scale <= kMaxSynthScale)) {
+    throw BadInput("--scale must be in (0, 4], got " + std::to_string(scale));
   }
   RigPreset p;
   if (name == "highend") {

@@ -25,8 +25,8 @@ TEST(SynthCli, BadInput) {
   const std::vector<std::pair<std::string, std::string>> cases = {
       {"--scene reef" + out, "--scene"},
       {"--rig gopro" + out, "--rig"},
-      {"--scale 0" + out, "--scale must be in (0, 1]"},
-      {"--scale -1" + out, "--scale must be in (0, 1]"},
+      {"--scale 0" + out, "--scale must be in (0, 4]"},
+      {"--scale -1" + out, "--scale must be in (0, 4]"},
       {"--frames -3" + out, "--frames"},
       {"--samples 0" + out, "--samples"},
       {"--scene tank", "--out is required"},

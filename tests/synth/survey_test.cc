@@ -14,6 +14,7 @@
 #include "benthic/core/error.h"
 #include "benthic/model/poses_file.h"
 #include "benthic/synth/renderer.h"
+#include "benthic/synth/rig_preset.h"
 #include "benthic/synth/synth.h"
 #include "testing/testing.h"
 
@@ -334,6 +335,19 @@ TEST(SurveyGeneration, RefusesAnExistingFolderWithoutForce) {
   testing::WriteTextFile(dir / "taken/keep.txt", "mine");
   EXPECT_THROW(Generate(dir / "taken", "plane", "highend", 7, 2, 0.1), BadInput);
   EXPECT_EQ(ReadTextFile(dir / "taken/keep.txt"), "mine");
+}
+
+// Surveys larger than the presets' full size (for the stereo filters' size scaling): --scale 2
+// doubles the images and the intrinsics, up to 4.
+TEST(RigPreset, ScalesAboveFullSize) {
+  const RigPreset p = MakeRigPreset("highend", 2);
+  EXPECT_EQ(p.truth.left.width, 2720);
+  EXPECT_EQ(p.truth.left.height, 2048);
+  EXPECT_DOUBLE_EQ(p.truth.left.params[0], 2800);
+  EXPECT_EQ(p.calibration.right.width, 2720);
+  EXPECT_EQ(MakeRigPreset("lowcost", 4).truth.left.width, 2704);  // the action camera's own size
+  EXPECT_NE(testing::BadInputMessage([] { MakeRigPreset("highend", 4.5); }).find("(0, 4]"),
+            std::string::npos);
 }
 
 }  // namespace

@@ -31,8 +31,9 @@ struct RigPreset {
 };
 
 std::vector<std::string> RigPresetNames();
-// `scale` shrinks the images (sizes and intrinsics) for quick tests; throws BadInput for an
-// unknown name or a scale outside (0, 1].
+constexpr double kMaxSynthScale = 4;  // the largest scale (5440 x 4096 highend)
+// `scale` shrinks the images (sizes and intrinsics) for quick tests, or enlarges them; throws
+// BadInput for an unknown name or a scale outside (0, kMaxSynthScale].
 RigPreset MakeRigPreset(const std::string& name, double scale);
 
 // The same camera for images `scale` times the size (focal lengths and principal point scale

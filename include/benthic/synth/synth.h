@@ -22,7 +22,7 @@ struct SynthOptions {
   std::string out;              // the folder to write (must not exist unless --force)
   int seed = 7;                 // the same seed gives byte-identical output
   int frames = 0;               // stereo pairs; 0: 80 x scale (at least 2)
-  double scale = 1.0;           // image size factor in (0, 1]
+  double scale = 1.0;           // image size factor in (0, kMaxSynthScale], synth/rig_preset.h
   std::string water = "pure";   // pure, coastal, turbid
   int samples = 2;              // samples per pixel along each axis (2: 4 per pixel)
   bool shadows = true;          // cast shadows from the rig's lights
