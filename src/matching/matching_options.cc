@@ -30,19 +30,20 @@ void MatchOptions::Register(OptionRegistry& r) {
   r.Add("max-scale-ratio", &band.max_scale_ratio,
         "stereo: largest ratio of the SIFT scales of a left and a right candidate")
       .AtLeast(1);
-  r.Add("max-scale", &band.max_scale_px,
+  r.Add("max-scale", &limits.max_scale_px,
         "stereo: coarser keypoints (SIFT scale in pixels) are not matched: their disparity is too "
-        "loose for metric depth")
-      .Positive();
+        "loose for metric depth; 0: 8 px, times the image's larger side / 1360 px above that")
+      .AtLeast(0);
   r.Add("max-angle", &band.max_angle_deg,
         "stereo: largest orientation difference (degrees) of a left and a right candidate")
       .Range(0, 180);
   r.Add("disparity-gradient", &band.gradient.enabled,
         "stereo: keep a match only when most matches around it agree with its disparity "
         "(disparity-gradient limit)");
-  r.Add("gradient-radius", &band.gradient.radius_px,
-        "stereo: neighbourhood of the disparity-gradient check, in pixels")
-      .Positive();
+  r.Add("gradient-radius", &limits.gradient_radius_px,
+        "stereo: neighbourhood of the disparity-gradient check, in pixels; 0: 80 px, times the "
+        "image's larger side / 1360 px above that")
+      .AtLeast(0);
   r.Add("gradient-limit", &band.gradient.limit,
         "stereo: largest disparity change per pixel between neighbouring matches")
       .Positive();
@@ -52,11 +53,14 @@ void MatchOptions::Register(OptionRegistry& r) {
   r.Add("photometric-min-ncc", &photometric.min_ncc,
         "stereo: the least normalised cross correlation of the patches at their best disparity")
       .Range(-1, 1);
-  r.Add("photometric-max-offset", &photometric.max_offset_px,
-        "stereo: pixels between the patches' best disparity and the keypoints'")
-      .Positive();
-  r.Add("photometric-radius", &photometric.radius_px, "stereo: patch half-size in pixels")
-      .Range(1, 32);
+  r.Add("photometric-max-offset", &limits.photometric_max_offset_px,
+        "stereo: pixels between the patches' best disparity and the keypoints'; 0: 0.5 px, "
+        "times the image's larger side / 1360 px above that")
+      .AtLeast(0);
+  r.Add("photometric-radius", &limits.photometric_radius_px,
+        "stereo: patch half-size in pixels; 0: 2 px, times the image's larger side / 1360 px "
+        "above that (rounded)")
+      .Range(0, 64);
   r.AddChoice("pairs", &pairs, {"exhaustive", "sequential", "retrieval"},
               "which frames are matched across the survey: all pairs, each with the next "
               "--overlap frames, or each with its --retrieval-k most similar (visual words)");
@@ -87,11 +91,6 @@ void MatchOptions::Register(OptionRegistry& r) {
 
 void MatchOptions::Check() const {
   if (stereo && mono) throw BadInput("--stereo and --mono exclude each other");
-  if (photometric.max_offset_px >= photometric.search_px) {
-    throw BadInput("--photometric-max-offset is " + std::to_string(photometric.max_offset_px) +
-                   "; it must be below the search range, " +
-                   std::to_string(photometric.search_px) + " px");
-  }
   if ((min_depth > 0 || max_depth > 0) && !(min_depth > 0 && max_depth > min_depth)) {
     throw BadInput("the depth range --min-depth " + std::to_string(min_depth) + " --max-depth " +
                    std::to_string(max_depth) +

@@ -12,11 +12,14 @@
 namespace benthic {
 namespace {
 
-// Keypoints without a shape (scale 0) pass.
+// Keypoints without a shape (scale 0) pass both.
+bool Coarse(const RectifiedPoint& a, const RectifiedPoint& b, double max_scale) {
+  return a.scale > max_scale || b.scale > max_scale;
+}
+
 bool SameShape(const RectifiedPoint& a, const RectifiedPoint& b, double max_log_scale,
-               double max_angle, double max_scale) {
+               double max_angle) {
   if (a.scale <= 0 || b.scale <= 0) return true;
-  if (a.scale > max_scale || b.scale > max_scale) return false;
   if (std::abs(std::log(a.scale / b.scale)) > max_log_scale) return false;
   return std::abs(std::remainder(a.angle - b.angle, 2 * M_PI)) <= max_angle;
 }
@@ -25,7 +28,8 @@ bool SameShape(const RectifiedPoint& a, const RectifiedPoint& b, double max_log_
 
 FeatureMatches MatchStereo(const std::vector<RectifiedPoint>& left, const Descriptors& ld,
                            const std::vector<RectifiedPoint>& right, const Descriptors& rd,
-                           const StereoBand& band) {
+                           const StereoBand& band, StereoFilterCounts* counts) {
+  StereoFilterCounts tally;
   Ensure(ld.rows == static_cast<int>(left.size()) && rd.rows == static_cast<int>(right.size()),
          "MatchStereo: keypoints and descriptors differ in number");
   Ensure(ld.rows == 0 || ld.cols == kDescriptorLength, "MatchStereo: descriptors are not SIFT's");
@@ -76,11 +80,33 @@ FeatureMatches MatchStereo(const std::vector<RectifiedPoint>& left, const Descri
     if (j == kNone || ssd1[i] > max_ssd) continue;
     if (ssd2[i] != kFar && ssd1[i] >= ratio2 * ssd2[i]) continue;
     if (band.mutual && best_left_of_right[j] != static_cast<int>(i)) continue;
-    if (!SameShape(left[i], right[j], max_log_scale, max_angle, band.max_scale_px)) continue;
-    matches.emplace_back(static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(j));
+    ++tally.candidates;
+    if (Coarse(left[i], right[j], band.max_scale_px)) {
+      ++tally.coarse;
+    } else if (!SameShape(left[i], right[j], max_log_scale, max_angle)) {
+      ++tally.shape;
+    } else {
+      matches.emplace_back(static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(j));
+    }
   }
-  if (!band.gradient.enabled) return matches;
-  return FilterByDisparityGradient(matches, left, right, band.gradient);
+  if (band.gradient.enabled) {
+    const std::size_t before = matches.size();
+    matches = FilterByDisparityGradient(matches, left, right, band.gradient);
+    tally.gradient = static_cast<int>(before - matches.size());
+  }
+  tally.kept = static_cast<int>(matches.size());
+  if (counts) *counts = tally;
+  return matches;
+}
+
+StereoFilterCounts& StereoFilterCounts::operator+=(const StereoFilterCounts& o) {
+  candidates += o.candidates;
+  coarse += o.coarse;
+  shape += o.shape;
+  gradient += o.gradient;
+  photometric += o.photometric;
+  kept += o.kept;
+  return *this;
 }
 
 FeatureMatches FilterByDisparityGradient(const FeatureMatches& matches,

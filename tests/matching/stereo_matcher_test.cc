@@ -161,6 +161,38 @@ TEST(StereoMatcher, DisparityGradientKeepsASurfaceAndDropsMismatches) {
   for (const auto& [i, j] : kept) EXPECT_FALSE(wrong.count(i)) << i;
 }
 
+// Each test's share is counted, so that a frame whose filters drop nearly everything can say
+// which did.
+TEST(StereoMatcher, CountsWhatEachTestDrops) {
+  const StereoRig rig = TestRig();
+  StereoBand band = BandForDepths(rig, 0.8, 5.0);
+  Frame f = MakeFrame(rig, band.band_px);
+  const auto set_scale = [](Keypoints& k, std::uint32_t i, float scale) {
+    k.data[i * 6 + 2] = k.data[i * 6 + 5] = scale;
+  };
+  for (std::uint32_t i = 0; i < 30; ++i) {  // coarser than --max-scale on both sides
+    set_scale(f.left_k, i, 12);
+    set_scale(f.right_k, f.truth.at(i), 12);
+  }
+  for (std::uint32_t i = 30; i < 50; ++i) set_scale(f.right_k, f.truth.at(i), 2);  // ratio 2
+  const StereoGeometry g(rig);
+  StereoFilterCounts counts;
+  const FeatureMatches matches = MatchStereo(RectifyLeftKeypoints(g, f.left_k), f.left_d,
+                                             RectifyRightKeypoints(g, f.right_k), f.right_d,
+                                             band, &counts);
+  EXPECT_EQ(counts.candidates, 300);
+  EXPECT_EQ(counts.coarse, 30);
+  EXPECT_EQ(counts.shape, 20);
+  EXPECT_EQ(counts.gradient, 0);
+  EXPECT_EQ(counts.kept, 250);
+  EXPECT_EQ(matches.size(), 250u);
+  band.max_scale_px = 12;  // inclusive: the coarse ones pass
+  MatchStereo(RectifyLeftKeypoints(g, f.left_k), f.left_d, RectifyRightKeypoints(g, f.right_k),
+              f.right_d, band, &counts);
+  EXPECT_EQ(counts.coarse, 0);
+  EXPECT_EQ(counts.kept, 280);
+}
+
 TEST(StereoMatcher, EmptyFrames) {
   const StereoRig rig = TestRig();
   Frame f;

@@ -1,5 +1,6 @@
 benthic_test(matching rectified_keypoints DEPS benthic::matching)
 benthic_test(matching stereo_matcher DEPS benthic::matching)
+benthic_test(matching stereo_limits DEPS benthic::matching)
 benthic_test(matching descriptor_matcher DEPS benthic::matching)
 benthic_test(matching two_view DEPS benthic::matching)
 benthic_test(matching retrieval DEPS benthic::matching)

@@ -28,6 +28,7 @@
 #include "benthic/core/tool.h"
 #include "benthic/matching/descriptor_matcher.h"
 #include "benthic/matching/photometric_check.h"
+#include "benthic/matching/stereo_limits.h"
 #include "benthic/matching/stereo_matcher.h"
 #include "benthic/matching/two_view.h"
 #include "benthic/matching/vocabulary.h"
@@ -39,6 +40,8 @@ struct MatchOptions {
   bool mono = false;           // ignore the rig: every image an independent camera
   StereoBand band;             // stereo: band, ratio, distance limit, mutual check
   PhotometricCheck photometric;  // stereo: the images must agree at the match's disparity
+  StereoPixelLimits limits;    // stereo: the band's and the check's pixel limits (0: scaled
+                               // with the image size, matching/stereo_limits.h)
   double min_depth = 0;        // stereo: nearest depth (m); 0 with max_depth 0: estimated
   double max_depth = 0;        // stereo: farthest depth (m)
   double search_band_px = 8;   // stereo: half-width of the first pass's band (calibration error)

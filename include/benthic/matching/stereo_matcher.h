@@ -58,6 +58,18 @@ struct StereoBand {
   DisparityGradient gradient;    // the final check of the matches against each other
 };
 
+// What each test of MatchStereo (and the photometric check after it) took from one frame.
+struct StereoFilterCounts {
+  int candidates = 0;   // matches that passed the band and the descriptor tests
+  int coarse = 0;       // dropped: a keypoint coarser than max_scale_px
+  int shape = 0;        // dropped: scales or orientations differ (max_scale_ratio, max_angle_deg)
+  int gradient = 0;     // dropped by the disparity-gradient check
+  int photometric = 0;  // dropped by the photometric check (counted by its caller)
+  int kept = 0;         // what is left
+
+  StereoFilterCounts& operator+=(const StereoFilterCounts& other);
+};
+
 // Applies the disparity-gradient check to matches (left index, right index).
 FeatureMatches FilterByDisparityGradient(const FeatureMatches& matches,
                                          const std::vector<RectifiedPoint>& left,
@@ -66,6 +78,7 @@ FeatureMatches FilterByDisparityGradient(const FeatureMatches& matches,
 
 FeatureMatches MatchStereo(const std::vector<RectifiedPoint>& left, const Descriptors& left_desc,
                            const std::vector<RectifiedPoint>& right,
-                           const Descriptors& right_desc, const StereoBand& band);
+                           const Descriptors& right_desc, const StereoBand& band,
+                           StereoFilterCounts* counts = nullptr);
 
 }  // namespace benthic
