@@ -2,9 +2,13 @@
 // real colmap reading what they store.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <map>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <utility>
 
 #include "benthic/camera/rig.h"
 #include "benthic/core/database.h"
@@ -350,6 +354,93 @@ TEST_F(MatchCli, BadInput) {
   r = RunCommand(Stage("benthic-features", scratch_ / "nowhere"));
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("nowhere"), std::string::npos) << r.err;
+}
+
+
+// Issue 23, item 15: a fixed contrast threshold of 0.04 (the default before) found a median of
+// 187 features in the low-cost rig's 676 x 381 images (the size of 640 x 360 video), too few for
+// benthic-sfm to register more than 2 of 8 frames (benchmarks/features/RESULTS.md); the default
+// threshold now adapts per image until --target-features are found.
+TEST(FeaturesCli, DefaultThresholdAdaptsToSmallImages) {
+  ScratchDir scratch;
+  const std::string survey = scratch / "survey", p = scratch / "p";
+  ASSERT_EQ(RunCommand(Quote(Tool("benthic-synth")) + " --progress none --scene tank --rig "
+                       "lowcost --frames 2 --out " + Quote(survey)).exit_code, 0);
+  ASSERT_EQ(RunCommand(InitStereo(p, survey)).exit_code, 0);
+  ASSERT_EQ(RunCommand(Stage("benthic-colour", p)).exit_code, 0);
+  const auto median = [&](const std::string& options) {
+    const CommandResult r = RunCommand(Stage("benthic-features", p, "--force " + options));
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_NE(r.err.find("contrast threshold"), std::string::npos) << r.err;  // what it used
+    std::vector<int> rows;
+    Database db = Database::Open(DatabasePathOf(p));
+    for (const auto& image : db.ReadImages()) rows.push_back(db.ReadKeypoints(image.image_id)->rows);
+    std::sort(rows.begin(), rows.end());
+    return rows[rows.size() / 2];
+  };
+  const int fixed = median("--contrast-threshold 0.04");
+  const int adaptive = median("");
+  EXPECT_LT(fixed, 500) << "the fixed threshold found enough: the test no longer shows the case";
+  EXPECT_GE(adaptive, 1500) << adaptive << " against " << fixed << " at 0.04";
+  EXPECT_GE(median("--target-features 800"), 800);
+}
+
+
+// Issue 23, item 16: the stereo filters' pixel limits were sized for images up to 1360 px
+// wide; on a real 5-megapixel pair they kept 0 to 2 of 200 matches. Here a real pair, a strip of
+// Middlebury's Aloe (640 x 150 px) enlarged 4 times to 2560 x 600 (blurred per pixel as large
+// real images are), at which the limits scale by 2560 / 1360 = 1.88. Measured: the former pixel
+// limits keep 138 of 926 matches, the scaled ones 296 (beyond 3 px of the ground truth: 5.9 %
+// and 4.5 %; benchmarks/matching/RESULTS.md). A frame whose filters drop nearly all says which.
+TEST(MatchRealPair, StereoLimitsScaleWithTheImageAndNameTheFilterThatDropsNearlyAll) {
+  BENTHIC_REQUIRE_SHARED_DATA(aloe, "middlebury-aloe");
+  ScratchDir scratch;
+  const std::string survey = scratch / "survey", p = scratch / "p";
+  for (const auto& [side, file] : {std::pair{"left", "aloeL.jpg"}, std::pair{"right", "aloeR.jpg"}}) {
+    const cv::Mat strip = cv::imread(aloe + "/" + file)(cv::Rect(300, 400, 640, 150));
+    cv::Mat large;
+    cv::resize(strip, large, cv::Size(), 4, 4, cv::INTER_CUBIC);
+    fs::create_directories(survey + "/" + side);
+    ASSERT_TRUE(cv::imwrite(survey + "/" + side + "/0001.png", large));
+  }
+  // A rectified pinhole rig, as benchmarks/matching/run.sh gives Middlebury (f = 1000 px at the
+  // original size), b = 0.1 m.
+  const std::string k = "[ 4000., 0., 1280., 0., 4000., 300., 0., 0., 1. ]";
+  const auto matrix = [](const std::string& name, int rows, int cols, const std::string& data) {
+    return name + ": !!opencv-matrix\n   rows: " + std::to_string(rows) + "\n   cols: " +
+           std::to_string(cols) + "\n   dt: d\n   data: " + data + "\n";
+  };
+  WriteTextFile(survey + "/calibration.yaml",
+                "%YAML:1.0\n---\nimage_width: 2560\nimage_height: 600\n" + matrix("K1", 3, 3, k) +
+                    matrix("D1", 1, 5, "[ 0., 0., 0., 0., 0. ]") + matrix("K2", 3, 3, k) +
+                    matrix("D2", 1, 5, "[ 0., 0., 0., 0., 0. ]") +
+                    matrix("R", 3, 3, "[ 1., 0., 0., 0., 1., 0., 0., 0., 1. ]") +
+                    matrix("T", 3, 1, "[ -0.1, 0., 0. ]"));
+  ASSERT_EQ(RunCommand(InitStereo(p, survey)).exit_code, 0);
+  ASSERT_EQ(RunCommand(Stage("benthic-features", p)).exit_code, 0);
+  const auto kept = [&](const std::string& options, std::string* log = nullptr) {
+    const CommandResult r =
+        RunCommand(Stage("benthic-match", p, "--force --min-depth 0.3 --max-depth 5 " + options));
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    if (log) *log = r.err;
+    Database db = Database::Open(DatabasePathOf(p));
+    const FrameRow frame = db.ReadFrames().at(0);
+    return db.ReadTwoViewGeometry(frame.left_image_id, frame.right_image_id)->inliers.size();
+  };
+  std::string log;
+  const std::size_t scaled = kept("", &log);
+  EXPECT_NE(log.find("stereo limits for 2560 x 600 images (1.88 x those for 1360 px): "
+                     "--max-scale 15.1 px, --gradient-radius 151 px, --photometric-radius 4 px, "
+                     "--photometric-max-offset 0.94 px"),
+            std::string::npos) << log;
+  const std::size_t fixed =
+      kept("--max-scale 8 --gradient-radius 80 --photometric-radius 2 --photometric-max-offset 0.5");
+  EXPECT_GT(scaled, 250u) << scaled << " against " << fixed;
+  EXPECT_LT(fixed, 180u);
+  EXPECT_LT(kept("--max-scale 3", &log), 50u);
+  EXPECT_NE(log.find("[warning] match: frame 1: the stereo filters kept"), std::string::npos) << log;
+  EXPECT_NE(log.find("matches: dropped 8"), std::string::npos) << log;  // the most, first
+  EXPECT_NE(log.find("by --max-scale (3.0 px)"), std::string::npos) << log;
 }
 
 }  // namespace
