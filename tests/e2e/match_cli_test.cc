@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <filesystem>
 #include <map>
 #include <opencv2/imgcodecs.hpp>
@@ -13,6 +14,7 @@
 #include "benthic/camera/rig.h"
 #include "benthic/core/database.h"
 #include "benthic/core/project.h"
+#include "benthic/features/sift.h"
 #include "benthic/image/depth_map.h"
 #include "benthic/image/image.h"
 #include "benthic/image/image_io.h"
@@ -380,9 +382,9 @@ TEST(FeaturesCli, DefaultThresholdAdaptsToSmallImages) {
   };
   const int fixed = median("--contrast-threshold 0.04");
   const int adaptive = median("");
-  EXPECT_LT(fixed, 500) << "the fixed threshold found enough: the test no longer shows the case";
-  EXPECT_GE(adaptive, 1500) << adaptive << " against " << fixed << " at 0.04";
-  EXPECT_GE(median("--target-features 800"), 800);
+  EXPECT_LT(fixed, 250) << "the fixed threshold found enough: the test no longer shows the case";
+  EXPECT_GE(adaptive, SiftOptions{}.target_features) << adaptive << " against " << fixed << " at 0.04";
+  EXPECT_GE(median("--target-features 1500"), 1500);
 }
 
 
@@ -390,8 +392,9 @@ TEST(FeaturesCli, DefaultThresholdAdaptsToSmallImages) {
 // wide; on a real 5-megapixel pair they kept 0 to 2 of 200 matches. Here a real pair, a strip of
 // Middlebury's Aloe (640 x 150 px) enlarged 4 times to 2560 x 600 (blurred per pixel as large
 // real images are), at which the limits scale by 2560 / 1360 = 1.88. Measured: the former pixel
-// limits keep 138 of 926 matches, the scaled ones 296 (beyond 3 px of the ground truth: 5.9 %
-// and 4.5 %; benchmarks/matching/RESULTS.md). A frame whose filters drop nearly all says which.
+// limits keep 127 matches, the scaled ones 259 (benchmarks/matching/run_limits.sh, whose strip
+// oiiotool enlarges: 83 and 209 of 623, within 1 px of the ground truth 28 % and 49 %). A frame
+// whose filters drop nearly all says which.
 TEST(MatchRealPair, StereoLimitsScaleWithTheImageAndNameTheFilterThatDropsNearlyAll) {
   BENTHIC_REQUIRE_SHARED_DATA(aloe, "middlebury-aloe");
   ScratchDir scratch;
@@ -435,12 +438,15 @@ TEST(MatchRealPair, StereoLimitsScaleWithTheImageAndNameTheFilterThatDropsNearly
             std::string::npos) << log;
   const std::size_t fixed =
       kept("--max-scale 8 --gradient-radius 80 --photometric-radius 2 --photometric-max-offset 0.5");
-  EXPECT_GT(scaled, 250u) << scaled << " against " << fixed;
-  EXPECT_LT(fixed, 180u);
+  std::printf("stereo matches kept: %zu with the former pixel limits, %zu scaled\n", fixed, scaled);
+  EXPECT_GT(scaled, 220u) << scaled << " against " << fixed;
+  EXPECT_LT(fixed, 170u);
   EXPECT_LT(kept("--max-scale 3", &log), 50u);
   EXPECT_NE(log.find("[warning] match: frame 1: the stereo filters kept"), std::string::npos) << log;
-  EXPECT_NE(log.find("matches: dropped 8"), std::string::npos) << log;  // the most, first
-  EXPECT_NE(log.find("by --max-scale (3.0 px)"), std::string::npos) << log;
+  const std::size_t dropped = log.find("matches: dropped ");
+  ASSERT_NE(dropped, std::string::npos) << log;
+  const std::size_t by = log.find(" by ", dropped);
+  EXPECT_EQ(log.substr(by, 24), " by --max-scale (3.0 px)") << log;  // the most, first
 }
 
 }  // namespace

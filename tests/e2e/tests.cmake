@@ -10,7 +10,7 @@ add_dependencies(test_e2e_synth_cli benthic-synth benthic-init)
 benthic_test(e2e colour_cli DEPS benthic::core opencv_core opencv_imgcodecs opencv_imgproc
              opencv_features2d)
 add_dependencies(test_e2e_colour_cli benthic-colour benthic-init benthic-synth benthic-features)
-benthic_test(e2e match_cli DEPS benthic::matching benthic::image opencv_core opencv_imgcodecs
+benthic_test(e2e match_cli DEPS benthic::matching benthic::features benthic::image opencv_core opencv_imgcodecs
              opencv_imgproc)
 add_dependencies(test_e2e_match_cli benthic-synth benthic-init benthic-colour benthic-features
                  benthic-match)

@@ -27,7 +27,7 @@ struct SiftOptions {
   int max_features = 8192;          // keep at most this many, the strongest first; 0: all
   int octave_layers = 3;            // layers per octave of the scale space
   double contrast_threshold = 0;    // OpenCV's, fixed; 0: adaptive per image (above)
-  int target_features = 2000;       // adaptive: lower the threshold until this many are found
+  int target_features = 500;        // adaptive: lower the threshold until this many are found
   double min_contrast_threshold = 0.005;  // adaptive: the lowest threshold tried
   double edge_threshold = 10;       // larger keeps more edge-like features
   double sigma = 1.6;               // blur of the first octave
