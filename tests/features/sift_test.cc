@@ -129,7 +129,8 @@ TEST(Sift, SameImageSameFeatures) {
 }
 
 // The case in small: a small, low-contrast image gives few features at OpenCV's 0.04
-// (76 per 340 x 256 tank image); the default threshold adapts until the target is found.
+// (a median of 187 in the low-cost rig's 676 x 381 tank images); the default threshold adapts
+// until the target is found.
 TEST(Sift, AdaptiveThresholdFindsTheTargetInAFaintSmallImage) {
   const GreyImage8 image = Textured(320, 240, 6, 0.3);
   SiftOptions fixed;

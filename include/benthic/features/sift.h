@@ -10,8 +10,8 @@
 // OpenCV drops extrema whose DoG contrast is below contrast_threshold / octave_layers (on
 // [0, 1] images): its default 0.04 is twice COLMAP's default peak threshold (0.02 / 3), so
 // --contrast-threshold 0.02 finds about as many features as colmap feature_extractor.
-// A fixed threshold finds few features in small or low-contrast images (76 in a 340 x 256
-// tank image at 0.04), so by default (contrast_threshold 0) the threshold adapts per image:
+// A fixed threshold finds few features in small or low-contrast images (a median of 187 in the
+// low-cost rig's 676 x 381 tank images at 0.04), so by default (contrast_threshold 0) the threshold adapts per image:
 // 0.04 first, then lower by steps of sqrt(2) until target_features are found (at most
 // max_features) or min_contrast_threshold is reached. An image that reaches the target at
 // 0.04 gets exactly the features of a fixed 0.04.
