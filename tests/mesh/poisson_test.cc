@@ -48,6 +48,29 @@ TriangleMesh Mesh(const PointCloud& cloud, int depth = 0) {
   return std::move(surface.mesh);
 }
 
+// The automatic depth: cells of the samples' spacing, one level less at a time while the
+// estimated memory is over the budget.
+TEST(Poisson, TheAutomaticDepthMatchesTheSpacingWithinTheMemoryBudget) {
+  PointCloud cloud;  // 1.024 m wide (1.1264 m cube at scale 1.1), spacing 1 mm: 2^10 cells
+  for (int j = 0; j <= 1024; j += 8) {
+    for (int i = 0; i <= 1024; i += 8) {
+      cloud.positions.emplace_back(i * 1e-3, j * 1e-3, 0);
+      cloud.scales.push_back(1e-3f);
+    }
+  }
+  const double cube = 1.1 * 1.024;
+  EXPECT_EQ(AutomaticPoissonDepth(cloud, 1.1, 1e12), 10);  // 1.1 mm cells
+  const double at10 = PoissonBytes(cloud.size(), 1e-3, cube / 1024);
+  const double at9 = PoissonBytes(cloud.size(), 1e-3, cube / 512);
+  EXPECT_NEAR(at9 / at10, 0.25, 1e-12);  // a quarter of the surface cells a level up
+  EXPECT_EQ(AutomaticPoissonDepth(cloud, 1.1, at10 * 1.01), 10);
+  EXPECT_EQ(AutomaticPoissonDepth(cloud, 1.1, at10 * 0.99), 9);
+  EXPECT_EQ(AutomaticPoissonDepth(cloud, 1.1, at9 * 0.99), 8);
+  EXPECT_EQ(AutomaticPoissonDepth(cloud, 1.1, 1), 5);  // never below 5
+  // The measured case (benchmarks/mesh/RESULTS.md): 3.78 M points at 2 mm with 2.9 mm cells.
+  EXPECT_NEAR(PoissonBytes(3777906, 0.002, 5.94 / 2048) / 1e9, 4.5, 0.1);
+}
+
 TEST(Poisson, ANoisyPlaneComesBackFlatAndTrimmedToTheSamples) {
   SurfaceSampling sampling;
   sampling.spacing = 0.005;

@@ -29,8 +29,16 @@ struct PoissonSurface {
 
 // The depth whose finest cells are nearest the median sample scale (on a log scale: cells
 // between 0.71 and 1.41 times it), over the cube `scale` times the cloud's largest extent
-// (clamped to 5..14): about one sample per finest cell on the surface. `cloud` must have scales.
-int AutomaticPoissonDepth(const PointCloud& cloud, double scale);
+// (clamped to 5..14): about one sample per finest cell on the surface; then one level less at a
+// time while Open3D's Poisson would need more than `memory_bytes` (PoissonBytes). `cloud` must
+// have scales.
+int AutomaticPoissonDepth(const PointCloud& cloud, double scale, double memory_bytes);
+
+// What Open3D's Poisson needs for `points` samples of median scale `spacing` with finest cells of
+// `cell` metres: about 2.5 KB per finest cell the surface crosses, points x (spacing / cell)^2
+// (measured: 3.55 GB for 0.94 M points at 4 mm spacing with 2.9 mm cells, 4.49 GB for 3.78 M at
+// 2 mm with 2.9 mm cells, over 13.9 GB at 2 mm with 1.45 mm cells: benchmarks/mesh/RESULTS.md).
+double PoissonBytes(std::size_t points, double spacing, double cell);
 
 // The finest cells' size at `depth`: the cube `scale` times the cloud's largest extent, over
 // 2^depth.
