@@ -65,6 +65,22 @@ class MeshCli : public ::testing::Test {
     return p;
   }
 
+  // benthic-eval of `project`'s mesh against the survey's true surface, aligned by the poses, on
+  // the part the cameras saw: its metrics.json (the distances printed, labelled `label`).
+  nlohmann::json AgainstTheTruth(const std::string& project, const std::string& label) {
+    const std::string out = scratch_ / ("eval-" + label);
+    RunOk(Quote(Tool("benthic-eval")) + " --progress none --model " +
+          Quote(project + "/mesh/mesh.ply") + " --gt " + Quote(survey_ + "/gt/mesh.ply") +
+          " --init poses --model-poses " + Quote(project + "/dense/sparse/images.txt") +
+          " --gt-visible --out " + Quote(out));
+    nlohmann::json m = nlohmann::json::parse(ReadTextFile(out + "/metrics.json"));
+    const nlohmann::json& to_gt = m["model_to_gt"];
+    std::printf("%s: median %.4f m, mean %.4f m, p95 %.4f m, max %.4f m\n", label.c_str(),
+                to_gt["median"].get<double>(), to_gt["mean"].get<double>(),
+                to_gt["p95"].get<double>(), to_gt["max"].get<double>());
+    return m;
+  }
+
   static ScratchDir* dir_;
   static std::string survey_, project_, first_log_;
   ScratchDir scratch_;
@@ -84,15 +100,8 @@ TEST_F(MeshCli, TheMeshOfTheDenseCloudLiesOnTheTrueSurface) {
   EXPECT_NE(runs[0].message.find("wrote " + std::to_string(mesh.vertices.size()) + " vertices, " +
                                  std::to_string(mesh.faces.size()) + " faces"),
             std::string::npos) << runs[0].message;
-  const std::string out = scratch_ / "eval";
-  RunOk(Quote(Tool("benthic-eval")) + " --progress none --model " + Quote(mesh_path) + " --gt " +
-        Quote(survey_ + "/gt/mesh.ply") + " --init poses --model-poses " +
-        Quote(project_ + "/dense/sparse/images.txt") + " --gt-visible --out " + Quote(out));
-  const nlohmann::json m = nlohmann::json::parse(ReadTextFile(out + "/metrics.json"));
+  const nlohmann::json m = AgainstTheTruth(project_, "poisson");
   const nlohmann::json& to_gt = m["model_to_gt"];
-  std::printf("mesh: median %.4f m, mean %.4f m, p95 %.4f m, max %.4f m\n",
-              to_gt["median"].get<double>(), to_gt["mean"].get<double>(),
-              to_gt["p95"].get<double>(), to_gt["max"].get<double>());
   // Measured: median 3.5 mm, mean 11.7 mm at depth 10 (the fused cloud itself: median 2.6 mm, mean 10.8 mm,
   // mvs_cli_test.cc; its few far outliers over the plain floor keep a little surface near them).
   EXPECT_LT(to_gt["median"].get<double>(), 0.005) << m.dump(2);
@@ -111,15 +120,8 @@ TEST_F(MeshCli, FssrOfTheDenseCloudLiesOnTheTrueSurface) {
   const std::vector<StageRunRow> runs = MeshRuns(p);
   ASSERT_EQ(runs.size(), 2u);
   EXPECT_NE(runs.back().message.find("fssr: "), std::string::npos) << runs.back().message;
-  const std::string out = scratch_ / "eval";
-  RunOk(Quote(Tool("benthic-eval")) + " --progress none --model " + Quote(p + "/mesh/mesh.ply") +
-        " --gt " + Quote(survey_ + "/gt/mesh.ply") + " --init poses --model-poses " +
-        Quote(p + "/dense/sparse/images.txt") + " --gt-visible --out " + Quote(out));
-  const nlohmann::json m = nlohmann::json::parse(ReadTextFile(out + "/metrics.json"));
+  const nlohmann::json m = AgainstTheTruth(p, "fssr");
   const nlohmann::json& to_gt = m["model_to_gt"];
-  std::printf("fssr: median %.4f m, mean %.4f m, p95 %.4f m, max %.4f m\n",
-              to_gt["median"].get<double>(), to_gt["mean"].get<double>(),
-              to_gt["p95"].get<double>(), to_gt["max"].get<double>());
   // The same bounds as Poisson's on this cloud (above).
   EXPECT_LT(to_gt["median"].get<double>(), 0.005) << m.dump(2);
   EXPECT_LT(to_gt["mean"].get<double>(), 0.02) << m.dump(2);
