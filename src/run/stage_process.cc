@@ -72,7 +72,12 @@ StageResult RunStage(const std::string& stage, const std::string& executable,
     result.last_error = "killed by signal " + std::to_string(result.exit_code - 128);
   }
   if (result.last_error.empty()) result.last_error = last_line;
-  log << "== exit " << result.exit_code << " after " << result.seconds << " s\n";
+  log << "== exit " << result.exit_code << " after " << result.seconds << " s\n" << std::flush;
+  if (!log) {  // the stage's own outcome stands; what it printed went to the terminal too
+    spdlog::warn("run: {}: the stage's log could not be written in full (a full disk, no "
+                 "permission, or not a file); its output above is the only copy",
+                 result.log_path);
+  }
   return result;
 }
 

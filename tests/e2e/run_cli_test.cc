@@ -247,6 +247,18 @@ TEST_F(RunCli, KilledRunResumesAndFinishes) {
   }
 }
 
+// A stage log that cannot be written (here a folder in its place) does not fail the stage, but
+// the run says so, naming it.
+TEST_F(RunCli, AStageLogThatCannotBeWrittenIsNamed) {
+  const std::string p = scratch_ / "p";
+  fs::create_directories(p + "/logs/init.log");
+  const CommandResult r = RunCommand(Run(p, "init"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("run: " + p + "/logs/init.log: the stage's log could not be written"),
+            std::string::npos) << r.err;
+  EXPECT_TRUE(fs::is_regular_file(p + "/database.db"));
+}
+
 TEST_F(RunCli, BatchGoesOnPastABrokenDiveAndNamesIt) {
   const std::string broken = scratch_ / "broken.yaml";
   WriteTextFile(broken, "K1: [this is not a calibration\n");
