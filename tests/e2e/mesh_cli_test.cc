@@ -23,11 +23,6 @@ namespace {
 
 using namespace benthic::testing;
 
-void RunOk(const std::string& command) {
-  const CommandResult r = RunCommand(command);
-  ASSERT_EQ(r.exit_code, 0) << command << "\n" << r.err;
-}
-
 std::vector<StageRunRow> MeshRuns(const std::string& project) {
   std::vector<StageRunRow> runs;
   for (StageRunRow& row : Project::Open(project).Db().ReadStageRuns()) {

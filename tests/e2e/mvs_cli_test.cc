@@ -27,11 +27,6 @@ namespace {
 
 using namespace benthic::testing;
 
-void RunOk(const std::string& command) {
-  const CommandResult r = RunCommand(command);
-  ASSERT_EQ(r.exit_code, 0) << command << "\n" << r.err;
-}
-
 // One survey for the suite: 8 frames of the tank at 340 x 256, through sfm and one mvs run.
 class MvsCli : public ::testing::Test {
  protected:

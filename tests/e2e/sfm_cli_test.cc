@@ -25,11 +25,6 @@ namespace {
 
 using namespace benthic::testing;
 
-void RunOk(const std::string& command) {
-  const CommandResult r = RunCommand(command);
-  ASSERT_EQ(r.exit_code, 0) << command << "\n" << r.err;
-}
-
 struct Accuracy {
   std::size_t cameras = 0;
   double rigid_rmse = 0;  // camera centres after a rigid fit, metres

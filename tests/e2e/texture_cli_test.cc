@@ -23,11 +23,6 @@ namespace {
 
 using namespace benthic::testing;
 
-void RunOk(const std::string& command) {
-  const CommandResult r = RunCommand(command);
-  ASSERT_EQ(r.exit_code, 0) << command << "\n" << r.err;
-}
-
 // One survey for the suite: the plane scene, 4 frames at 170 x 128, made into a project whose
 // sparse model holds the true cameras.
 class TextureCli : public ::testing::Test {

@@ -61,6 +61,11 @@ std::string ReadTextFile(const std::string& path) {
   return s.str();
 }
 
+void RunOk(const std::string& command) {
+  const CommandResult r = RunCommand(command);
+  ASSERT_EQ(r.exit_code, 0) << command << "\n" << r.err;
+}
+
 CommandResult RunCommand(const std::string& command) {
   ScratchDir scratch;
   const std::string out = scratch / "out", err = scratch / "err";

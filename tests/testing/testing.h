@@ -43,6 +43,9 @@ struct CommandResult {
 };
 // Runs `command` through /bin/sh, capturing stdout and stderr.
 CommandResult RunCommand(const std::string& command);
+// RunCommand that must succeed: a fatal failure of the calling test (with the command and its
+// stderr) when it exits non-zero.
+void RunOk(const std::string& command);
 // Starts `args` (the executable's path first; stderr to /dev/null), kills it with SIGKILL after
 // `delay`; true when it was still running then (false: it had already finished).
 bool RunAndKill(const std::vector<std::string>& args, std::chrono::microseconds delay);
