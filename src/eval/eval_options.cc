@@ -49,6 +49,10 @@ void EvalOptions::Register(OptionRegistry& r) {
         "by ray casting), besides the whole mesh's; off by default because it needs the "
         "survey's true poses and calibration, which a ground-truth mesh alone does not have");
   r.Add("heatmap-size", &heatmap_size, "pixels along the heatmap's longer side").Range(64, 8192);
+  r.AddChoice("heatmap-view", &heatmap_view, {"gt", "model"},
+              "gt: the heatmap spans the ground truth's x-y footprint, so that the heatmaps of every "
+        "run on one ground truth show the same view at the same scale; model: the aligned "
+        "model's footprint");
   r.Add("bins", &bins, "histogram bars between 0 and --clip (one more for larger errors)")
       .Range(1, 1000);
   r.Add("model-gamma", &model_gamma,

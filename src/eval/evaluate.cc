@@ -275,14 +275,23 @@ VisibleGtResult VisibleFigures(const EvalOptions& o, const Inputs& in, const Mea
 // Every report is made in memory first, then written; metrics.json, which marks --out as
 // holding a run, comes last, so that a run that fails leaves no metrics.json to block a rerun
 // (and no folder it made).
+// The ground truth's x-y bounds, where --heatmap-view gt puts the heatmap.
+std::optional<Eigen::AlignedBox2d> HeatmapFootprint(const EvalOptions& o, const Model& gt) {
+  if (o.heatmap_view != "gt") return std::nullopt;
+  Eigen::AlignedBox2d box;
+  for (const Eigen::Vector3d& v : gt.vertices) box.extend(v.head<2>());
+  return box;
+}
+
 void WriteReports(const EvalOptions& o, const EvalResult& result, const Model& aligned,
-                  const Measured& m) {
+                  const Model& gt, const Measured& m) {
   const fs::path out(o.out);
   const std::string metrics = MetricsJson(result);
   const std::vector<TableEntry> rows = {TableEntryOf(metrics, "this run")};
   const std::string histogram =
       HistogramSvg(m.model_to_gt, o.clip, o.bins, result.label + ": model to ground truth");
-  const Raster heatmap = RenderHeatmap(aligned, m.vertex_errors, o.clip, o.heatmap_size);
+  const Raster heatmap = RenderHeatmap(aligned, m.vertex_errors, o.clip, o.heatmap_size,
+                                       HeatmapFootprint(o, gt));
   const bool made = !fs::exists(out);
   fs::create_directories(out);
   try {
@@ -371,7 +380,8 @@ EvalSummary Evaluate(const EvalOptions& o, const ToolContext& context) {
   }
   if (!m.photometric_angle.empty()) result.photometric_angle = Summarise(m.photometric_angle);
   if (!in.poses.empty()) result.poses = ComparePoses(in.poses, result.gt_from_model);
-  WriteReports(o, result, aligned, m);
+  result.histogram = HistogramPercent(m.model_to_gt, o.clip, o.bins);
+  WriteReports(o, result, aligned, in.gt, m);
   clock.Log("wrote the reports");
   return {result.model_to_gt.mean, result.model_to_gt.std, result.hausdorff,
           result.gt_from_model.scale, result.model_samples, result.gt_samples};

@@ -1,6 +1,7 @@
-// heatmap.png: a top-down orthographic render of the error-coloured model (our own z-buffer
-// rasteriser: per-pixel interpolated vertex errors, shaded by the face's slope), with a colour
-// bar labelled in metres (a built-in 5x7 pixel font).
+// heatmap.png: a top-down orthographic render of the error-coloured model over the ground
+// truth's footprint or the model's own (our own z-buffer rasteriser: per-pixel interpolated
+// vertex errors, shaded by the face's slope), with a colour bar labelled in metres (a built-in
+// 5x7 pixel font).
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -148,11 +149,15 @@ void DrawColourBar(Canvas& canvas, int map_width, double clip) {
 }  // namespace
 
 Raster RenderHeatmap(const Model& aligned_model, const std::vector<double>& vertex_errors,
-                     double clip, int size) {
+                     double clip, int size, const std::optional<Eigen::AlignedBox2d>& footprint) {
   Eigen::Vector2d lo = aligned_model.vertices.front().head<2>(), hi = lo;
   for (const auto& v : aligned_model.vertices) {
     lo = lo.cwiseMin(v.head<2>());
     hi = hi.cwiseMax(v.head<2>());
+  }
+  if (footprint && !footprint->isEmpty()) {
+    lo = footprint->min();
+    hi = footprint->max();
   }
   const Eigen::Vector2d extent = (hi - lo).cwiseMax(1e-9);
   View view;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "benthic/core/error.h"
 #include "benthic/eval/colour_map.h"
 #include "benthic/eval/report.h"
 #include "benthic/eval/statistics.h"
@@ -97,7 +98,11 @@ void WriteBars(std::ostringstream& svg, const Plot& p, const std::vector<double>
         << "\" height=\"" << p.Y(0) - p.Y(percent[b]) << "\" fill=\""
         << Hex(ErrorColour(error, p.clip)) << "\"/>\n";
   }
-  for (int t = 0; t <= 4; ++t) {  // x ticks at the legend's stops
+}
+
+// x ticks at the legend's stops, and the label of the bar at or above the clip.
+void WriteTicks(std::ostringstream& svg, const Plot& p) {
+  for (int t = 0; t <= 4; ++t) {
     const double e = p.clip * t / 4;
     svg << "<line x1=\"" << p.X(e) << "\" x2=\"" << p.X(e) << "\" y1=\"" << p.Y(0)
         << "\" y2=\"" << p.Y(0) + 5 << "\" stroke=\"black\"/>\n"
@@ -125,8 +130,7 @@ void WriteMarks(std::ostringstream& svg, const Plot& p, const std::vector<double
 
 }  // namespace
 
-std::string HistogramSvg(const std::vector<double>& errors, double clip, int bins,
-                         const std::string& title) {
+std::vector<double> HistogramPercent(const std::vector<double>& errors, double clip, int bins) {
   std::vector<double> percent(bins + 1, 0);  // the last: at or above clip
   for (double e : errors) {
     // In double until it is known to fit: e / clip * bins overflows an int for an error a
@@ -139,6 +143,12 @@ std::string HistogramSvg(const std::vector<double>& errors, double clip, int bin
   }
   const double total = std::max<double>(1, static_cast<double>(errors.size()));
   for (double& c : percent) c = 100 * c / total;
+  return percent;
+}
+
+std::string HistogramSvg(const std::vector<double>& errors, double clip, int bins,
+                         const std::string& title) {
+  const std::vector<double> percent = HistogramPercent(errors, clip, bins);
   Plot plot;
   plot.clip = clip;
   plot.bins = bins;
@@ -149,7 +159,64 @@ std::string HistogramSvg(const std::vector<double>& errors, double clip, int bin
   std::ostringstream svg;
   WriteFrame(svg, plot, title);
   WriteBars(svg, plot, percent);
+  WriteTicks(svg, plot);
   WriteMarks(svg, plot, errors);
+  svg << "</svg>\n";
+  return svg.str();
+}
+
+namespace {
+
+// Line colours for the series, distinct from one another (Okabe and Ito's palette), in turn.
+constexpr const char* kSeriesColours[] = {"#0072b2", "#d55e00", "#009e73", "#cc79a7",
+                                          "#e69f00", "#56b4e9", "#000000", "#f0e442"};
+
+void WriteSeries(std::ostringstream& svg, const Plot& p, const HistogramSeries& s, int index) {
+  const char* colour = kSeriesColours[index % std::size(kSeriesColours)];
+  svg << "<polyline fill=\"none\" stroke=\"" << colour << "\" stroke-width=\"2\" points=\"";
+  for (int b = 0; b < p.bins; ++b) {  // a step per bin, from its left edge to its right
+    svg << p.X(b * p.clip / p.bins) << "," << p.Y(s.percent[b]) << " "
+        << p.X((b + 1) * p.clip / p.bins) << "," << p.Y(s.percent[b]) << " ";
+  }
+  svg << "\"/>\n";
+  const double x = kLeft + (p.bins + kGap) * p.bar;  // the share at or above the clip
+  const double width = p.bar / static_cast<double>(std::size(kSeriesColours));
+  svg << "<rect x=\"" << x + index % std::size(kSeriesColours) * width << "\" y=\""
+      << p.Y(s.percent[p.bins]) << "\" width=\"" << width << "\" height=\""
+      << p.Y(0) - p.Y(s.percent[p.bins]) << "\" fill=\"" << colour << "\"/>\n";
+  svg << "<line x1=\"" << kWidth - kRight - 230 << "\" x2=\"" << kWidth - kRight - 208
+      << "\" y1=\"" << kTop + 10 + 18 * index << "\" y2=\"" << kTop + 10 + 18 * index
+      << "\" stroke=\"" << colour << "\" stroke-width=\"3\"/>\n<text x=\""
+      << kWidth - kRight - 202 << "\" y=\"" << kTop + 14 + 18 * index << "\">" << Escape(s.label)
+      << "</text>\n";
+}
+
+}  // namespace
+
+std::string HistogramsSvg(const std::vector<HistogramSeries>& series, double clip,
+                          const std::string& title) {
+  if (series.empty()) throw BadInput("a histogram plot needs at least one series");
+  Plot plot;
+  plot.clip = clip;
+  plot.bins = static_cast<int>(series.front().percent.size()) - 1;
+  double top = 1e-9;
+  for (const HistogramSeries& s : series) {
+    if (static_cast<int>(s.percent.size()) != plot.bins + 1 || plot.bins < 1) {
+      throw BadInput(s.label + ": its histogram has " + std::to_string(s.percent.size()) +
+                     " bins, the first series " + std::to_string(plot.bins + 1) +
+                     ": they cannot share a plot");
+    }
+    top = std::max(top, *std::max_element(s.percent.begin(), s.percent.end()));
+  }
+  plot.step = NiceStep(top, 5);
+  plot.y_max = std::ceil(top / plot.step) * plot.step;
+  plot.bar = plot.width / (plot.bins + kGap + 1);
+  std::ostringstream svg;
+  WriteFrame(svg, plot, title);
+  WriteTicks(svg, plot);
+  for (std::size_t i = 0; i < series.size(); ++i) {
+    WriteSeries(svg, plot, series[i], static_cast<int>(i));
+  }
   svg << "</svg>\n";
   return svg.str();
 }

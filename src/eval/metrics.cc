@@ -128,6 +128,9 @@ std::string MetricsJson(const EvalResult& r) {
     j["poses"] = nullptr;
   }
   j["legend"] = LegendJson(r.clip);
+  j["histogram"] = {{"clip_m", r.clip},
+                    {"bins", r.histogram.empty() ? 0 : r.histogram.size() - 1},
+                    {"percent", r.histogram}};
   j["files"] = {"metrics.json", "table.md", "table.csv", "errors.ply", "histogram.svg",
                 "heatmap.png"};
   return j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";

@@ -150,6 +150,41 @@ TEST(Report, HistogramOfErrorsFarBeyondTheClip) {
   }
 }
 
+TEST(Report, HistogramPercentIsEachBinsShare) {
+  const std::vector<double> errors = {0.0, 0.01, 0.011, 0.05, 0.2, std::nan("")};
+  const std::vector<double> percent = HistogramPercent(errors, 0.06, 6);  // 1 cm bins
+  ASSERT_EQ(percent.size(), 7u);
+  EXPECT_DOUBLE_EQ(percent[0], 100.0 / 6);
+  EXPECT_DOUBLE_EQ(percent[1], 200.0 / 6);
+  EXPECT_DOUBLE_EQ(percent[5], 100.0 / 6);
+  EXPECT_DOUBLE_EQ(percent[6], 200.0 / 6);  // 0.2 and NaN: at or above the clip
+  EXPECT_EQ(percent[2] + percent[3] + percent[4], 0);
+}
+
+TEST(Report, HistogramsOfSeveralRunsShareOnePlot) {
+  const HistogramSeries a{"stereo", HistogramPercent({0.001, 0.002}, 0.12, 12)};
+  const HistogramSeries b{"mono <free scale>", HistogramPercent({0.05, 0.5}, 0.12, 12)};
+  const std::string svg = HistogramsSvg({a, b}, 0.12, "two runs");
+  EXPECT_EQ(svg.rfind("<svg", 0), 0u);
+  std::size_t lines = 0;
+  for (std::size_t at = svg.find("<polyline"); at != std::string::npos; at = svg.find("<polyline", at + 1)) {
+    ++lines;
+  }
+  EXPECT_EQ(lines, 2u);
+  EXPECT_NE(svg.find(">stereo</text>"), std::string::npos);
+  EXPECT_NE(svg.find("mono &lt;free scale&gt;"), std::string::npos);
+  // b's overflow share (50 %) is drawn, a's (0 %) has no height.
+  const std::vector<double> heights = BarHeights(svg);
+  ASSERT_EQ(heights.size(), 2u);
+  EXPECT_EQ(heights[0], 0);
+  EXPECT_GT(heights[1], 0);
+  const HistogramSeries other_bins{"other", HistogramPercent({0.001}, 0.12, 10)};
+  EXPECT_NE(BadInputMessage([&] { HistogramsSvg({a, other_bins}, 0.12, "x"); }).find("other"),
+            std::string::npos);
+  EXPECT_NE(BadInputMessage([&] { HistogramsSvg({}, 0.12, "x"); }).find("at least one"),
+            std::string::npos);
+}
+
 TEST(Report, ErrorColourOfAnyError) {
   const Eigen::Vector3f red(1, 0, 0), blue(0, 0, 1);
   EXPECT_EQ(ErrorColour(1e9, 1e-10), red);
@@ -197,6 +232,26 @@ TEST(Report, HeatmapColoursTheSurfaceFromAbove) {
   EXPECT_GT(left.z(), 100);  // blue: the lower sheet where it is visible
   EXPECT_EQ(left.x() + left.y(), 0);
   EXPECT_EQ(pixel(205, 5), Eigen::Vector3i(255, 255, 255));  // background
+}
+
+// --heatmap-view gt: the map spans the given footprint, so that a model covering half of it
+// fills half the map and leaves the rest white.
+TEST(Report, HeatmapOverAFootprintLargerThanTheModel) {
+  const Model m = MakeGrid(10, 0.5, [](double, double) { return 0.0; });  // x, y in [0, 0.5]
+  const std::vector<double> errors(m.vertices.size(), 0.0);
+  const Eigen::AlignedBox2d footprint(Eigen::Vector2d(0, 0), Eigen::Vector2d(1, 0.5));
+  const Raster r = RenderHeatmap(m, errors, 0.12, 200, footprint);
+  EXPECT_EQ(r.width, 200 + 130);
+  const auto pixel = [&](int x, int y) {
+    const std::uint8_t* p = &r.rgb[3 * (y * r.width + x)];
+    return Eigen::Vector3i(p[0], p[1], p[2]);
+  };
+  const int middle = r.height / 2;
+  EXPECT_GT(pixel(50, middle).z(), 100);  // blue: the model, over the footprint's left half
+  EXPECT_EQ(pixel(150, middle), Eigen::Vector3i(255, 255, 255));  // the right half is empty
+  // Without a footprint the model fills the map.
+  const Raster own = RenderHeatmap(m, errors, 0.12, 200);
+  EXPECT_GT(own.rgb[3 * (static_cast<std::size_t>(own.height / 2) * own.width + 150) + 2], 100);
 }
 
 TEST(Report, ErrorsPlyIsTheModelColouredByError) {

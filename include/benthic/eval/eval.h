@@ -50,6 +50,8 @@ struct EvalOptions {
   bool gt_visible = false;          // also score completeness over the gt surface seen by at
                                     // least 2 of the survey's cameras (needs --gt-poses, --gt-rig)
   int heatmap_size = 1024;          // pixels along the heatmap's longer side
+  std::string heatmap_view = "gt";  // gt: the heatmap spans the ground truth's x-y footprint
+                                    // (the same view for every run); model: the model's
   int bins = 60;                    // histogram bins between 0 and --clip
   double model_gamma = 1;           // the model's colours are value^model_gamma in the ground
                                     // truth's (linear) units: 2.2 for benthic-texture's output

@@ -5,6 +5,7 @@
 //   errors.ply     the aligned model, vertices coloured by their error (clipped scale)
 //   histogram.svg  the distribution of the model -> gt distances
 //   heatmap.png    a top-down orthographic render of the error-coloured model, with a colour bar
+#include <Eigen/Geometry>
 #include <optional>
 #include <string>
 #include <vector>
@@ -45,6 +46,8 @@ struct EvalResult {
   double photometric_gain = 1;                  // colours (an unknown exposure), and the gain
   std::optional<PoseErrors> poses;
   double clip = 0.12;
+  std::vector<double> histogram;  // percent of the model's samples per bin of clip / bins
+                                  // (HistogramPercent), the last one at or above the clip
   bool model_is_mesh = false;
 };
 
@@ -69,15 +72,28 @@ std::string TableCsv(const std::vector<TableEntry>& rows);
 // `vertex_errors[i]` is NaN for a vertex cropped out (drawn grey).
 void WriteErrorsPly(const std::string& path, const Model& aligned_model,
                     const std::vector<double>& vertex_errors, double clip);
+// The percent of `errors` in each of `bins` bins from 0 to `clip`, then one more bin for those
+// at or above it (and NaN).
+std::vector<double> HistogramPercent(const std::vector<double>& errors, double clip, int bins);
 std::string HistogramSvg(const std::vector<double>& errors, double clip, int bins,
                          const std::string& title);
+// Several runs' histograms on one plot (benthic-run study): one line per series, each a
+// HistogramPercent over the same clip and number of bins (BadInput otherwise), with a legend.
+struct HistogramSeries {
+  std::string label;
+  std::vector<double> percent;
+};
+std::string HistogramsSvg(const std::vector<HistogramSeries>& series, double clip,
+                          const std::string& title);
 // The RGB raster (rows top to bottom) and its size; WriteHeatmap writes it as PNG.
 struct Raster {
   int width = 0, height = 0;
   std::vector<std::uint8_t> rgb;
 };
+// The map spans `footprint` (x-y, metres) when given, else the model's own x-y bounds.
 Raster RenderHeatmap(const Model& aligned_model, const std::vector<double>& vertex_errors,
-                     double clip, int size);
+                     double clip, int size,
+                     const std::optional<Eigen::AlignedBox2d>& footprint = std::nullopt);
 void WriteHeatmap(const std::string& path, const Raster& raster);
 
 }  // namespace benthic
