@@ -22,12 +22,21 @@ std::vector<PosePair> MatchPoses(const std::vector<NamedPose>& model,
                                  const std::map<int, Rigid3d>& gt,
                                  const std::optional<Rigid3d>& right_from_left) {
   static const std::regex kLastNumber(R"((\d+)\D*$)");
+  const auto lower = [](std::string name) {
+    std::transform(name.begin(), name.end(), name.begin(), ::tolower);
+    return name;
+  };
+  // A model none of whose names says left or right is one camera's (a mono survey made from
+  // the left images' folder): every image is then the left camera's.
+  const bool one_camera = std::none_of(model.begin(), model.end(), [&](const NamedPose& p) {
+    const std::string name = lower(p.name);
+    return name.find("left") != std::string::npos || name.find("right") != std::string::npos;
+  });
   std::vector<PosePair> pairs;
   for (const NamedPose& pose : model) {
-    std::string lower = pose.name;
-    std::transform(lower.begin(), lower.end(), lower.begin(), ::tolower);
-    const bool right = lower.find("right") != std::string::npos;
-    if (right ? !right_from_left : lower.find("left") == std::string::npos) continue;
+    const std::string name = lower(pose.name);
+    const bool right = name.find("right") != std::string::npos;
+    if (right ? !right_from_left : !one_camera && name.find("left") == std::string::npos) continue;
     std::smatch match;
     if (!std::regex_search(pose.name, match, kLastNumber)) continue;
     const auto it = gt.find(std::stoi(match[1]));

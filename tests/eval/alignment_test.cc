@@ -115,6 +115,15 @@ TEST(Poses, ReadBothSidesAndMatchLeftImagesByFrameNumber) {
   EXPECT_EQ(with_right[1].name, "right/0000.png");
   EXPECT_LT((CameraCentre(with_right[1].gt_cam_from_world) - Eigen::Vector3d(0.1, 0, -1)).norm(),
             1e-12);
+  // A mono model made from the left folder names its images without "left": all are left ones.
+  std::vector<NamedPose> mono = {model[0], model[2]};
+  mono[0].name = "0000.png";
+  mono[1].name = "0001.png";
+  const auto one_camera = MatchPoses(mono, gt, right_from_left);
+  ASSERT_EQ(one_camera.size(), 2u);
+  EXPECT_EQ(one_camera[1].frame, 1);
+  EXPECT_LT((CameraCentre(one_camera[0].gt_cam_from_world) - Eigen::Vector3d(0, 0, -1)).norm(),
+            1e-12);
   WriteTextFile(dir / "bad.txt", "0 1 0 0 0 0 0 1\n");
   EXPECT_NE(BadInputMessage([&] { ReadGroundTruthPoses(dir / "bad.txt"); }).find("bad.txt"),
             std::string::npos);
