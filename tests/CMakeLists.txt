@@ -36,6 +36,7 @@ include(mesh/tests.cmake OPTIONAL)
 include(texture/tests.cmake OPTIONAL)
 include(eval/tests.cmake OPTIONAL)
 include(report/tests.cmake OPTIONAL)
+include(study/tests.cmake OPTIONAL)
 include(e2e/tests.cmake OPTIONAL)
 
 # The module layering of docs/architecture.md, checked on every #include (tests/layering/).

@@ -18,10 +18,12 @@ benthic_tool(benthic-texture DEPS benthic::texture)
 benthic_tool(benthic-eval DEPS benthic::eval)
 benthic_tool(benthic-run DEPS benthic::run)
 benthic_tool(benthic-report DEPS benthic::report)
-# benthic-run starts benthic-report beside it at the end of every run.
-add_dependencies(benthic-run benthic-report)
+benthic_tool(benthic-study DEPS benthic::study)
+# benthic-run starts benthic-report beside it at the end of every run, and `benthic-run study`
+# is benthic-study.
+add_dependencies(benthic-run benthic-report benthic-study)
 
 # Every executable, for tools/demo.sh (which needs no tests).
 add_custom_target(benthic-tools DEPENDS benthic-init benthic-synth benthic-colour benthic-features
                   benthic-match benthic-sfm benthic-mvs benthic-mesh benthic-texture benthic-eval
-                  benthic-run benthic-report)
+                  benthic-run benthic-report benthic-study)

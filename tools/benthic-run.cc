@@ -1,11 +1,17 @@
 // benthic-run: a dive's whole pipeline, each stage as its own process.
+#include <unistd.h>
+
+#include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <string>
+#include <vector>
 
 #include "benthic/core/error.h"
 #include "benthic/core/logging.h"
 #include "benthic/core/project_lock.h"
 #include "benthic/core/tool.h"
+#include "benthic/run/process.h"
 #include "benthic/run/run.h"
 
 namespace {
@@ -63,10 +69,24 @@ int RunReportCommand(int argc, char** argv) {
   return tool_code != 0 ? tool_code : code;
 }
 
+// benthic-run study: benthic-study beside benthic-run, in this process's place (it links the
+// evaluation and the report, which benthic-run itself does not need to start).
+int RunStudyCommand(int argc, char** argv) {
+  const std::string study = benthic::ExecutableDir() + "/benthic-study";
+  std::vector<char*> args = {const_cast<char*>(study.c_str())};
+  for (int i = 1; i < argc; ++i) args.push_back(argv[i]);
+  args.push_back(nullptr);
+  ::execv(study.c_str(), args.data());
+  std::fprintf(stderr, "benthic-run: error: %s cannot be started (%s); build it beside "
+               "benthic-run\n", study.c_str(), std::strerror(errno));
+  return benthic::kExitFailure;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   if (argc > 1 && std::strcmp(argv[1], "batch") == 0) return RunBatchCommand(argc - 1, argv + 1);
+  if (argc > 1 && std::strcmp(argv[1], "study") == 0) return RunStudyCommand(argc - 1, argv + 1);
   if (argc > 1 && std::strcmp(argv[1], "report") == 0) return RunReportCommand(argc - 1, argv + 1);
   benthic::RunOptions options;
   benthic::ToolInfo info{
@@ -82,6 +102,7 @@ int main(int argc, char** argv) {
           "  benthic-run --project P --left L --right R --calibration C [--config FILE] "
           "[--gt MESH] [--from STAGE] [--until STAGE]\n"
           "  benthic-run batch dives.yaml [--config FILE]\n"
+          "  benthic-run study configs/studies/tank.yaml [--scale 0.5] [--out DIR]\n"
           "  benthic-run report --project P"};
   info.lock_file = benthic::kRunLockFileName;  // its stages take the project's lock
   info.creates_project = true;  // a new project's folder is locked too (init makes the rest)

@@ -55,13 +55,72 @@ std::string CsvField(const std::string& text) {
   return quoted + "\"";
 }
 
-void CheckSameThresholds(const std::vector<TableEntry>& rows) {
+bool Measured(const TableEntry& row) { return !row.values.empty(); }
+
+// The first measured row: its thresholds head the F-score columns.
+const TableEntry* FirstMeasured(const std::vector<TableEntry>& rows) {
   for (const TableEntry& row : rows) {
-    if (row.thresholds != rows.front().thresholds) {
+    if (Measured(row)) return &row;
+  }
+  return nullptr;
+}
+
+void CheckSameThresholds(const std::vector<TableEntry>& rows) {
+  const TableEntry* first = FirstMeasured(rows);
+  for (const TableEntry& row : rows) {
+    if (Measured(row) && row.thresholds != first->thresholds) {
       throw BadInput("run '" + row.label + "' used other --thresholds than run '" +
-                     rows.front().label + "'; a table needs the same thresholds in every row");
+                     first->label + "'; a table needs the same thresholds in every row");
     }
   }
+}
+
+bool AnyNote(const std::vector<TableEntry>& rows) {
+  return std::any_of(rows.begin(), rows.end(), [](const TableEntry& r) { return !r.note.empty(); });
+}
+
+enum class Column { kStat, kFScore, kScale };
+
+// The table's cells, row by row after the header: `number` formats a figure of its column's
+// kind, a row without figures has `missing` in each, the note ends the row when any row has
+// one.
+struct Layout {
+  std::vector<std::string> header;
+  bool visible = false, notes = false;
+  std::size_t columns = 0;  // the figures' columns, after System
+};
+
+Layout LayoutOf(const std::vector<TableEntry>& rows) {
+  CheckSameThresholds(rows);
+  Layout l;
+  const TableEntry* first = FirstMeasured(rows);
+  l.visible = AnyVisible(rows);
+  l.notes = AnyNote(rows);
+  l.header = Header(first ? first->thresholds : std::vector<double>{}, l.visible);
+  l.columns = l.header.size() - 1;
+  if (l.notes) l.header.push_back("Note");
+  return l;
+}
+
+template <typename Number>
+std::vector<std::string> Cells(const TableEntry& row, const Layout& l, const Number& number,
+                               const std::string& missing) {
+  std::vector<std::string> cells;
+  if (!Measured(row)) {
+    cells.assign(l.columns, missing);
+  } else {
+    for (std::size_t i = 0; i + 1 < row.values.size(); ++i) {
+      cells.push_back(number(row.values[i], i >= kStatColumns ? Column::kFScore : Column::kStat));
+    }
+    if (l.visible) {
+      for (std::size_t i = 0; i < row.thresholds.size(); ++i) {
+        cells.push_back(row.visible_f_scores.empty() ? missing
+                                                     : number(row.visible_f_scores[i], Column::kFScore));
+      }
+    }
+    cells.push_back(number(row.values.back(), Column::kScale));
+  }
+  return cells;
 }
 
 }  // namespace
@@ -105,30 +164,19 @@ TableEntry TableEntryOf(const std::string& metrics_json, const std::string& sour
 
 std::string TableMarkdown(const std::vector<TableEntry>& rows) {
   if (rows.empty()) return "";
-  CheckSameThresholds(rows);
-  const bool visible = AnyVisible(rows);
-  const std::vector<std::string> header = Header(rows.front().thresholds, visible);
+  const Layout l = LayoutOf(rows);
   std::string out = "|";
-  for (const auto& h : header) out += " " + h + " |";
+  for (const auto& h : l.header) out += " " + h + " |";
   out += "\n|---|";
-  for (std::size_t i = 1; i < header.size(); ++i) out += "---:|";
+  for (std::size_t i = 1; i < l.header.size(); ++i) out += i <= l.columns ? "---:|" : "---|";
   out += "\n";
   for (const TableEntry& row : rows) {
-    out += "| " + row.label + " |";
-    const auto cell = [&](const std::string& text) {
-      out += ' ';
-      out += text;
-      out += " |";
+    const auto number = [](double value, Column kind) {
+      return Format(value, kind == Column::kScale ? "%.5f" : kind == Column::kFScore ? "%.3f" : "%.4f");
     };
-    for (std::size_t i = 0; i + 1 < row.values.size(); ++i) {
-      cell(Format(row.values[i], i >= kStatColumns ? "%.3f" : "%.4f"));  // F-scores: 3 decimals
-    }
-    if (visible) {
-      for (std::size_t i = 0; i < row.thresholds.size(); ++i) {
-        cell(row.visible_f_scores.empty() ? "-" : Format(row.visible_f_scores[i], "%.3f"));
-      }
-    }
-    cell(Format(row.values.back(), "%.5f"));  // the scale
+    out += "| " + row.label + " |";
+    for (const std::string& cell : Cells(row, l, number, "-")) out += " " + cell + " |";
+    if (l.notes) out += " " + row.note + " |";
     out += "\n";
   }
   return out;
@@ -136,29 +184,18 @@ std::string TableMarkdown(const std::vector<TableEntry>& rows) {
 
 std::string TableCsv(const std::vector<TableEntry>& rows) {
   if (rows.empty()) return "";
-  CheckSameThresholds(rows);
+  const Layout l = LayoutOf(rows);
   std::string out;
-  const bool visible = AnyVisible(rows);
-  const std::vector<std::string> header = Header(rows.front().thresholds, visible);
-  for (std::size_t i = 0; i < header.size(); ++i) {
+  for (std::size_t i = 0; i < l.header.size(); ++i) {
     if (i) out += ',';
-    out += CsvField(header[i]);
+    out += CsvField(l.header[i]);
   }
   out += "\n";
+  const auto number = [](double value, Column) { return Format(value, "%.9g"); };
   for (const TableEntry& row : rows) {
     out += CsvField(row.label);
-    for (std::size_t i = 0; i + 1 < row.values.size(); ++i) {
-      out += ',';
-      out += Format(row.values[i], "%.9g");
-    }
-    if (visible) {
-      for (std::size_t i = 0; i < row.thresholds.size(); ++i) {
-        out += ',';  // empty without --gt-visible figures
-        if (!row.visible_f_scores.empty()) out += Format(row.visible_f_scores[i], "%.9g");
-      }
-    }
-    out += ',';
-    out += Format(row.values.back(), "%.9g");
+    for (const std::string& cell : Cells(row, l, number, "")) out += "," + cell;
+    if (l.notes) out += "," + CsvField(row.note);
     out += "\n";
   }
   return out;

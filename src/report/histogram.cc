@@ -4,7 +4,7 @@
 #include <numeric>
 
 #include "benthic/report/plots.h"
-#include "html.h"
+#include "benthic/report/html.h"
 
 namespace benthic {
 namespace {

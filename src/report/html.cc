@@ -1,9 +1,9 @@
-#include "html.h"
+#include "benthic/report/html.h"
 
 #include <cstdio>
 #include <sstream>
 
-namespace benthic::report_detail {
+namespace benthic::html {
 
 std::string Escape(const std::string& text) {
   std::string out;
@@ -80,4 +80,43 @@ std::string MarkdownTable(const std::string& markdown) {
   return Table(header, rows);
 }
 
-}  // namespace benthic::report_detail
+namespace {
+
+constexpr const char* kStyle = R"(
+body { font-family: sans-serif; margin: 2em auto; max-width: 1100px; color: #222; padding: 0 1em; }
+h1 { font-size: 1.6em; } h2 { border-bottom: 1px solid #ccc; padding-bottom: 0.2em; }
+table { border-collapse: collapse; margin: 0.5em 0 1em; font-size: 0.9em; }
+th, td { border: 1px solid #ccc; padding: 0.25em 0.5em; text-align: left; vertical-align: top; }
+th { background: #f0f0f0; }
+p.na { color: #a33; font-style: italic; }
+pre { font-size: 0.8em; background: #f7f7f7; padding: 0.5em; max-width: 60em; overflow: auto; }
+.nowrap { white-space: nowrap; }
+img, svg { max-width: 100%; height: auto; }
+figure { margin: 0.5em 0; } figcaption { font-size: 0.9em; color: #555; }
+.swatch { display: inline-block; width: 1em; height: 1em; vertical-align: middle;
+          border: 1px solid #888; margin: 0 0.2em 0 0.8em; }
+nav a { margin-right: 0.8em; }
+)";
+
+// Marks each image as loaded or not (data-state) and says so under one that did not load.
+constexpr const char* kScript = R"(
+window.addEventListener('load', function () {
+  document.querySelectorAll('img').forEach(function (img) {
+    var ok = img.complete && img.naturalWidth > 0;
+    img.setAttribute('data-state', ok ? 'loaded' : 'missing');
+    if (!ok) {
+      var note = document.createElement('p');
+      note.className = 'na';
+      note.textContent = 'not available: ' + img.getAttribute('src') + ' did not load';
+      img.after(note);
+    }
+  });
+});
+)";
+
+}  // namespace
+
+std::string PageStyle() { return kStyle; }
+std::string ImageCheckScript() { return kScript; }
+
+}  // namespace benthic::html

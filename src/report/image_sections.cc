@@ -6,7 +6,7 @@
 #include "benthic/geometry/triangle_mesh.h"
 #include "benthic/image/image.h"
 #include "benthic/report/rasters.h"
-#include "html.h"
+#include "benthic/report/html.h"
 #include "sections.h"
 
 namespace benthic::report_detail {

@@ -8,7 +8,7 @@
 #include "benthic/geometry/point_cloud.h"
 #include "benthic/report/plots.h"
 #include "benthic/report/rasters.h"
-#include "html.h"
+#include "benthic/report/html.h"
 #include "sections.h"
 
 namespace benthic::report_detail {

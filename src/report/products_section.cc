@@ -8,7 +8,7 @@
 #include "benthic/core/error.h"
 #include "benthic/core/atomic_file.h"
 #include "benthic/geometry/ply.h"
-#include "html.h"
+#include "benthic/report/html.h"
 #include "sections.h"
 
 namespace benthic::report_detail {

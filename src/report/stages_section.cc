@@ -7,7 +7,7 @@
 #include <ctime>
 
 #include "benthic/run/run.h"
-#include "html.h"
+#include "benthic/report/html.h"
 #include "sections.h"
 
 namespace benthic::report_detail {

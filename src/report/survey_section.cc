@@ -7,7 +7,7 @@
 
 #include "benthic/core/error.h"
 #include "benthic/model/colmap_model.h"
-#include "html.h"
+#include "benthic/report/html.h"
 #include "sections.h"
 
 namespace benthic::report_detail {

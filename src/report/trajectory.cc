@@ -5,7 +5,7 @@
 #include <limits>
 
 #include "benthic/report/plots.h"
-#include "html.h"
+#include "benthic/report/html.h"
 
 namespace benthic {
 namespace {

@@ -12,9 +12,8 @@
 #include "benthic/core/project.h"
 #include "benthic/core/version.h"
 #include "benthic/run/run.h"
-#include "stage_process.h"
 #include "stages.h"
-#include "subprocess.h"
+#include "benthic/run/process.h"
 
 namespace benthic {
 namespace {

@@ -9,9 +9,8 @@
 #include "benthic/core/progress.h"
 #include "benthic/core/project.h"
 #include "benthic/run/run.h"
-#include "stage_process.h"
 #include "stages.h"
-#include "subprocess.h"
+#include "benthic/run/process.h"
 
 namespace benthic {
 namespace {

@@ -1,4 +1,4 @@
-#include "stage_process.h"
+#include "benthic/run/process.h"
 
 #include <nlohmann/json.hpp>
 
@@ -8,9 +8,9 @@
 #include <fstream>
 
 #include "benthic/core/logging.h"
-#include "subprocess.h"
+#include "benthic/run/process.h"
 
-namespace benthic::run_detail {
+namespace benthic {
 namespace fs = std::filesystem;
 
 bool ParseProgressLine(const std::string& line, ProgressEvent& event) {
@@ -81,4 +81,4 @@ StageResult RunStage(const std::string& stage, const std::string& executable,
   return result;
 }
 
-}  // namespace benthic::run_detail
+}  // namespace benthic

@@ -17,7 +17,7 @@
 #include "benthic/mvs/mvs.h"
 #include "benthic/sfm/sfm.h"
 #include "benthic/texture/texture.h"
-#include "subprocess.h"
+#include "benthic/run/process.h"
 
 namespace benthic::run_detail {
 namespace fs = std::filesystem;

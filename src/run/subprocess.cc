@@ -1,4 +1,4 @@
-#include "subprocess.h"
+#include "benthic/run/process.h"
 
 #include <poll.h>
 #include <sys/prctl.h>
@@ -12,7 +12,7 @@
 
 #include "benthic/core/error.h"
 
-namespace benthic::run_detail {
+namespace benthic {
 namespace {
 
 // A pipe's read end and the part of a line read so far.
@@ -104,4 +104,4 @@ std::string ExecutableDir() {
   return self.parent_path().string();
 }
 
-}  // namespace benthic::run_detail
+}  // namespace benthic

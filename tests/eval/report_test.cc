@@ -108,6 +108,25 @@ TEST(Report, VisibleFScoresBesideTheWholeMeshs) {
   EXPECT_EQ(TableMarkdown({rows[1]}).find("visible"), std::string::npos);
 }
 
+// A study's row that was not run has no figures: a dash in every cell (empty in the CSV) and
+// the reason in a Note column, which appears only when a row has a note.
+TEST(Report, TableRowWithoutFiguresSaysWhy) {
+  TableEntry done = TableEntryOf(MetricsJson(Result("high-end stereo", 0.003)), "a");
+  TableEntry missing;
+  missing.label = "high-end OpenMVS";
+  missing.note = "not run: BENTHIC_PEERS is not set, so, no";
+  const std::string md = TableMarkdown({missing, done});
+  EXPECT_NE(md.find("| Scale | Note |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| F@5mm | F@10mm |"), std::string::npos) << md;  // the measured row's
+  EXPECT_NE(md.find("| high-end OpenMVS | - | - | - | - | - | - | - | - | - | - | - | not run"),
+            std::string::npos) << md;
+  EXPECT_NE(md.find("| 1.25000 |  |\n"), std::string::npos) << md;
+  const std::string csv = TableCsv({missing, done});
+  EXPECT_NE(csv.find("high-end OpenMVS,,,,,,,,,,,,\"not run: BENTHIC_PEERS is not set, so, no\"\n"),
+            std::string::npos) << csv;
+  EXPECT_EQ(TableMarkdown({done}).find("Note"), std::string::npos);
+}
+
 TEST(Report, HistogramBarsHoldTheSamples) {
   std::vector<double> errors(300, 0.001);        // first bar
   errors.insert(errors.end(), 100, 0.5);         // beyond the clip

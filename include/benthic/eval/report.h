@@ -63,6 +63,8 @@ struct TableEntry {
   std::vector<double> values;      // the numeric cells after System, in column order
   std::vector<double> visible_f_scores;  // one per threshold, or empty: no --gt-visible
   std::string label;
+  std::string note;  // a row without values (a run that failed or was not run) says why here;
+                     // a Note column follows the scale when any row has one
 };
 TableEntry TableEntryOf(const std::string& metrics_json, const std::string& source);
 // Throws BadInput when the rows' thresholds differ.
