@@ -130,12 +130,6 @@ TEST_F(RunCli, RunsTheStagesThenSkipsThemAndRerunsFromAChangedOption) {
   EXPECT_EQ(StageRuns(p), runs + 2);
 }
 
-// Headless Chromium, or "" when it is not installed.
-std::string Chromium() {
-  const CommandResult r = RunCommand("command -v chromium");
-  return r.exit_code == 0 ? r.out.substr(0, r.out.find('\n')) : "";
-}
-
 // The values of every src and href attribute in `html`.
 std::vector<std::string> Links(const std::string& html) {
   static const std::regex attribute(R"re(\b(src|href)\s*=\s*"([^"]*)")re", std::regex::icase);

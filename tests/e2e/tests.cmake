@@ -33,3 +33,7 @@ add_dependencies(test_e2e_mesh_cli benthic-synth benthic-init benthic-colour ben
 set_tests_properties(e2e/mesh_cli PROPERTIES ENVIRONMENT OMP_WAIT_POLICY=passive)
 benthic_test(e2e texture_cli DEPS benthic::model benthic::geometry nlohmann_json::nlohmann_json)
 add_dependencies(test_e2e_texture_cli benthic-synth benthic-init benthic-texture)
+benthic_test(e2e study_cli DEPS benthic::core)
+add_dependencies(test_e2e_study_cli benthic-run benthic-study benthic-report benthic-synth
+                 benthic-init benthic-colour benthic-features benthic-match benthic-sfm
+                 benthic-mvs benthic-mesh benthic-eval)

@@ -138,6 +138,11 @@ std::string InitStereo(const std::string& project, const std::string& survey) {
          " --calibration " + Quote(survey + "/calibration.yaml");
 }
 
+std::string Chromium() {
+  const CommandResult r = RunCommand("command -v chromium");
+  return r.exit_code == 0 ? r.out.substr(0, r.out.find('\n')) : "";
+}
+
 std::string Colmap() { return BENTHIC_COLMAP; }
 
 FileSizeLimit::FileSizeLimit(long long bytes) {

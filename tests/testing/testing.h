@@ -56,6 +56,8 @@ std::string Tool(const std::string& name);
 std::string Stage(const std::string& tool, const std::string& project, const std::string& extra = "");
 // benthic-init of a stereo project from a benthic-synth survey (left/, right/, calibration.yaml).
 std::string InitStereo(const std::string& project, const std::string& survey);
+// Headless Chromium, or "" when it is not installed.
+std::string Chromium();
 // The real colmap program, or "" when it is not installed.
 std::string Colmap();
 // The message of the BadInput that `f` throws; a test failure (and "") when it throws none.
