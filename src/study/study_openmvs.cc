@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <filesystem>
 
+#include "benthic/core/digest.h"
 #include "benthic/core/logging.h"
 #include "benthic/core/version.h"
 #include "benthic/run/process.h"
@@ -80,11 +81,30 @@ StudyRow RunOpenMvsRow(const Study& study, const StudySystem&, const SurveyFiles
       EvalCommand(study, (work / "scene_dense_mesh.ply").string(), colmap_row.project, survey.gt,
                   (work / "eval").string(), row.name)};
   fs::create_directories(work);
+  // The commands and the stamps of the workspace they read: the row is reused while they hold.
+  Digest key;
+  key.Update(kVersion);
+  for (const auto& command : commands) {
+    for (const std::string& a : command) key.Update(a);
+  }
+  for (const char* file : {"sparse/cameras.txt", "sparse/images.txt", "sparse/points3D.txt"}) {
+    key.UpdateFileStamp((dense / file).string());
+  }
+  const std::string key_path = (work / "openmvs.key").string();
+  row.metrics = (work / "eval" / "metrics.json").string();
+  row.heatmap = (work / "eval" / "heatmap.png").string();
+  if (!context.common.force && ReadText(key_path) == key.Hex() && fs::is_regular_file(row.metrics)) {
+    row.outcome = "up to date";
+    return row;
+  }
+  fs::remove(key_path);
   const auto start = std::chrono::steady_clock::now();
   for (const auto& command : commands) {
     spdlog::info("study: {}", fs::path(command.front()).filename().string());
     const ProgramResult r = RunLogged(command, log);
     if (r.exit_code != 0) {
+      row.metrics.clear();
+      row.heatmap.clear();
       row.outcome = "failed";
       row.reason = fs::path(command.front()).filename().string() + " failed (exit " +
                    std::to_string(r.exit_code) + "): " + r.last_error + "; its log is " + log;
@@ -93,8 +113,7 @@ StudyRow RunOpenMvsRow(const Study& study, const StudySystem&, const SurveyFiles
   }
   row.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   row.outcome = "ok";
-  row.metrics = (work / "eval" / "metrics.json").string();
-  row.heatmap = (work / "eval" / "heatmap.png").string();
+  WriteIfChanged(key_path, key.Hex());
   return row;
 }
 

@@ -56,9 +56,11 @@ class StudyCli : public ::testing::Test {
                   "    images: left\n"
                   "  - name: OpenMVS\n    peer: openmvs\n");
   }
-  // The study at quarter scale, 8 frames (the options override the file), without peers.
-  CommandResult Study() const {
-    return RunCommand("env -u BENTHIC_PEERS OMP_WAIT_POLICY=passive " + Quote(Tool("benthic-run")) +
+  // The study at quarter scale, 8 frames (the options override the file), with BENTHIC_PEERS
+  // as `peers` ("": unset).
+  CommandResult Study(const std::string& peers = "") const {
+    const std::string env = peers.empty() ? "env -u BENTHIC_PEERS" : "env BENTHIC_PEERS=" + Quote(peers);
+    return RunCommand(env + " OMP_WAIT_POLICY=passive " + Quote(Tool("benthic-run")) +
                       " study " + Quote(dir_ / "small.yaml") +
                       " --scale 0.25 --frames 8 --progress none");
   }
@@ -138,6 +140,13 @@ TEST_F(StudyCli, RunsEveryRowAndReusesThemTheSecondTime) {
   EXPECT_NE(ReadTextFile(out_ + "/study.json").find("\"outcome\": \"up to date\""),
             std::string::npos);
   EXPECT_NE(json.find("\"outcome\": \"ok\""), std::string::npos);
+
+  // BENTHIC_PEERS without OpenMVS's programs: still not run, and the reason names what is missing.
+  fs::create_directories(dir_ / "peers/bin");
+  r = Study(dir_ / "peers");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(ReadTextFile(out_ + "/table.md").find("peers/bin/InterfaceCOLMAP is missing"),
+            std::string::npos) << ReadTextFile(out_ + "/table.md");
 }
 
 TEST_F(StudyCli, ABadStudyFileRunsNothing) {
