@@ -379,7 +379,13 @@ EvalSummary Evaluate(const EvalOptions& o, const ToolContext& context) {
     result.photometric_scaled = Summarise(scaled);
   }
   if (!m.photometric_angle.empty()) result.photometric_angle = Summarise(m.photometric_angle);
-  if (!in.poses.empty()) result.poses = ComparePoses(in.poses, result.gt_from_model);
+  if (!in.poses.empty()) {
+    result.poses = ComparePoses(in.poses, result.gt_from_model);
+    try {
+      result.poses->similarity_scale = FitCameraCentres(in.poses, /*free_scale=*/true).scale;
+    } catch (const BadInput&) {  // too few or coincident cameras: the figure stays 0
+    }
+  }
   result.histogram = HistogramPercent(m.model_to_gt, o.clip, o.bins);
   WriteReports(o, result, aligned, in.gt, m);
   clock.Log("wrote the reports");

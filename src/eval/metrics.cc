@@ -117,6 +117,7 @@ std::string MetricsJson(const EvalResult& r) {
   }
   if (r.poses) {
     j["poses"] = {{"cameras", r.poses->cameras},
+                  {"similarity_scale", r.poses->similarity_scale},
                   {"position_m", {{"mean", r.poses->position_mean},
                                   {"median", r.poses->position_median},
                                   {"rmse", r.poses->position_rmse},

@@ -146,7 +146,15 @@ TableEntry TableEntryOf(const std::string& metrics_json, const std::string& sour
       e.thresholds.push_back(t.at("threshold_m"));
       e.values.push_back(t.at("f_score"));
     }
-    e.values.push_back(j.at("alignment").at("gt_from_model").at("scale"));
+    // The model's scale: ICP's fitted one, or with the scale held the camera centres' (how far
+    // off a metric model's own scale is), when there are poses.
+    double scale = j.at("alignment").at("gt_from_model").at("scale");
+    const bool held = j.at("alignment").value("scale_mode", "fixed") != "free";
+    if (held && j.contains("poses") && j.at("poses").is_object() &&
+        j.at("poses").value("similarity_scale", 0.0) > 0) {
+      scale = j.at("poses").at("similarity_scale");
+    }
+    e.values.push_back(scale);
     if (j.contains("gt_visible") && !j.at("gt_visible").is_null()) {
       for (const auto& t : j.at("gt_visible").at("thresholds")) {
         e.visible_f_scores.push_back(t.at("f_score"));

@@ -108,6 +108,23 @@ TEST(Report, VisibleFScoresBesideTheWholeMeshs) {
   EXPECT_EQ(TableMarkdown({rows[1]}).find("visible"), std::string::npos);
 }
 
+// Scale: ICP's fitted scale for a free run; with the scale held, the camera centres' similarity
+// scale, which says how far off a metric model's own scale is.
+TEST(Report, ScaleColumnOfHeldAndFreeRuns) {
+  EvalResult held = Result("stereo", 0.01);
+  held.gt_from_model.scale = 1;
+  held.poses = PoseErrors{};
+  held.poses->cameras = 8;
+  held.poses->similarity_scale = 0.99;
+  EXPECT_DOUBLE_EQ(TableEntryOf(MetricsJson(held), "a").values.back(), 0.99);
+  EvalResult free = held;
+  free.scale_mode = "free";
+  free.gt_from_model.scale = 0.4;
+  EXPECT_DOUBLE_EQ(TableEntryOf(MetricsJson(free), "b").values.back(), 0.4);
+  held.poses.reset();  // no poses: the held scale, 1
+  EXPECT_DOUBLE_EQ(TableEntryOf(MetricsJson(held), "c").values.back(), 1.0);
+}
+
 // A study's row that was not run has no figures: a dash in every cell (empty in the CSV) and
 // the reason in a Note column, which appears only when a row has a note.
 TEST(Report, TableRowWithoutFiguresSaysWhy) {

@@ -44,6 +44,10 @@ struct PoseErrors {
   double position_mean = 0, position_median = 0, position_max = 0;  // metres
   double position_rmse = 0;                                          // metres
   double rotation_mean = 0, rotation_median = 0, rotation_max = 0;  // degrees
+  // The scale of a similarity fitted from the model's camera centres to the true ones, however
+  // the model was aligned: how far off the model's own scale is (a stereo model whose
+  // calibrated baseline is 1 % long is 1 % too large: 0.990). 0 when it cannot be fitted.
+  double similarity_scale = 0;
 };
 // Errors of the model's cameras after mapping them into the ground truth's frame with
 // gt_from_model: the centre distance and the angle between the camera orientations.
