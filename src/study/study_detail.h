@@ -53,6 +53,11 @@ struct ProgramResult {
 // nothing on the terminal.
 ProgramResult RunLogged(const std::vector<std::string>& argv, const std::string& log);
 
+// The program `program` on PATH (its path), or "".
+std::string OnPath(const std::string& program);
+// The first line `colmap -h` prints ("COLMAP 3.8 -- ..."): its version.
+std::string ColmapVersion(const std::string& colmap);
+
 // The text of a small file, "" when it does not exist.
 std::string ReadText(const std::string& path);
 // Writes `text` to `path` atomically unless it holds those bytes already.

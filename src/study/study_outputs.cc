@@ -1,4 +1,5 @@
 // The study's outputs: table.md/.csv, figures/, study.json, and index.html (study_page.cc).
+#include <algorithm>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
@@ -86,12 +87,17 @@ std::string StudyJson(const Study& study, const std::vector<StudyRow>& rows,
   nlohmann::json out_rows = nlohmann::json::array();
   for (std::size_t i = 0; i < rows.size(); ++i) out_rows.push_back(RowJson(rows[i], figures[i]));
   const StudyEvaluation& e = study.evaluation;
+  nlohmann::json peers = nlohmann::json::object();
+  const bool colmap_row = std::any_of(study.systems.begin(), study.systems.end(),
+                                      [](const StudySystem& s) { return s.peer == "colmap"; });
+  const std::string colmap = OnPath("colmap");
+  if (colmap_row && !colmap.empty()) peers["colmap"] = ColmapVersion(colmap);
   const nlohmann::json j = {
       {"format", "benthic-study"}, {"version", 1}, {"benthic_version", kVersion},
       {"study_file", study.path}, {"scale", study.scale}, {"frames", study.frames},
       {"evaluation", {{"until", e.until}, {"crop", e.crop}, {"clip_m", e.clip},
                       {"bins", e.bins}, {"thresholds_mm", e.thresholds}}},
-      {"surveys", surveys}, {"systems", systems}, {"rows", out_rows}};
+      {"peers", peers}, {"surveys", surveys}, {"systems", systems}, {"rows", out_rows}};
   return j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
 }
 

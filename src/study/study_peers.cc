@@ -41,9 +41,6 @@ ProgramResult RunLogged(const std::vector<std::string>& argv, const std::string&
   return result;
 }
 
-namespace {
-
-// The folder on PATH holding `program`, or "".
 std::string OnPath(const std::string& program) {
   const char* path = std::getenv("PATH");
   std::string dirs = path ? path : "";
@@ -56,13 +53,14 @@ std::string OnPath(const std::string& program) {
   return "";
 }
 
-// The first line `colmap -h` prints ("COLMAP 3.8 -- ..."): its version in the study's record.
 std::string ColmapVersion(const std::string& colmap) {
   std::string first;
   RunProcess({colmap, "-h"}, [&](const std::string& l) { if (first.empty()) first = l; },
              [](const std::string&) {});
   return first;
 }
+
+namespace {
 
 struct ColmapPlan {
   std::vector<std::vector<std::string>> commands;
