@@ -16,6 +16,7 @@
 #include "benthic/model/poses_file.h"
 #include "benthic/synth/renderer.h"
 #include "benthic/synth/rig_preset.h"
+#include "benthic/synth/scale_bars.h"
 #include "benthic/synth/scene.h"
 #include "benthic/synth/synth.h"
 
@@ -40,12 +41,6 @@ double Seconds(std::chrono::steady_clock::time_point since) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
 }
 
-std::string FrameName(int frame, const std::string& extension) {
-  char name[32];
-  std::snprintf(name, sizeof(name), "%04d%s", frame, extension.c_str());
-  return name;
-}
-
 void Emit(YAML::Emitter& y, const std::string& key, const Rgb& v) {
   y << YAML::Key << key << YAML::Value << YAML::Flow << YAML::BeginSeq << v[0] << v[1] << v[2]
     << YAML::EndSeq;
@@ -64,7 +59,12 @@ std::string SceneYaml(const SynthOptions& o, const RigPreset& preset, const Scen
   y << YAML::Key << "scale" << YAML::Value << o.scale << YAML::Key << "water" << YAML::Value
     << o.water;
   y << YAML::Key << "samples" << YAML::Value << o.samples << YAML::Key << "shadows"
-    << YAML::Value << o.shadows << YAML::Key << "port" << YAML::Value << o.port << YAML::EndMap;
+    << YAML::Value << o.shadows << YAML::Key << "port" << YAML::Value << o.port;
+  if (o.scale_bars > 0) {  // only then: a survey without bars keeps its bytes
+    y << YAML::Key << "scale_bars" << YAML::Value << o.scale_bars << YAML::Key
+      << "scale_bar_noise" << YAML::Value << o.scale_bar_noise;
+  }
+  y << YAML::EndMap;
   y << YAML::Key << "image" << YAML::Value << YAML::BeginMap;
   y << YAML::Key << "width" << YAML::Value << preset.truth.left.width;
   y << YAML::Key << "height" << YAML::Value << preset.truth.left.height;
@@ -125,7 +125,28 @@ struct Survey {
   SceneSpec spec;                // 2. the scene's description
   Scene scene;                   //    and the scene
   RenderSettings settings;       // 3. water, lights, sensor, sampling, exposure
+  std::vector<SynthScaleBar> bars;         // --scale-bars: the bars on the scene
+  ScaleBarObservations bar_observations;   //   and who sees their ends
 };
+
+std::string ImageExtension(const RenderSettings& rs) { return rs.sensor.jpeg_quality ? ".jpg" : ".png"; }
+
+// --scale-bars: the bars placed, painted into the scene's albedo (which `renderer` references,
+// so before any view is rendered) and observed.
+void LayScaleBars(const SynthOptions& o, const Renderer& renderer, Survey* survey) {
+  if (o.scale_bars == 0) return;
+  const SurveyViews views{survey->preset.truth, survey->scene.rig_from_world,
+                          ImageExtension(survey->settings)};
+  survey->bars = PlaceScaleBars(survey->scene, renderer, views, o.scale_bars);
+  PaintScaleBars(survey->bars, &survey->scene);
+  survey->bar_observations = ObserveScaleBars(survey->bars, renderer, views, o.scale_bar_noise,
+                                              survey->spec.seed);
+  for (std::size_t k = 0; k < survey->bars.size(); ++k) {
+    spdlog::info("synth: scale bar {}: {:.4f} m, its ends seen in {} and {} images",
+                 survey->bars[k].id, survey->bars[k].length_m,
+                 survey->bar_observations[k][0].size(), survey->bar_observations[k][1].size());
+  }
+}
 
 // 1-2. Rig and scene.
 void MakeRigAndScene(const SynthOptions& o, int frames, Survey* survey) {
@@ -176,13 +197,13 @@ RenderSettings SettingsFor(const SynthOptions& o, const Survey& survey) {
 // and albedo ground truth.
 void WriteView(const fs::path& staging, const std::string& extension, int jpeg_quality, int frame,
                int side, const RenderedView& view) {
-  const std::string name = FrameName(frame, extension);
+  const std::string name = SurveyFrameName(frame, extension);
   WriteImage8((staging / (side == 0 ? "left" : "right") / name).string(), view.rgb.data(),
               view.width, view.height, 3, jpeg_quality);
   if (side == 0) {
-    WriteImageFloat((staging / "gt/depth" / FrameName(frame, ".tif")).string(),
+    WriteImageFloat((staging / "gt/depth" / SurveyFrameName(frame, ".tif")).string(),
                     view.depth.data(), view.width, view.height, 1);
-    WriteImage8((staging / "gt/albedo" / FrameName(frame, ".png")).string(),
+    WriteImage8((staging / "gt/albedo" / SurveyFrameName(frame, ".png")).string(),
                 view.albedo.data(), view.width, view.height, 3);
   }
 }
@@ -195,7 +216,7 @@ std::uint64_t RenderViews(const Survey& survey, const Renderer& renderer, int fr
   for (const char* dir : {"left", "right", "gt/depth", "gt/albedo"}) {
     fs::create_directories(staging / dir);
   }
-  const std::string extension = rs.sensor.jpeg_quality ? ".jpg" : ".png";
+  const std::string extension = ImageExtension(rs);
   std::uint64_t rays = 0;
   double wait_seconds = 0;
   const RayGrid left_rays(preset.truth.left), right_rays(preset.truth.right);
@@ -245,6 +266,15 @@ void WriteSurveyFiles(const SynthOptions& o, const Survey& survey, int frames,
   if (survey.port) {
     WriteFileAtomic((staging / "gt/port.yaml").string(), PortYaml(*survey.port));
   }
+  if (!survey.bars.empty()) {
+    WriteFileAtomic((staging / "gt/scale_bars.yaml").string(),
+                    ScaleBarsTruthYaml(survey.bars, survey.bar_observations));
+    // The observations' error for benthic-sfm's check of the bars against each other: the
+    // noise added, or a careful click's quarter pixel when they are exact.
+    const double sigma_px = o.scale_bar_noise > 0 ? o.scale_bar_noise : 0.25;
+    WriteFileAtomic((staging / "scale_bars.yaml").string(),
+                    ScaleBarsUserYaml(survey.bars, survey.bar_observations, sigma_px));
+  }
 }
 
 }  // namespace
@@ -264,6 +294,7 @@ SynthSummary GenerateSurvey(const SynthOptions& o, const ToolContext& context) {
   survey.settings = SettingsFor(o, survey);  // 3
   const Renderer renderer(scene.mesh, scene.albedo);
   spdlog::debug("synth: ray-casting structure built at {:.2f} s", Seconds(start));
+  LayScaleBars(o, renderer, &survey);
 
   // 4. Write into a staging folder, put in place once complete.
   // A run that fails (a full disk) removes its staging folder; a killed one's goes at the next.

@@ -28,10 +28,24 @@ void SynthOptions::Register(OptionRegistry& r) {
               "none, or flat: the cameras look through flat windows that bend the rays (Snell's "
               "law); calibration.yaml is then the usual pinhole approximation, gt/port.yaml the "
               "truth");
+  r.Add("scale-bars", &scale_bars,
+        "scale bars to lay on the scene where the survey sees them, each a dark strip with a "
+        "target at both ends (tank 0.6 m, plane 0.5 m, transect 1 m long); their truth goes to "
+        "gt/scale_bars.yaml, their ends' image observations to scale_bars.yaml (the file "
+        "benthic-sfm --scale-bars reads); 0: none")
+      .Range(0, 8);
+  r.Add("scale-bar-noise", &scale_bar_noise,
+        "standard deviation (pixels) of Gaussian noise on the scale bars' observations, like a "
+        "user's clicks; 0: the exact projections")
+      .AtLeast(0);
 }
 
 void SynthOptions::Check() const {
   if (out.empty()) throw BadInput("--out is required: the folder to write the survey into");
+  if (scale_bars > 0 && port != "none") {
+    throw BadInput("--scale-bars with --port " + port + ": the scale bars' observations are "
+                   "projected without the port's refraction; use --port none");
+  }
 }
 
 int SynthOptions::FrameCount() const {

@@ -30,6 +30,8 @@ class AlbedoMap {
   Rgb At(double x, double y) const;
   void Set(int i, int j, const Rgb& value);
   double TexelM() const { return texel_m_; }
+  double X0() const { return x0_; }  // texel (i, j) lies at (X0 + i * TexelM, Y0 + j * TexelM)
+  double Y0() const { return y0_; }
   int Nx() const { return nx_; }
   int Ny() const { return ny_; }
 

@@ -6,6 +6,9 @@
 //   2. MakeScene       the ground-truth surface, its albedo and the survey path (scene.h)
 //   3. Renderer        Embree ray casting of every left and right view with lights, water,
 //                      vignetting, noise and camera response (renderer.h)
+//   (with --scale-bars: PlaceScaleBars, PaintScaleBars, ObserveScaleBars between 2 and 3:
+//                      bars on the surface, painted into the albedo, and who sees their ends;
+//                      synth/scale_bars.h)
 //   4. WriteSurvey     images, calibration, ground truth and scene.yaml into a staging folder,
 //                      renamed to --out when complete (docs/synth-format.md)
 #include <cstdint>
@@ -27,6 +30,8 @@ struct SynthOptions {
   int samples = 2;              // samples per pixel along each axis (2: 4 per pixel)
   bool shadows = true;          // cast shadows from the rig's lights
   std::string port = "none";    // none, or flat: a flat-port housing bends the rays (gt/port.yaml)
+  int scale_bars = 0;           // scale bars laid on the scene (synth/scale_bars.h); 0: none
+  double scale_bar_noise = 0;   // standard deviation (pixels) of the noise on their observations
 
   void Register(OptionRegistry& registry);
   void Check() const;
