@@ -166,6 +166,12 @@ std::map<ImageId, std::string> ColourSources(const Project& project) {
   return paths;
 }
 
+std::set<std::string> ImageNames(const Database& db) {
+  std::set<std::string> names;
+  for (const ImageRow& image : db.ReadImages()) names.insert(image.name);
+  return names;
+}
+
 // Checks that sparse/ may be written (and replaced with --force); writes nothing.
 std::string CheckSparseFolder(const SfmOptions& o, const Project& project, bool force) {
   const std::string sparse = (fs::path(project.Dir()) / "sparse").string();
@@ -201,6 +207,7 @@ std::string SfmInputsDigest(const SfmOptions& o, const Project& project) {
   if (o.colours) {  // the images the points' colours come from
     for (const auto& [id, path] : ColourSources(project)) digest.UpdateFileStamp(path);
   }
+  if (!o.scale_bars.empty()) digest.Update("scale-bars").UpdateFile(o.scale_bars);
   return digest.Hex();
 }
 
@@ -224,8 +231,15 @@ SfmSummary RunSfm(const SfmOptions& o, const ToolContext& tool) {
     summary.input_frames = static_cast<int>(input->frames.size());
   }
   if (o.colours) CheckImagesFitTheirCameras(db, ColourSources(project));
+  std::optional<ScaleBars> bars;
+  if (!o.scale_bars.empty()) bars = ReadScaleBars(o.scale_bars, ImageNames(db));
   RecordStageRun(db, tool.run, SfmInputsDigest(o, project), [&](StageRunId) {
     if (input) models = Map(*input, o, tool, summary);
+    if (bars) {
+      summary.scale_fit = FitScaleBars(models.front(), *bars);
+      LogScaleFit(*summary.scale_fit, bars->path);
+      ScaleModel(summary.scale_fit->scale, &models.front());
+    }
     if (o.colours) {
       const std::map<ImageId, std::string> paths = ColourSources(project);
       for (Reconstruction& model : models) ColourPoints(model, paths, tool.progress);
@@ -238,11 +252,17 @@ SfmSummary RunSfm(const SfmOptions& o, const ToolContext& tool) {
     statistics["input_frames"] = summary.input_frames;
     statistics["models"] = summary.models;
     statistics["unregistered"] = summary.unregistered;
+    if (summary.scale_fit) {
+      statistics["scale_bars"] = nlohmann::json::parse(ScaleFitJson(*summary.scale_fit, bars->path));
+    }
     WriteModels(project.Dir(), models, statistics.dump(2, ' ', false, nlohmann::json::error_handler_t::replace));
     const ModelStatistics& st = summary.statistics;
     return fmt::format("{} images, {} frames of {}, {} points, mean track length {:.2f}, mean "
                        "reprojection error {:.3f} px", st.images, st.frames, summary.input_frames,
-                       st.points, st.mean_track_length, st.mean_reprojection_px);
+                       st.points, st.mean_track_length, st.mean_reprojection_px) +
+           (summary.scale_fit ? fmt::format(", scaled by {:.6f} from {} scale bar(s)",
+                                            summary.scale_fit->scale, summary.scale_fit->bars_used)
+                              : "");
   });
   return summary;
 }

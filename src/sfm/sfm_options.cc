@@ -8,6 +8,10 @@ void SfmOptions::Register(OptionRegistry& r) {
               "image its own camera (arbitrary scale); auto: the project's mode");
   r.Add("import-colmap", &import_colmap,
         "import this COLMAP sparse model folder (text or binary) into sparse/ instead of mapping");
+  r.Add("scale-bars", &scale_bars,
+        "a scale-bars file (format in docs/sfm.md; benthic-synth --scale-bars writes one): bars "
+        "of known length marked in the images; the model is scaled so that their measured "
+        "lengths agree with the true ones (points, cameras and the rig's baseline)");
   r.Add("all-models", &all_models,
         "also write the models other than the largest to sparse/models/<n>/");
   r.Add("colours", &colours,

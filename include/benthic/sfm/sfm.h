@@ -13,10 +13,13 @@
 //   4. the largest model goes to <project>/sparse/ in COLMAP's text format with benthic's rig
 //      file (model/colmap_model.h, model/rig_file.h), with its figures in sparse/statistics.json
 //      (sfm/model_statistics.h); with --all-models the others go to sparse/models/<n>/
+//      (with --scale-bars FILE, before it is written: the largest model scaled so that the
+//      bars' measured lengths agree with their true ones, sfm/scale_bars.h)
 // Or, with --import-colmap DIR: a COLMAP sparse model mapped onto the project's images
 // (sfm/import_model.h) is written to sparse/ the same way.
 // An existing sparse/ is replaced only with --force; the new one is written beside it and put
 // in place by renames, so a killed run leaves the old model or the new one.
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -26,12 +29,14 @@
 #include "benthic/sfm/correspondences.h"
 #include "benthic/sfm/incremental_mapper.h"
 #include "benthic/sfm/model_statistics.h"
+#include "benthic/sfm/scale_bars.h"
 
 namespace benthic {
 
 struct SfmOptions {
   std::string mode = "auto";    // stereo, mono, or auto: the project's mode
   std::string import_colmap;    // a COLMAP sparse model folder to import instead of mapping
+  std::string scale_bars;       // a scale-bars file (sfm/scale_bars.h) that sets the scale
   bool all_models = false;      // also write the models other than the largest
   bool colours = true;          // colour the points from the (colour-corrected) images
   CorrespondenceOptions correspondences;
@@ -44,6 +49,7 @@ struct SfmSummary {
   std::string mode;      // stereo, mono or imported
   std::string sparse_dir;
   ModelStatistics statistics;  // of the largest model
+  std::optional<ScaleFit> scale_fit;  // with --scale-bars
   int input_frames = 0;
   int models = 0;
   std::vector<std::string> unregistered;  // the left (or only) image of each frame left out
@@ -53,7 +59,8 @@ SfmSummary RunSfm(const SfmOptions& options, const ToolContext& context);
 
 // What an sfm run consumes: the mode (stereo, mono or imported), the features (core/stage_run.h's
 // FeaturesDigest), the match run that made the verified pairs and the pairs, the files of the COLMAP model it imports (path, size, modification time)
-// and, with --colours, the images the points' colours come from (core/stage_run.h).
+// and, with --colours, the images the points' colours come from (core/stage_run.h); with
+// --scale-bars, the scale-bars file's content.
 std::string SfmInputsDigest(const SfmOptions& options, const Project& project);
 
 // benthic-sfm as a tool: its name, stage, --help summary and, for --status, the digest of its
