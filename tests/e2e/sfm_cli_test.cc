@@ -16,6 +16,7 @@
 #include "benthic/eval/poses.h"
 #include "benthic/image/image.h"
 #include "benthic/model/colmap_model.h"
+#include "benthic/sfm/sfm.h"
 #include "testing/testing.h"
 
 namespace fs = std::filesystem;
@@ -46,7 +47,8 @@ Accuracy Compare(const std::string& sparse, const std::string& survey) {
   return a;
 }
 
-// One survey for the suite: 12 frames of the tank at 340 x 256, matched in both modes.
+// One survey for the suite: 12 frames of the tank at 340 x 256 with two scale bars, matched in
+// both modes.
 class SfmCli : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
@@ -55,7 +57,7 @@ class SfmCli : public ::testing::Test {
     stereo_ = *dir_ / "stereo";
     mono_ = *dir_ / "mono";
     RunOk(Quote(Tool("benthic-synth")) + " --progress none --scene tank --rig highend --scale 0.25 "
-        "--frames 12 --out " + Quote(survey_));
+        "--frames 12 --scale-bars 2 --out " + Quote(survey_));
     RunOk(InitStereo(stereo_, survey_));
     RunOk(Stage("benthic-colour", stereo_));
     RunOk(Stage("benthic-features", stereo_));
@@ -187,6 +189,44 @@ TEST_F(SfmCli, MonoModelIsNearTheTruthAfterASimilarity) {
   const std::string statistics = ReadTextFile(m + "/sparse/statistics.json");
   EXPECT_NE(statistics.find("\"mode\": \"mono\""), std::string::npos) << statistics;
   EXPECT_EQ(statistics.find("baseline"), std::string::npos) << statistics;  // no rig in mono
+}
+
+// The survey's two scale bars (benthic-synth --scale-bars 2) set a mono model's arbitrary scale
+// to metres; the file's content is one of the stage's inputs; a bad file is refused naming it
+// and the bar.
+TEST_F(SfmCli, ScaleBarsSetAMonoModelsScale) {
+  const std::string m = Copy(mono_, "m");
+  const std::string bars = survey_ + "/scale_bars.yaml";
+  const CommandResult r = RunCommand(Stage("benthic-sfm", m, "--mode mono --scale-bars " + Quote(bars)));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("scale bars: the model scaled by"), std::string::npos) << r.err;
+  const Accuracy a = Compare(m + "/sparse", survey_);
+  // Measured 1.0029 (the stereo model's camera centres give 1.0039 on this survey: its end
+  // frames are the least constrained).
+  EXPECT_NEAR(a.sim_scale, 1.0, 0.005);
+  const std::string statistics = ReadTextFile(m + "/sparse/statistics.json");
+  EXPECT_NE(statistics.find("\"bars_used\": 2"), std::string::npos) << statistics;
+  // The digest follows the file's content.
+  SfmOptions o;
+  o.mode = "mono";
+  o.scale_bars = scratch_ / "bars.yaml";
+  fs::copy_file(bars, o.scale_bars);
+  const std::string before = SfmInputsDigest(o, Project::Open(m));
+  std::string text = ReadTextFile(o.scale_bars);
+  text.replace(text.find("length_m: 0.6"), 13, "length_m: 0.7");
+  WriteTextFile(o.scale_bars, text);
+  EXPECT_NE(SfmInputsDigest(o, Project::Open(m)), before);
+  // An image that is not in the project: exit 2 naming the file and the bar; the model stays.
+  const std::string model = ReadTextFile(m + "/sparse/points3D.txt");
+  const std::size_t image = text.find("{image: ") + 8;
+  text.replace(image, text.find(',', image) - image, "left/9999.png");
+  WriteTextFile(o.scale_bars, text);
+  const CommandResult bad = RunCommand(Stage("benthic-sfm", m, "--mode mono --force --scale-bars " +
+                                             Quote(o.scale_bars)));
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("bars.yaml: bar "), std::string::npos) << bad.err;
+  EXPECT_NE(bad.err.find("left/9999.png"), std::string::npos) << bad.err;
+  EXPECT_EQ(ReadTextFile(m + "/sparse/points3D.txt"), model);
 }
 
 TEST_F(SfmCli, ExistingModelIsKeptUnlessForcedAndRunsRepeat) {
