@@ -201,8 +201,8 @@ TEST_F(SfmCli, ScaleBarsSetAMonoModelsScale) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.err.find("scale bars: the model scaled by"), std::string::npos) << r.err;
   const Accuracy a = Compare(m + "/sparse", survey_);
-  // Measured 1.0029 (the stereo model's camera centres give 1.0039 on this survey: its end
-  // frames are the least constrained).
+  // Measured 1.0029: the camera centres' scale, which the end frames, the least constrained,
+  // pull off by a few tenths of a percent (the stereo model's above is 1.0039).
   EXPECT_NEAR(a.sim_scale, 1.0, 0.005);
   const std::string statistics = ReadTextFile(m + "/sparse/statistics.json");
   EXPECT_NE(statistics.find("\"bars_used\": 2"), std::string::npos) << statistics;
