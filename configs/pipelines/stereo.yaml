@@ -10,5 +10,11 @@ match:
   overlap: 5
 sfm:
   mode: stereo
+  # the rig's right_from_left adjusted in bundle adjustment with a prior at the calibration:
+  # a real calibration is a little off (the low-cost rig's principal points by 2 px, which bias
+  # every stereo depth by 6-10 %), and the model's rig is what benthic-mvs triangulates with.
+  # benchmarks/sfm/RESULTS.md: low-cost given calibration 18.7 -> 4.4 mm after a similarity fit,
+  # high-end transect 1.29 -> 1.17 mm.
+  refine-rig: true
 mvs:
   engine: stereo

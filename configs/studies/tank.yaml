@@ -6,11 +6,13 @@
 out: study-tank
 scale: 1      # benthic-synth's --scale for every synthetic survey (0.5: within the hour)
 frames: 0     # stereo pairs per survey; 0: benthic-synth's default (80 x scale, at most 80)
+# Two 0.6 m scale bars lie on the board in every survey (benthic-synth --scale-bars), as survey
+# teams lay them; only the "scale bars" systems use them.
 surveys:
   - name: low-cost
-    synth: {scene: tank, rig: lowcost, water: pure, seed: 7}
+    synth: {scene: tank, rig: lowcost, water: pure, seed: 7, scale-bars: 2}
   - name: high-end
-    synth: {scene: tank, rig: highend, water: pure, seed: 7}
+    synth: {scene: tank, rig: highend, water: pure, seed: 7, scale-bars: 2}
 systems:
   - name: stereo
     pipeline: ../pipelines/stereo.yaml
@@ -22,6 +24,11 @@ systems:
   - name: stereo, true calibration
     pipeline: ../pipelines/stereo.yaml
     calibration: true
+  # The given calibration, with the bars' known length setting the model's scale
+  # (benthic-sfm --scale-bars): the baseline's 1 % no longer sets it.
+  - name: stereo, scale bars
+    pipeline: ../pipelines/stereo.yaml
+    scale-bars: true
   - name: COLMAP mono     # COLMAP's features, matches and mapper, then benthic's dense stages
     peer: colmap
     pipeline: ../pipelines/mono.yaml

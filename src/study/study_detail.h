@@ -12,6 +12,7 @@ namespace benthic::study_detail {
 // A survey's files, made by benthic-synth or the user's own.
 struct SurveyFiles {
   std::string left, right, calibration, true_calibration, gt;
+  std::string scale_bars;  // "" when the survey has none
   std::string error;  // why the survey could not be made ("" when it was)
 };
 
@@ -21,11 +22,11 @@ SurveyFiles PrepareSurvey(const Study& study, const StudySurvey& survey,
                           const ToolContext& context);
 
 // The row's config file, <out>/configs/<slug>.yaml: the system's pipeline with the study's
-// evaluation settings in its eval section (and `sfm_import`, when given, as sfm's
-// import-colmap); rewritten only when its bytes change, so that an unchanged row stays up to
-// date.
+// evaluation settings in its eval section (and in its sfm section `sfm_import`, when given, as
+// import-colmap, and `scale_bars` as scale-bars); rewritten only when its bytes change, so that
+// an unchanged row stays up to date.
 std::string WriteRowConfig(const Study& study, const StudySystem& system, const std::string& slug,
-                           const std::string& sfm_import = "");
+                           const std::string& sfm_import = "", const std::string& scale_bars = "");
 
 // A row of benthic's pipeline (run/run.h) in its own project, <out>/runs/<slug>/.
 StudyRow RunPipelineRow(const Study& study, const StudySystem& system, const SurveyFiles& survey,

@@ -76,13 +76,14 @@ StudySurvey ReadSurvey(const std::string& path, const YAML::Node& node) {
     else if (key == "calibration") s.calibration = Resolve(path, value);
     else if (key == "true-calibration") s.true_calibration = Resolve(path, value);
     else if (key == "gt") s.gt = Resolve(path, value);
+    else if (key == "scale-bars") s.scale_bars = Resolve(path, value);
     else {
       throw BadInput(At(path, item.first) + ": unknown key '" + key + "' in a survey (name, "
-                     "synth, left, right, calibration, true-calibration, gt)");
+                     "synth, left, right, calibration, true-calibration, gt, scale-bars)");
     }
   }
   if (s.name.empty()) throw BadInput(At(path, node) + ": a survey needs a 'name'");
-  const bool own = !s.left.empty() || !s.right.empty() || !s.gt.empty();
+  const bool own = !s.left.empty() || !s.right.empty() || !s.gt.empty() || !s.scale_bars.empty();
   if (s.IsSynthetic() && own) {
     throw BadInput(At(path, node) + ": survey " + s.name + " is both benthic-synth's ('synth') "
                    "and the user's own (left, right, gt): give one or the other");
@@ -109,9 +110,12 @@ StudySystem ReadSystem(const std::string& path, const YAML::Node& node) {
       OneOf(path, item.second, key, s.calibration = value, {"given", "true"});
     } else if (key == "scale") {
       OneOf(path, item.second, key, s.scale = value, {"fixed", "free"});
+    } else if (key == "scale-bars") {
+      OneOf(path, item.second, key, value, {"true", "false"});
+      s.scale_bars = value == "true";
     } else {
       throw BadInput(At(path, item.first) + ": unknown key '" + key + "' in a system (name, "
-                     "peer, pipeline, images, calibration, scale)");
+                     "peer, pipeline, images, calibration, scale, scale-bars)");
     }
   }
   if (s.name.empty()) throw BadInput(At(path, node) + ": a system needs a 'name'");
@@ -120,6 +124,10 @@ StudySystem ReadSystem(const std::string& path, const YAML::Node& node) {
                    " does not exist");
   }
   if (!s.peer.empty()) s.images = "left";  // the peers reconstruct the left camera's images
+  if (!s.peer.empty() && s.scale_bars) {
+    throw BadInput(At(path, node) + ": system " + s.name + ": 'scale-bars' is for benthic's "
+                   "systems (benthic-sfm --scale-bars), not a peer's");
+  }
   return s;
 }
 

@@ -44,8 +44,11 @@ std::vector<std::string> SynthArguments(const Study& study, const StudySurvey& s
 
 SurveyFiles FilesOf(const std::string& dir) {
   const fs::path d(dir);
-  return {(d / "left").string(), (d / "right").string(), (d / "calibration.yaml").string(),
-          (d / "gt" / "true_calibration.yaml").string(), (d / "gt" / "mesh.ply").string(), ""};
+  SurveyFiles f{(d / "left").string(), (d / "right").string(), (d / "calibration.yaml").string(),
+                (d / "gt" / "true_calibration.yaml").string(), (d / "gt" / "mesh.ply").string(),
+                "", ""};
+  if (fs::is_regular_file(d / "scale_bars.yaml")) f.scale_bars = (d / "scale_bars.yaml").string();
+  return f;
 }
 
 }  // namespace
@@ -54,7 +57,7 @@ SurveyFiles PrepareSurvey(const Study& study, const StudySurvey& survey,
                           const ToolContext& context) {
   if (!survey.IsSynthetic()) {
     SurveyFiles own{survey.left, survey.right, survey.calibration, survey.true_calibration,
-                    survey.gt, ""};
+                    survey.gt, survey.scale_bars, ""};
     for (const std::string* path : {&own.left, &own.calibration, &own.gt}) {
       if (!fs::exists(*path)) own.error = *path + " does not exist";
     }
@@ -80,16 +83,17 @@ SurveyFiles PrepareSurvey(const Study& study, const StudySurvey& survey,
   const StageResult r = RunStage("synth-" + slug, ExecutableDir() + "/benthic-synth", run,
                                  study.out, context.progress);
   if (r.exit_code != 0) {
+    files.scale_bars.clear();
     files.error = "benthic-synth failed (exit " + std::to_string(r.exit_code) + "): " +
                   r.last_error + "; its log is " + r.log_path;
     return files;
   }
   WriteIfChanged(key_path, key);
-  return files;
+  return FilesOf(dir);  // the scale bars, when it drew them
 }
 
 std::string WriteRowConfig(const Study& study, const StudySystem& system, const std::string& slug,
-                           const std::string& sfm_import) {
+                           const std::string& sfm_import, const std::string& scale_bars) {
   YAML::Node config(YAML::NodeType::Map);
   if (!system.pipeline.empty()) {
     try {
@@ -108,6 +112,9 @@ std::string WriteRowConfig(const Study& study, const StudySystem& system, const 
   eval["thresholds"] = e.thresholds;
   eval["heatmap-view"] = "gt";
   if (!sfm_import.empty()) config["sfm"]["import-colmap"] = sfm_import;
+  if (!scale_bars.empty()) {  // benthic-sfm opens it from its own working folder
+    config["sfm"]["scale-bars"] = fs::absolute(scale_bars).lexically_normal().string();
+  }
   YAML::Emitter out;
   out << config;
   const std::string path = (fs::path(study.out) / "configs" / (slug + ".yaml")).string();
@@ -178,10 +185,17 @@ StudyRow RunPipelineRow(const Study& study, const StudySystem& system, const Sur
       return row;
     }
   }
+  if (system.scale_bars && survey.scale_bars.empty()) {
+    row.outcome = "not run";
+    row.reason = "the survey has no scale bars (benthic-synth's scale-bars option, or the "
+                 "survey's scale-bars file)";
+    return row;
+  }
   run.calibration = {system.calibration == "true" ? survey.true_calibration : survey.calibration};
   run.gt = survey.gt;
   run.until = study.evaluation.until;
-  const std::string config = WriteRowConfig(study, system, slug);
+  const std::string config =
+      WriteRowConfig(study, system, slug, "", system.scale_bars ? survey.scale_bars : "");
   const ProjectLock lock(row.project, "benthic-run study", true, kRunLockFileName);
   row.outcome = "up to date";
   if (RunRowPipeline(run, row.project, config, row, context)) {

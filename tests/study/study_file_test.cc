@@ -20,14 +20,16 @@ TEST(StudyFile, ThePresetHoldsBothRigsAndEverySystem) {
   EXPECT_EQ(study.surveys[0].name, "low-cost");
   EXPECT_TRUE(study.surveys[0].IsSynthetic());
   EXPECT_EQ(study.surveys[1].synth[1], std::make_pair(std::string("rig"), std::string("highend")));
-  ASSERT_EQ(study.systems.size(), 5u);
+  ASSERT_EQ(study.systems.size(), 6u);
   EXPECT_EQ(study.systems[0].EvalScale(), "fixed");  // stereo: metric
   EXPECT_EQ(study.systems[1].EvalScale(), "free");   // mono: the scale is fitted
   EXPECT_EQ(study.systems[2].calibration, "true");
-  EXPECT_EQ(study.systems[3].peer, "colmap");
-  EXPECT_EQ(study.systems[3].images, "left");
-  EXPECT_EQ(study.systems[3].EvalScale(), "free");
-  EXPECT_EQ(study.systems[4].peer, "openmvs");
+  EXPECT_TRUE(study.systems[3].scale_bars);
+  EXPECT_FALSE(study.systems[0].scale_bars);
+  EXPECT_EQ(study.systems[4].peer, "colmap");
+  EXPECT_EQ(study.systems[4].images, "left");
+  EXPECT_EQ(study.systems[4].EvalScale(), "free");
+  EXPECT_EQ(study.systems[5].peer, "openmvs");
   // Pipelines resolve against the study file's folder.
   EXPECT_EQ(study.systems[0].pipeline,
             std::string(BENTHIC_SOURCE_DIR) + "/configs/pipelines/stereo.yaml");
@@ -84,6 +86,9 @@ TEST(StudyFile, BadFilesAreNamedWithTheirLine) {
       {surveys + systems + "evaluation:\n  clip: far\n", "'clip' must be a number"},
       {surveys + systems + "scale: 9\n", "'scale' must be in (0, 4]"},
       {surveys + "systems:\n  - images: left\n", "a system needs a 'name'"},
+      {surveys + "systems:\n  - name: x\n    peer: colmap\n    scale-bars: true\n",
+       "'scale-bars' is for benthic's systems"},
+      {surveys + "systems:\n  - name: x\n    scale-bars: yes please\n", "'scale-bars' is 'yes please'"},
   };
   for (const Case& c : cases) {
     SCOPED_TRACE(c.text);

@@ -31,6 +31,7 @@ struct StudySurvey {
   // user's own survey, which gives the files below (paths resolved against the study file).
   std::vector<std::pair<std::string, std::string>> synth;
   std::string left, right, calibration, true_calibration, gt;
+  std::string scale_bars;  // the user's scale-bar file (benthic-sfm --scale-bars), optional
   bool IsSynthetic() const { return !synth.empty(); }
 };
 
@@ -42,6 +43,7 @@ struct StudySystem {
   std::string calibration = "given";  // given (calibration.yaml) or true (the true one)
   std::string scale;                  // eval's scale: fixed or free; "" = fixed for stereo
                                       // images, free for left
+  bool scale_bars = false;            // benthic-sfm gets the survey's scale bars
   std::string EvalScale() const;
 };
 
