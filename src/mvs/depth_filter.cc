@@ -15,16 +15,19 @@ enum class Verdict { kKeep, kContradicted, kUnsupported };
 
 Verdict Judge(const Eigen::Vector3d& world, const std::vector<NeighbourMap>& neighbours,
               const DepthFilterOptions& o) {
-  int support = 0, contradict = 0, judged = 0;
+  // `inside`: the neighbours whose image the point falls in, whether or not their map has a
+  // depth there. Only a point in none of them is unseen: one that a neighbour looks at but
+  // found no depth for (a faint floor, a dark corner) is unsupported, not unseen.
+  int support = 0, contradict = 0, inside = 0;
   for (const auto& [view, map] : neighbours) {
     const Eigen::Vector3d p = view->cam_from_world * world;
     if (p.z() <= 0) continue;
     const Camera& c = view->camera;
     const double u = c.Fx() * p.x() / p.z() + c.Cx(), v = c.Fy() * p.y() / p.z() + c.Cy();
     if (!(u >= 0 && v >= 0 && u < map->width && v < map->height)) continue;
+    ++inside;
     const float d = map->depth[static_cast<std::size_t>(v) * map->width + static_cast<std::size_t>(u)];
     if (!std::isfinite(d)) continue;
-    ++judged;
     if (std::abs(d - p.z()) <= o.depth_tolerance * p.z()) {
       ++support;
     } else if (d > p.z() * (1 + o.depth_tolerance)) {
@@ -32,7 +35,7 @@ Verdict Judge(const Eigen::Vector3d& world, const std::vector<NeighbourMap>& nei
     }
   }
   if (contradict > support) return Verdict::kContradicted;
-  if (support >= o.min_consistent || (judged == 0 && o.keep_unseen)) return Verdict::kKeep;
+  if (support >= o.min_consistent || (inside == 0 && o.keep_unseen)) return Verdict::kKeep;
   return Verdict::kUnsupported;
 }
 

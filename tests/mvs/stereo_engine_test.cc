@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <limits>
 #include <cmath>
 #include <vector>
 
@@ -115,6 +116,23 @@ TEST(DepthFilter, RemovesWhatTheNeighboursSeeThrough) {
   const DepthFilterCounts strict = FilterDepthMap(again, a, {{&b, &mb}}, o);
   EXPECT_GT(strict.unsupported, 0u);
   EXPECT_EQ(strict.contradicted, 0u);
+}
+
+// A depth that falls in a neighbour's image where that neighbour found no depth (a faint
+// floor) is unsupported, not unseen: keep_unseen keeps only what falls in no neighbour's image.
+TEST(DepthFilter, AHoleInTheNeighbourIsNoLicence) {
+  const DenseView a = View(0, -1, true), b = View(0.05, -1, true);
+  DepthMap ma, mb;
+  Render(a, &ma);
+  Render(b, &mb);
+  for (float& d : mb.depth) d = std::numeric_limits<float>::quiet_NaN();  // b matched nothing
+  const std::size_t valid = static_cast<std::size_t>(
+      std::count_if(ma.depth.begin(), ma.depth.end(), [](float d) { return std::isfinite(d); }));
+  const DepthFilterCounts counts = FilterDepthMap(ma, a, {{&b, &mb}}, DepthFilterOptions{});
+  EXPECT_GT(counts.unsupported, valid / 2);  // all but the strip outside b's image
+  EXPECT_TRUE(std::isnan(ma.depth[50 * kW + 160]));
+  EXPECT_GT(counts.after, 0u);  // the strip b does not see at all stays
+  EXPECT_LT(counts.after, valid / 4);
 }
 
 TEST(Fusion, MergesTheViewsOfOnePlanePoint) {
