@@ -15,7 +15,8 @@ int main(int argc, char** argv) {
       "figures/ (each row's error heatmap from one view on one colour scale, and every row's "
       "histogram on one plot), index.html and study.json into the study's folder. A peer that "
       "is not installed is a row marked 'not run' with the reason. A second run reuses every "
-      "result whose inputs did not change. Exit 1 when a row failed, 2 for a bad study file.\n"
+      "result whose inputs did not change. Exit 2 for a bad study file (nothing runs) or when a "
+      "row failed on bad input (a stage's exit 2), 1 when a row failed otherwise.\n"
       "  benthic-run study configs/studies/tank.yaml [--scale 0.5] [--frames N] [--out DIR] "
       "[--force]"};
   info.uses_project = false;
@@ -23,11 +24,15 @@ int main(int argc, char** argv) {
   const int tool_code = benthic::RunTool(argc, argv, info, options, [&](benthic::ToolContext& context) {
     const benthic::Study study = benthic::ReadStudy(options.file.front(), options);
     const std::vector<benthic::StudyRow> rows = benthic::RunStudy(study, context);
-    benthic::WriteStudyOutputs(study, rows);
     std::size_t failed = 0;
-    for (const benthic::StudyRow& r : rows) failed += r.outcome == "failed" ? 1 : 0;
-    spdlog::info("study: {} of {} rows failed; the study is in {}", failed, rows.size(), study.out);
-    code = failed > 0 ? benthic::kExitFailure : 0;
+    bool bad_input = false;
+    for (const benthic::StudyRow& r : rows) {
+      failed += r.outcome == "failed" ? 1 : 0;
+      bad_input = bad_input || r.bad_input;
+    }
+    spdlog::info("study: {} of {} rows failed; the study is in {}", failed, rows.size(),
+                 study.out);
+    code = bad_input ? benthic::kExitBadInput : failed > 0 ? benthic::kExitFailure : 0;
   });
   return tool_code != 0 ? tool_code : code;
 }

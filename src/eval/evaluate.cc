@@ -272,9 +272,6 @@ VisibleGtResult VisibleFigures(const EvalOptions& o, const Inputs& in, const Mea
   return v;
 }
 
-// Every report is made in memory first, then written; metrics.json, which marks --out as
-// holding a run, comes last, so that a run that fails leaves no metrics.json to block a rerun
-// (and no folder it made).
 // The ground truth's x-y bounds, where --heatmap-view gt puts the heatmap.
 std::optional<Eigen::AlignedBox2d> HeatmapFootprint(const EvalOptions& o, const Model& gt) {
   if (o.heatmap_view != "gt") return std::nullopt;
@@ -283,6 +280,9 @@ std::optional<Eigen::AlignedBox2d> HeatmapFootprint(const EvalOptions& o, const 
   return box;
 }
 
+// Every report is made in memory first, then written; metrics.json, which marks --out as
+// holding a run, comes last, so that a run that fails leaves no metrics.json to block a rerun
+// (and no folder it made).
 void WriteReports(const EvalOptions& o, const EvalResult& result, const Model& aligned,
                   const Model& gt, const Measured& m) {
   const fs::path out(o.out);

@@ -55,13 +55,17 @@ struct Canvas {
 };
 
 // Maps world x, y to pixel coordinates (x right, y down = world -y).
+// Only the map's own pixels are drawn: x in [0, x_end), y in [y_begin, y_end) (a model larger
+// than the footprint stays off the colour bar and the margins).
 struct View {
   Eigen::Vector2d min;
   double pixels_per_metre = 1;
   int height = 0;
+  int x_end = 0, y_begin = 0, y_end = 0;
   Eigen::Vector2d Pixel(const Eigen::Vector3d& p) const {
     return {(p.x() - min.x()) * pixels_per_metre, height - (p.y() - min.y()) * pixels_per_metre};
   }
+  bool Inside(int x, int y) const { return x >= 0 && x < x_end && y >= y_begin && y < y_end; }
 };
 
 Eigen::Vector3f Shade(const Eigen::Vector3f& colour, const Eigen::Vector3d& normal) {
@@ -83,9 +87,9 @@ void DrawTriangle(Canvas& canvas, std::vector<float>& depth, const View& view, c
   const double area = (pb - pa).x() * (pc - pa).y() - (pb - pa).y() * (pc - pa).x();
   if (std::abs(area) < 1e-12) return;
   const int x0 = std::max(0, static_cast<int>(std::floor(std::min({pa.x(), pb.x(), pc.x()}))));
-  const int x1 = std::min(canvas.raster.width - 1, static_cast<int>(std::ceil(std::max({pa.x(), pb.x(), pc.x()}))));
-  const int y0 = std::max(0, static_cast<int>(std::floor(std::min({pa.y(), pb.y(), pc.y()}))));
-  const int y1 = std::min(canvas.raster.height - 1, static_cast<int>(std::ceil(std::max({pa.y(), pb.y(), pc.y()}))));
+  const int x1 = std::min(view.x_end - 1, static_cast<int>(std::ceil(std::max({pa.x(), pb.x(), pc.x()}))));
+  const int y0 = std::max(view.y_begin, static_cast<int>(std::floor(std::min({pa.y(), pb.y(), pc.y()}))));
+  const int y1 = std::min(view.y_end - 1, static_cast<int>(std::ceil(std::max({pa.y(), pb.y(), pc.y()}))));
   for (int y = y0; y <= y1; ++y) {
     for (int x = x0; x <= x1; ++x) {
       const Eigen::Vector2d p(x + 0.5, y + 0.5);
@@ -115,7 +119,7 @@ void DrawPoints(Canvas& canvas, std::vector<float>& depth, const View& view, con
     for (int dy = -radius; dy <= radius; ++dy) {
       for (int dx = -radius; dx <= radius; ++dx) {
         const int x = static_cast<int>(p.x()) + dx, y = static_cast<int>(p.y()) + dy;
-        if (x < 0 || y < 0 || x >= canvas.raster.width || y >= canvas.raster.height) continue;
+        if (!view.Inside(x, y)) continue;
         float& stored = depth[static_cast<std::size_t>(y) * canvas.raster.width + x];
         if (m.vertices[i].z() <= stored) continue;
         stored = static_cast<float>(m.vertices[i].z());
@@ -164,12 +168,15 @@ Raster RenderHeatmap(const Model& aligned_model, const std::vector<double>& vert
   view.min = lo;
   view.pixels_per_metre = (size - 1) / extent.maxCoeff();
   const int map_width = static_cast<int>(std::ceil(extent.x() * view.pixels_per_metre)) + 1;
-  view.height = static_cast<int>(std::ceil(extent.y() * view.pixels_per_metre)) + 1;
+  const int map_height = static_cast<int>(std::ceil(extent.y() * view.pixels_per_metre)) + 1;
   Canvas canvas;
   canvas.raster.width = map_width + kBarPanel;
-  canvas.raster.height = std::max(view.height, 240);
+  canvas.raster.height = std::max(map_height, 240);
   canvas.raster.rgb.assign(static_cast<std::size_t>(canvas.raster.width) * canvas.raster.height * 3, 255);
-  view.height = canvas.raster.height - (canvas.raster.height - view.height) / 2;  // centred
+  view.height = canvas.raster.height - (canvas.raster.height - map_height) / 2;  // centred
+  view.x_end = map_width;
+  view.y_begin = view.height - map_height;
+  view.y_end = view.height;
   std::vector<float> depth(static_cast<std::size_t>(canvas.raster.width) * canvas.raster.height,
                            -std::numeric_limits<float>::infinity());
   if (aligned_model.IsMesh()) {

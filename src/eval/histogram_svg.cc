@@ -171,22 +171,30 @@ namespace {
 constexpr const char* kSeriesColours[] = {"#0072b2", "#d55e00", "#009e73", "#cc79a7",
                                           "#e69f00", "#56b4e9", "#000000", "#f0e442"};
 
-void WriteSeries(std::ostringstream& svg, const Plot& p, const HistogramSeries& s, int index) {
-  const char* colour = kSeriesColours[index % std::size(kSeriesColours)];
-  svg << "<polyline fill=\"none\" stroke=\"" << colour << "\" stroke-width=\"2\" points=\"";
+// Series after the palette's eight are dashed, then dotted, so that no two look alike.
+constexpr const char* kSeriesDashes[] = {"", "6,3", "2,2"};
+
+void WriteSeries(std::ostringstream& svg, const Plot& p, const HistogramSeries& s, int index,
+                 int count) {
+  const std::size_t colours = std::size(kSeriesColours);
+  const char* colour = kSeriesColours[index % colours];
+  const char* dash = kSeriesDashes[(index / colours) % std::size(kSeriesDashes)];
+  const std::string dashes = *dash ? std::string(" stroke-dasharray=\"") + dash + "\"" : "";
+  svg << "<polyline fill=\"none\" stroke=\"" << colour << "\" stroke-width=\"2\"" << dashes
+      << " points=\"";
   for (int b = 0; b < p.bins; ++b) {  // a step per bin, from its left edge to its right
     svg << p.X(b * p.clip / p.bins) << "," << p.Y(s.percent[b]) << " "
         << p.X((b + 1) * p.clip / p.bins) << "," << p.Y(s.percent[b]) << " ";
   }
   svg << "\"/>\n";
   const double x = kLeft + (p.bins + kGap) * p.bar;  // the share at or above the clip
-  const double width = p.bar / static_cast<double>(std::size(kSeriesColours));
-  svg << "<rect x=\"" << x + index % std::size(kSeriesColours) * width << "\" y=\""
+  const double width = p.bar / std::max(1, count);  // side by side, one slot per series
+  svg << "<rect x=\"" << x + index * width << "\" y=\""
       << p.Y(s.percent[p.bins]) << "\" width=\"" << width << "\" height=\""
       << p.Y(0) - p.Y(s.percent[p.bins]) << "\" fill=\"" << colour << "\"/>\n";
   svg << "<line x1=\"" << kWidth - kRight - 230 << "\" x2=\"" << kWidth - kRight - 208
       << "\" y1=\"" << kTop + 10 + 18 * index << "\" y2=\"" << kTop + 10 + 18 * index
-      << "\" stroke=\"" << colour << "\" stroke-width=\"3\"/>\n<text x=\""
+      << "\" stroke=\"" << colour << "\" stroke-width=\"3\"" << dashes << "/>\n<text x=\""
       << kWidth - kRight - 202 << "\" y=\"" << kTop + 14 + 18 * index << "\">" << Escape(s.label)
       << "</text>\n";
 }
@@ -215,7 +223,7 @@ std::string HistogramsSvg(const std::vector<HistogramSeries>& series, double cli
   WriteFrame(svg, plot, title);
   WriteTicks(svg, plot);
   for (std::size_t i = 0; i < series.size(); ++i) {
-    WriteSeries(svg, plot, series[i], static_cast<int>(i));
+    WriteSeries(svg, plot, series[i], static_cast<int>(i), static_cast<int>(series.size()));
   }
   svg << "</svg>\n";
   return svg.str();

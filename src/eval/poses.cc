@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <regex>
 
+#include "benthic/core/logging.h"
 #include "benthic/eval/statistics.h"
 #include "benthic/model/poses_file.h"
 
@@ -32,6 +33,10 @@ std::vector<PosePair> MatchPoses(const std::vector<NamedPose>& model,
     const std::string name = lower(p.name);
     return name.find("left") != std::string::npos || name.find("right") != std::string::npos;
   });
+  if (one_camera && right_from_left && !model.empty()) {
+    spdlog::warn("eval: no model image's name says left or right (e.g. {}): every one is taken "
+                 "as the left camera's", model.front().name);
+  }
   std::vector<PosePair> pairs;
   for (const NamedPose& pose : model) {
     const std::string name = lower(pose.name);

@@ -76,7 +76,8 @@ void MvsOptions::Register(OptionRegistry& r) {
       .Above(0)
       .Below(1);
   r.Add("keep-unseen", &filter.keep_unseen,
-        "keep depths no neighbouring map sees (the ends of a survey) without the check");
+        "keep depths that fall in no neighbouring view's image (the ends of a survey) without "
+        "the check");
   r.Add("max-depth", &filter.max_depth, "drop depths beyond this (metres; 0: no limit)").AtLeast(0);
   r.Add("median-radius", &filter.median_radius,
         "median filter of the kept depths (radius in pixels; 0: off)")

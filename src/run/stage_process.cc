@@ -8,7 +8,6 @@
 #include <fstream>
 
 #include "benthic/core/logging.h"
-#include "benthic/run/process.h"
 
 namespace benthic {
 namespace fs = std::filesystem;

@@ -5,6 +5,7 @@
 #include "benthic/core/error.h"
 #include "benthic/core/logging.h"
 #include "benthic/core/progress.h"
+#include "benthic/core/project_lock.h"
 #include "study_detail.h"
 
 namespace benthic {
@@ -46,12 +47,19 @@ StudyRow RunRow(const Study& study, const StudySystem& system, const SurveyFiles
 
 std::vector<StudyRow> RunStudy(const Study& study, const ToolContext& context) {
   CheckRowFolders(study);
+  CheckSurveyOptions(study);
+  const ProjectLock lock(study.out, "benthic-run study", /*create=*/true);
   fs::create_directories(fs::path(study.out) / "logs");
   std::vector<StudyRow> rows;
   Progress progress(context.progress, "study", "rows",
                     study.surveys.size() * study.systems.size());
   for (const StudySurvey& survey : study.surveys) {
-    const SurveyFiles files = PrepareSurvey(study, survey, context);
+    SurveyFiles files;
+    try {
+      files = PrepareSurvey(study, survey, context);
+    } catch (const std::exception& e) {  // its rows fail; the next survey goes on
+      files.error = e.what();
+    }
     std::vector<StudyRow> survey_rows;
     for (const StudySystem& system : study.systems) {
       StudyRow row;
@@ -66,7 +74,11 @@ std::vector<StudyRow> RunStudy(const Study& study, const ToolContext& context) {
       } else {
         try {
           row = RunRow(study, system, files, survey_rows, row, context);
-        } catch (const std::exception& e) {  // this row's inputs: the next row goes on
+        } catch (const BadInput& e) {  // this row's inputs: the next row goes on
+          row.outcome = "failed";
+          row.reason = e.what();
+          row.bad_input = true;
+        } catch (const std::exception& e) {
           row.outcome = "failed";
           row.reason = e.what();
         }
@@ -74,6 +86,9 @@ std::vector<StudyRow> RunStudy(const Study& study, const ToolContext& context) {
       if (row.outcome == "failed") spdlog::error("study: {} failed: {}", row.name, row.reason);
       if (row.outcome == "not run") spdlog::warn("study: {} not run: {}", row.name, row.reason);
       survey_rows.push_back(row);
+      std::vector<StudyRow> so_far = rows;
+      so_far.insert(so_far.end(), survey_rows.begin(), survey_rows.end());
+      WriteStudyOutputs(study, so_far);
       progress.Advance();
     }
     rows.insert(rows.end(), survey_rows.begin(), survey_rows.end());

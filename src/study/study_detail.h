@@ -16,6 +16,10 @@ struct SurveyFiles {
   std::string error;  // why the survey could not be made ("" when it was)
 };
 
+// BadInput naming the study file and the survey when benthic-synth refuses a synthetic
+// survey's options (asked with --dump-config, which renders nothing).
+void CheckSurveyOptions(const Study& study);
+
 // A synthetic survey rendered into <out>/surveys/<slug>/ unless the one there was rendered
 // with the same options (its key in <out>/surveys/<slug>.key); the user's own as given.
 SurveyFiles PrepareSurvey(const Study& study, const StudySurvey& survey,

@@ -83,15 +83,22 @@ StudySurvey ReadSurvey(const std::string& path, const YAML::Node& node) {
     }
   }
   if (s.name.empty()) throw BadInput(At(path, node) + ": a survey needs a 'name'");
-  const bool own = !s.left.empty() || !s.right.empty() || !s.gt.empty() || !s.scale_bars.empty();
+  const bool own = !s.left.empty() || !s.right.empty() || !s.gt.empty() ||
+                   !s.scale_bars.empty() || !s.calibration.empty() || !s.true_calibration.empty();
   if (s.IsSynthetic() && own) {
     throw BadInput(At(path, node) + ": survey " + s.name + " is both benthic-synth's ('synth') "
-                   "and the user's own (left, right, gt): give one or the other");
+                   "and the user's own (left, right, calibration, gt, ...): give one or the other");
   }
   if (!s.IsSynthetic() && (s.left.empty() || s.gt.empty() || s.calibration.empty())) {
     throw BadInput(At(path, node) + ": survey " + s.name + " needs 'synth' (benthic-synth's "
                    "options), or 'left' (and 'right' for stereo systems), 'calibration' and "
                    "'gt' (the ground-truth mesh)");
+  }
+  for (const std::string* file : {&s.left, &s.right, &s.calibration, &s.true_calibration, &s.gt,
+                                   &s.scale_bars}) {
+    if (!file->empty() && !fs::exists(*file)) {
+      throw BadInput(At(path, node) + ": survey " + s.name + ": " + *file + " does not exist");
+    }
   }
   return s;
 }

@@ -67,8 +67,9 @@ StudyRow RunOpenMvsRow(const Study& study, const StudySystem&, const SurveyFiles
                  "worked";
     return row;
   }
-  const fs::path work = fs::path(study.out) / "peers" / Slug(row.name);
-  const fs::path dense = fs::path(colmap_row.project) / "dense";
+  // Absolute: OpenMVS reads a relative path against its working folder (-w), not ours.
+  const fs::path work = fs::absolute(fs::path(study.out) / "peers" / Slug(row.name));
+  const fs::path dense = fs::absolute(fs::path(colmap_row.project) / "dense");
   const std::string log = (work / "openmvs.log").string();
   const std::string threads = std::to_string(context.common.threads);
   const std::vector<std::vector<std::string>> commands = {
@@ -90,6 +91,7 @@ StudyRow RunOpenMvsRow(const Study& study, const StudySystem&, const SurveyFiles
   for (const char* file : {"sparse/cameras.txt", "sparse/images.txt", "sparse/points3D.txt"}) {
     key.UpdateFileStamp((dense / file).string());
   }
+  key.UpdateFileStamp(survey.gt);
   const std::string key_path = (work / "openmvs.key").string();
   row.metrics = (work / "eval" / "metrics.json").string();
   row.heatmap = (work / "eval" / "heatmap.png").string();

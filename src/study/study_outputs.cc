@@ -53,24 +53,22 @@ std::vector<HistogramSeries> Histograms(const std::vector<StudyRow>& rows) {
   return series;
 }
 
-nlohmann::json RowJson(const StudyRow& row, const std::string& figure) {
+nlohmann::json RowJson(const StudyRow& row, const TableEntry& entry, const std::string& figure) {
   nlohmann::json j = {{"name", row.name},       {"survey", row.survey},
                       {"system", row.system},   {"outcome", row.outcome},
-                      {"reason", row.reason},   {"seconds", row.seconds},
+                      {"reason", row.reason},   {"bad_input", row.bad_input},   {"seconds", row.seconds},
                       {"project", row.project}, {"metrics", row.metrics},
                       {"figure", figure}};
-  if (!row.metrics.empty() && fs::is_regular_file(row.metrics)) {
-    const nlohmann::json m = nlohmann::json::parse(ReadText(row.metrics), nullptr, false);
-    if (m.is_object()) {
-      j["mean_m"] = m["model_to_gt"]["mean"];
-      j["std_m"] = m["model_to_gt"]["std"];
-      j["scale"] = m["alignment"]["gt_from_model"]["scale"];
-    }
+  if (!entry.values.empty()) {  // the table's figures: Mean, Std Dev, ..., Scale
+    j["mean_m"] = entry.values[0];
+    j["std_m"] = entry.values[1];
+    j["scale"] = entry.values.back();
   }
   return j;
 }
 
 std::string StudyJson(const Study& study, const std::vector<StudyRow>& rows,
+                      const std::vector<TableEntry>& entries,
                       const std::vector<std::string>& figures) {
   nlohmann::json surveys = nlohmann::json::array();
   for (const StudySurvey& s : study.surveys) {
@@ -85,7 +83,9 @@ std::string StudyJson(const Study& study, const std::vector<StudyRow>& rows,
                        {"scale", s.EvalScale()}});
   }
   nlohmann::json out_rows = nlohmann::json::array();
-  for (std::size_t i = 0; i < rows.size(); ++i) out_rows.push_back(RowJson(rows[i], figures[i]));
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    out_rows.push_back(RowJson(rows[i], entries[i], figures[i]));
+  }
   const StudyEvaluation& e = study.evaluation;
   nlohmann::json peers = nlohmann::json::object();
   const bool colmap_row = std::any_of(study.systems.begin(), study.systems.end(),
@@ -126,7 +126,7 @@ void WriteStudyOutputs(const Study& study, const std::vector<StudyRow>& rows) {
                               "distance of each row's model to the ground truth");
     WriteIfChanged((out / "figures" / "histogram.svg").string(), histogram);
   }
-  WriteIfChanged((out / "study.json").string(), StudyJson(study, rows, figures));
+  WriteIfChanged((out / "study.json").string(), StudyJson(study, rows, entries, figures));
   WriteIfChanged((out / "index.html").string(),
                  study_detail::StudyPage(study, rows, table, figures, histogram));
   spdlog::info("study: {} rows; the table is {}, the page {}", rows.size(),

@@ -36,8 +36,9 @@ std::string Settings(const Study& study) {
   }
   for (const StudySystem& s : study.systems) {
     rows.push_back({"system " + s.name,
-                    (s.peer.empty() ? "benthic, " + fs::path(s.pipeline).filename().string()
-                                    : s.peer) +
+                    (!s.peer.empty()        ? s.peer
+                     : s.pipeline.empty() ? std::string("benthic, the stages' defaults")
+                                          : "benthic, " + fs::path(s.pipeline).filename().string()) +
                         ", images " + s.images + ", calibration " + s.calibration + ", scale " +
                         s.EvalScale()});
   }
@@ -81,7 +82,8 @@ std::string StudyPage(const Study& study, const std::vector<StudyRow>& rows,
   html += "<section id=\"table\"><h2>The table</h2>\n" + MarkdownTable(table_markdown) +
           "<p>Mean, Std Dev and the rest: the distances from each row's model to the ground-truth "
           "mesh after alignment (ICP; a free scale for the rows marked free), metres. Scale: the "
-          "fitted scale (1 when held).</p>\n" + Details("The published table (the tank study)",
+          "model's scale against the truth (ICP's fitted one for a free row; for a held row, the "
+          "scale of a similarity from its camera centres to the true ones).</p>\n" + Details("The published table (the tank study)",
                                                       MarkdownTable(kPublished)) +
           "</section>\n";
   html += "<section id=\"histogram\"><h2>Error distributions</h2>\n" +

@@ -7,6 +7,7 @@
 #include <fstream>
 
 #include "benthic/core/database.h"
+#include "benthic/core/digest.h"
 #include "benthic/core/error.h"
 #include "benthic/core/logging.h"
 #include "benthic/core/project_lock.h"
@@ -31,11 +32,14 @@ ProgramResult RunLogged(const std::vector<std::string>& argv, const std::string&
     log << line << "\n";
     if (line.empty()) return;
     last_line = line;
-    if (line.find("rror") != std::string::npos) result.last_error = line;
+    if (line.find("error") != std::string::npos || line.find("ERROR") != std::string::npos) {
+      result.last_error = line;
+    }
   };
   const ProcessResult p = RunProcess(argv, keep, keep);
   result.exit_code = p.started ? p.exit_code : 127;
   if (!p.started) result.last_error = argv.front() + " could not be executed";
+  if (result.exit_code > 128) result.last_error = "killed by signal " + std::to_string(result.exit_code - 128);
   if (result.last_error.empty()) result.last_error = last_line;
   log << "== exit " << result.exit_code << "\n" << std::flush;
   return result;
@@ -96,7 +100,11 @@ ColmapPlan PlanColmap(const std::string& colmap, const std::string& project,
       {colmap, "mapper", "--database_path", database, "--image_path", root, "--image_list_path",
        list_path, "--output_path", (fs::path(work) / "models").string(), "--Mapper.num_threads",
        n}};
-  plan.key = ColmapVersion(colmap) + "\n" + list;
+  // The images' stamps too: a survey rendered again (another seed, another water) keeps its
+  // names, and COLMAP's model of the old images must not be reused on the new ones.
+  Digest images;
+  for (const ImageRow& image : db.ReadImages()) images.UpdateFileStamp((fs::path(root) / image.name).string());
+  plan.key = ColmapVersion(colmap) + "\n" + list + images.Hex() + "\n";
   for (const auto& c : plan.commands) {
     for (const std::string& a : c) plan.key += a + " ";
     plan.key += "\n";

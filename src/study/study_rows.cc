@@ -53,6 +53,24 @@ SurveyFiles FilesOf(const std::string& dir) {
 
 }  // namespace
 
+void CheckSurveyOptions(const Study& study) {
+  for (const StudySurvey& survey : study.surveys) {
+    if (!survey.IsSynthetic()) continue;
+    std::vector<std::string> argv = {ExecutableDir() + "/benthic-synth"};
+    const std::vector<std::string> args =
+        SynthArguments(study, survey, (fs::path(study.out) / "surveys" / Slug(survey.name)).string());
+    argv.insert(argv.end(), args.begin(), args.end());
+    argv.insert(argv.end(), {"--force", "--dump-config"});
+    std::string error;
+    const ProcessResult r = RunProcess(argv, [](const std::string&) {},
+                                       [&](const std::string& line) { if (!line.empty()) error = line; });
+    if (!r.started || r.exit_code != 0) {
+      throw BadInput(study.path + ": survey " + survey.name + ": benthic-synth refuses its "
+                     "options: " + (r.started ? error : argv.front() + " could not be executed"));
+    }
+  }
+}
+
 SurveyFiles PrepareSurvey(const Study& study, const StudySurvey& survey,
                           const ToolContext& context) {
   if (!survey.IsSynthetic()) {
@@ -76,6 +94,7 @@ SurveyFiles PrepareSurvey(const Study& study, const StudySurvey& survey,
     return files;
   }
   spdlog::info("study: rendering survey {} into {}", survey.name, dir);
+  fs::remove(key_path);  // a render that dies half-way is never taken for the one before
   fs::create_directories(fs::path(study.out) / "logs");
   std::vector<std::string> run = args;
   run.insert(run.end(), {"--force", "--progress", "jsonl", "--log-level", context.common.log_level});
@@ -112,7 +131,7 @@ std::string WriteRowConfig(const Study& study, const StudySystem& system, const 
   eval["thresholds"] = e.thresholds;
   eval["heatmap-view"] = "gt";
   if (!sfm_import.empty()) config["sfm"]["import-colmap"] = sfm_import;
-  if (!scale_bars.empty()) {  // benthic-sfm opens it from its own working folder
+  if (!scale_bars.empty()) {  // absolute: the config may be read from another folder
     config["sfm"]["scale-bars"] = fs::absolute(scale_bars).lexically_normal().string();
   }
   YAML::Emitter out;
@@ -143,6 +162,7 @@ bool RunRowPipeline(RunOptions run, const std::string& project, const std::strin
   }
   if (!summary.ok) {
     row.outcome = "failed";
+    row.bad_input = summary.exit_code == kExitBadInput;
     return false;
   }
   if (ran) row.outcome = "ok";

@@ -285,6 +285,13 @@ TEST(Report, HeatmapOverAFootprintLargerThanTheModel) {
   const int middle = r.height / 2;
   EXPECT_GT(pixel(50, middle).z(), 100);  // blue: the model, over the footprint's left half
   EXPECT_EQ(pixel(150, middle), Eigen::Vector3i(255, 255, 255));  // the right half is empty
+  // A model larger than the footprint stays in the map: the gap before the colour bar is white.
+  const Eigen::AlignedBox2d small(Eigen::Vector2d(0, 0), Eigen::Vector2d(0.25, 0.25));
+  const Raster clipped = RenderHeatmap(m, errors, 0.12, 200, small);
+  for (int y = 0; y < clipped.height; ++y) {
+    const std::uint8_t* p = &clipped.rgb[3 * (static_cast<std::size_t>(y) * clipped.width + 205)];
+    ASSERT_EQ(Eigen::Vector3i(p[0], p[1], p[2]), Eigen::Vector3i(255, 255, 255)) << y;
+  }
   // Without a footprint the model fills the map.
   const Raster own = RenderHeatmap(m, errors, 0.12, 200);
   EXPECT_GT(own.rgb[3 * (static_cast<std::size_t>(own.height / 2) * own.width + 150) + 2], 100);

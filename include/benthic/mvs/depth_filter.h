@@ -7,8 +7,9 @@
 // contradicts it when its depth there is farther than the point by more than that, since it
 // then saw through where the point is (a point behind the neighbour's surface is only hidden
 // from it, which says nothing). A pixel stays when no more neighbours contradict it than
-// support it, and at least `min_consistent` support it; a pixel no neighbour sees at all (the
-// ends of a survey) stays when `keep_unseen`.
+// support it, and at least `min_consistent` support it; a pixel that falls in no neighbour's
+// image (the ends of a survey) stays when `keep_unseen`; one that falls in a neighbour's image
+// where that map has no depth is unsupported.
 #include <cstddef>
 #include <utility>
 #include <vector>
@@ -22,7 +23,7 @@ namespace benthic {
 struct DepthFilterOptions {
   int min_consistent = 1;         // neighbour maps that must agree with a pixel (0: none)
   double depth_tolerance = 0.005;  // relative depth difference of agreeing maps
-  bool keep_unseen = true;        // keep pixels no neighbour map sees
+  bool keep_unseen = true;        // keep pixels that fall in no neighbour's image
   double max_depth = 0;           // metres; deeper pixels are dropped (0: no limit)
   int median_radius = 0;          // median filter radius over the kept depths (0: off)
 };

@@ -27,8 +27,6 @@ ProcessResult RunProcess(const std::vector<std::string>& argv, const LineHandler
 // The folder this executable is in (its siblings are the stages it runs).
 std::string ExecutableDir();
 
-
-
 struct StageResult {
   int exit_code = 0;
   double seconds = 0;

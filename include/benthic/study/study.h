@@ -88,14 +88,18 @@ struct StudyRow {
   std::string project;  // the row's project folder ("" for a peer that has none)
   std::string outcome;  // ok, up to date, failed, not run
   std::string reason;   // why it failed or was not run
+  bool bad_input = false;  // it failed on bad input (a stage's exit 2, a file it could not use)
   double seconds = 0;
   std::string metrics;  // its benthic-eval metrics.json, when it was measured
   std::string heatmap;  // and heatmap.png
 };
 
 // Runs every row in turn (going on past a row that fails) and returns them in table order
-// (survey by survey, the systems in the file's order). `context` carries the common options;
-// its project is ignored.
+// (survey by survey, the systems in the file's order), writing the outputs
+// (WriteStudyOutputs) after each row, so that a study stopped part-way has the table so far.
+// Holds the study folder's lock (core/project_lock.h) throughout. Before any row runs,
+// BadInput when benthic-synth refuses a survey's options or two rows would share a folder.
+// `context` carries the common options; its project is ignored.
 std::vector<StudyRow> RunStudy(const Study& study, const ToolContext& context);
 
 // Writes table.md, table.csv, figures/, index.html and study.json into the study's folder,
