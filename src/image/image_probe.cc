@@ -26,6 +26,17 @@ std::string LastError(const OIIO::ImageInput* in) {
 
 double GigaBytes(double bytes) { return bytes / (1024.0 * 1024 * 1024); }
 
+// The EXIF focal length tags of a header (docs/init.md: the default camera).
+void ReadFocalLengthTags(const OIIO::ImageSpec& spec, ImageInfo& info) {
+  info.focal_length_mm = spec.get_float_attribute("Exif:FocalLength", 0);
+  info.focal_length_35mm = spec.get_float_attribute("Exif:FocalLengthIn35mmFilm", 0);
+  const double resolution = spec.get_float_attribute("Exif:FocalPlaneXResolution", 0);
+  const int unit = spec.get_int_attribute("Exif:FocalPlaneResolutionUnit", 2);
+  const double unit_mm = unit == 3 ? 10.0 : unit == 4 ? 1.0 : 25.4;  // 2 (or unknown): inch
+  info.focal_plane_px_per_mm = resolution > 0 ? resolution / unit_mm : 0;
+  info.exif_width = spec.get_int_attribute("Exif:PixelXDimension", 0);
+}
+
 }  // namespace
 
 void CheckDecodable(const std::string& path, long long width, long long height, int channels,
@@ -71,6 +82,7 @@ ImageInfo ProbeImage(const std::string& path, VerifyLevel level) {
                    std::to_string(info.width) + "x" + std::to_string(info.height) + ")");
   }
   CheckDecodable(path, info.width, info.height, info.channels, sizeof(float));  // ReadImage's
+  ReadFocalLengthTags(spec, info);
   if (level == VerifyLevel::kFull) {
     std::vector<unsigned char> pixels(static_cast<std::size_t>(spec.width) * spec.height *
                                       spec.nchannels);

@@ -12,6 +12,7 @@
 #include "benthic/core/progress.h"
 #include "benthic/core/project.h"
 #include "benthic/image/image_probe.h"
+#include "benthic/init/default_camera.h"
 #include "benthic/init/image_list.h"
 #include "benthic/init/init.h"
 #include "benthic/init/pairing.h"
@@ -79,20 +80,23 @@ void CheckSizes(const std::vector<InputImage>& images, const std::vector<Camera>
   }
 }
 
-// A mono project without a calibration: one camera per image size, with COLMAP's initial
-// guess for the focal length (1.2 x the larger side) marked as not a prior.
-std::vector<Camera> GuessMonoCameras(std::vector<InputImage>& images) {
-  std::vector<Camera> cameras;
+// A mono project without a calibration: one camera per image size and guessed focal length
+// (init/default_camera.h: EXIF's when the header gives one, else 1.2 x the larger side).
+std::vector<GuessedCamera> GuessMonoCameras(std::vector<InputImage>& images) {
+  std::vector<GuessedCamera> cameras;
   for (auto& image : images) {
-    auto it = std::find_if(cameras.begin(), cameras.end(), [&](const Camera& c) {
-      return c.width == image.info.width && c.height == image.info.height;
+    const GuessedCamera guess = GuessCamera(image.info);
+    auto it = std::find_if(cameras.begin(), cameras.end(), [&](const GuessedCamera& c) {
+      return c.camera.width == guess.camera.width && c.camera.height == guess.camera.height &&
+             c.camera.params == guess.camera.params;
     });
     if (it == cameras.end()) {
-      const double f = 1.2 * std::max(image.info.width, image.info.height);
-      Eigen::Matrix3d K;
-      K << f, 0, image.info.width / 2.0 - kColmapPixelOffset, 0, f,
-          image.info.height / 2.0 - kColmapPixelOffset, 0, 0, 1;
-      cameras.push_back(CameraFromOpenCv(K, {}, image.info.width, image.info.height));
+      spdlog::info("no calibration: camera {} ({}x{}) guessed with f = {:.1f} px ({}), the "
+                   "principal point at the centre and no distortion; benthic-sfm refines it",
+                   cameras.size() + 1, guess.camera.width, guess.camera.height,
+                   guess.camera.Fx(), guess.source == IntrinsicsSource::kExif
+                                          ? "from EXIF" : "1.2 x the larger side");
+      cameras.push_back(guess);
       it = cameras.end() - 1;
     }
     image.camera = static_cast<int>(it - cameras.begin());
@@ -204,6 +208,7 @@ Survey ListAndPair(const InitOptions& options) {
 // Step 3: the cameras of the calibration (none for a mono survey without one) and the rig.
 struct Cameras {
   std::vector<Camera> cameras;
+  std::vector<IntrinsicsSource> sources;  // where each camera's intrinsics came from
   std::optional<StereoRig> rig;
 };
 
@@ -225,6 +230,7 @@ Cameras ReadCameras(const InitOptions& options, const InputImage& first, const s
     } else {
       result.cameras = {ReadCameraCalibration(options.calibration, size)};
     }
+    result.sources.assign(result.cameras.size(), IntrinsicsSource::kCalibration);
   }
   return result;
 }
@@ -243,10 +249,12 @@ void WriteProject(const InitOptions& options, const ToolContext& context, const 
   db.SetMeta("mode", summary.mode);
   db.SetMeta("image_root", summary.image_root);
   std::vector<CameraId> camera_ids;
-  for (const auto& camera : calibration.cameras) {
-    CameraRow row = ToCameraRow(camera);
-    row.prior_focal_length = stereo || !options.calibration.empty();
+  for (std::size_t c = 0; c < calibration.cameras.size(); ++c) {
+    // COLMAP's meaning: 1 when the focal length comes from a calibration or EXIF, 0 for its guess.
+    CameraRow row = ToCameraRow(calibration.cameras[c]);
+    row.prior_focal_length = calibration.sources[c] != IntrinsicsSource::kDefault;
     camera_ids.push_back(db.AddCamera(row));
+    db.SetMeta(IntrinsicsMetaKey(camera_ids.back()), IntrinsicsSourceName(calibration.sources[c]));
   }
   RigId rig_id;
   if (const auto& rig = calibration.rig) {
@@ -307,7 +315,10 @@ InitSummary CreateProject(const InitOptions& options, const ToolContext& context
   ProbeImages(survey.images, options.verify == "full" ? VerifyLevel::kFull : VerifyLevel::kHeader,
               context.progress);
   if (calibration.cameras.empty()) {
-    calibration.cameras = GuessMonoCameras(survey.images);
+    for (const GuessedCamera& guess : GuessMonoCameras(survey.images)) {
+      calibration.cameras.push_back(guess.camera);
+      calibration.sources.push_back(guess.source);
+    }
   } else {
     CheckSizes(survey.images, calibration.cameras,
                options.calibration.empty() ? "" : options.calibration.front());

@@ -9,7 +9,8 @@ void InitOptions::Register(OptionRegistry& r) {
   r.Add("images", &images, "the images of a mono project (instead of --left/--right)");
   r.Add("calibration", &calibration,
         "OpenCV YAML/XML calibration file(s): K1/M1 D1 K2/M2 D2 R T and the image size "
-        "(mono: K D and the image size, optional)");
+        "(mono: K D and the image size, optional: without one the camera is guessed, from EXIF or "
+        "as f = 1.2 x the larger side, and benthic-sfm calibrates it)");
   r.AddChoice("translation-unit", &translation_unit, {"m", "cm", "mm", "in"},
               "unit of T in the calibration file (in: inches, a chessboard measured in inches)");
   r.Add("pair-regex", &pair_regex,
@@ -34,7 +35,10 @@ void InitOptions::Check() const {
                    " is missing: a stereo project needs both --left and --right");
   }
   if (stereo && calibration.empty()) {
-    throw BadInput("--calibration is required for a stereo project: the stereo calibration file");
+    throw BadInput("--calibration is required for a stereo project (--left/--right): without "
+                   "one the baseline, which gives a stereo model its metric scale, is unknown; "
+                   "give the stereo calibration file, or make a mono project from one camera's "
+                   "images (--images), whose camera benthic-sfm calibrates itself");
   }
 }
 

@@ -174,6 +174,8 @@ TEST_F(InitCli, MonoProjectWithAndWithoutCalibration) {
     ASSERT_EQ(cameras.size(), 1u);
     EXPECT_DOUBLE_EQ(cameras[0].params[0], 1.2 * 64);  // COLMAP's initial guess
     EXPECT_FALSE(cameras[0].prior_focal_length);
+    // benthic's own record of the guess, which benthic-sfm self-calibrates
+    EXPECT_EQ(db.Meta("intrinsics." + std::to_string(cameras[0].camera_id.value)), "default");
     const auto frames = db.ReadFrames();
     ASSERT_EQ(frames.size(), 4u);
     EXPECT_FALSE(frames[0].right_image_id.Valid());
@@ -184,6 +186,8 @@ TEST_F(InitCli, MonoProjectWithAndWithoutCalibration) {
   Database db = Database::Open(DatabasePathOf(project_));
   EXPECT_DOUBLE_EQ(db.ReadCameras()[0].params[0], 50.0);
   EXPECT_TRUE(db.ReadCameras()[0].prior_focal_length);
+  EXPECT_EQ(db.Meta("intrinsics." + std::to_string(db.ReadCameras()[0].camera_id.value)),
+            "calibration");
 }
 
 TEST_F(InitCli, ConfigFileAndFlagsShareKeys) {
@@ -393,6 +397,11 @@ TEST_F(InitCli, ProjectThatCannotBeWritten) {
 TEST_F(InitCli, BadUsage) {
   const std::string init = Quote(Tool("benthic-init"));
   EXPECT_EQ(RunCommand(init + " --project p --left a").exit_code, 2);
+  // Stereo without a calibration: the baseline (the scale) is unknown; mono is the way.
+  const CommandResult uncalibrated = RunCommand(init + " --project p --left a --right b");
+  EXPECT_EQ(uncalibrated.exit_code, 2);
+  EXPECT_NE(uncalibrated.err.find("--calibration is required"), std::string::npos);
+  EXPECT_NE(uncalibrated.err.find("--images"), std::string::npos) << uncalibrated.err;
   EXPECT_EQ(RunCommand(init + " --project p --images a --left b --right c").exit_code, 2);
   EXPECT_EQ(RunCommand(init + " --no-such-flag").exit_code, 2);
   const CommandResult missing = RunCommand(init + " --left a --right b --calibration c");

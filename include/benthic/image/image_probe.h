@@ -16,6 +16,13 @@ struct ImageInfo {
   int channels = 0;
   std::string format;     // OpenImageIO's format name: "jpeg", "png", "tiff", ...
   int bits_per_sample = 0;
+  // The EXIF focal length tags, 0 when the header has none (benthic-init's default camera).
+  double focal_length_mm = 0;        // Exif:FocalLength, the lens's focal length in mm
+  double focal_length_35mm = 0;      // Exif:FocalLengthIn35mmFilm, the 35 mm equivalent in mm
+  double focal_plane_px_per_mm = 0;  // Exif:FocalPlaneXResolution in pixels per mm (its unit,
+                                     // Exif:FocalPlaneResolutionUnit, converted: inch, cm, mm)
+  int exif_width = 0;                // Exif:PixelXDimension: the width the focal plane's
+                                     // resolution refers to (0: the image's)
 };
 
 enum class VerifyLevel {
