@@ -1,13 +1,15 @@
 // The accuracy of a sparse model's cameras against benthic-synth's ground truth, as one row of
 // benchmarks/sfm/RESULTS.md:
 //
-//   bench_sfm SPARSE_DIR SURVEY_DIR [--per-camera]
+//   bench_sfm SPARSE_DIR SURVEY_DIR [--per-camera | --mono]
 //
 // prints "registered | trajectory m | rigid RMSE mm | % of trajectory | similarity RMSE mm |
 // similarity scale": the cameras (left and right images) matched to gt/poses.txt by name, the
 // camera-centre RMSE after a rigid fit (scale 1) and after a similarity fit, and the length of
 // the true left-camera path. --per-camera also prints, on stderr, each camera's centre error
-// after the similarity fit (mm), in frame order: where along the survey the error is.
+// after the similarity fit (mm), in frame order: where along the survey the error is. --mono
+// takes every image of the model as a left camera (a mono project made from left/ alone names
+// its images without the folder).
 #include <algorithm>
 #include <cstdio>
 #include <exception>
@@ -21,16 +23,20 @@
 
 int main(int argc, char** argv) {
   const bool per_camera = argc == 4 && std::string(argv[3]) == "--per-camera";
-  if (argc != 3 && !per_camera) {
-    std::fprintf(stderr, "usage: bench_sfm SPARSE_DIR SURVEY_DIR [--per-camera]\n");
+  const bool mono = argc == 4 && std::string(argv[3]) == "--mono";
+  if (argc != 3 && !per_camera && !mono) {
+    std::fprintf(stderr, "usage: bench_sfm SPARSE_DIR SURVEY_DIR [--per-camera | --mono]\n");
     return 2;
   }
   try {
     const std::string sparse = argv[1], survey = argv[2];
     const auto truth = benthic::ReadGroundTruthPoses(survey + "/gt/poses.txt");
     const auto rig = benthic::ReadStereoCalibration({survey + "/gt/true_calibration.yaml"}, "m");
-    const auto pairs = benthic::MatchPoses(benthic::ReadColmapImages(sparse + "/images.txt"),
-                                           truth, rig.right_from_left);
+    auto images = benthic::ReadColmapImages(sparse + "/images.txt");
+    if (mono) {
+      for (auto& image : images) image.name = "left/" + image.name;
+    }
+    const auto pairs = benthic::MatchPoses(images, truth, rig.right_from_left);
     double length = 0;
     for (auto it = truth.begin(); std::next(it) != truth.end(); ++it) {
       length += (benthic::CameraCentre(std::next(it)->second) - benthic::CameraCentre(it->second)).norm();

@@ -254,7 +254,7 @@ void WriteProject(const InitOptions& options, const ToolContext& context, const 
     CameraRow row = ToCameraRow(calibration.cameras[c]);
     row.prior_focal_length = calibration.sources[c] != IntrinsicsSource::kDefault;
     camera_ids.push_back(db.AddCamera(row));
-    db.SetMeta(IntrinsicsMetaKey(camera_ids.back()), IntrinsicsSourceName(calibration.sources[c]));
+    SetIntrinsicsSource(db, camera_ids.back(), calibration.sources[c]);
   }
   RigId rig_id;
   if (const auto& rig = calibration.rig) {

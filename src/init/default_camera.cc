@@ -11,19 +11,6 @@ constexpr double kDefaultFocalFactor = 1.2;         // COLMAP's guess: 1.2 x the
 
 }  // namespace
 
-const char* IntrinsicsSourceName(IntrinsicsSource source) {
-  switch (source) {
-    case IntrinsicsSource::kCalibration: return "calibration";
-    case IntrinsicsSource::kExif: return "exif";
-    case IntrinsicsSource::kDefault: return "default";
-  }
-  return "default";
-}
-
-std::string IntrinsicsMetaKey(CameraId camera) {
-  return "intrinsics." + std::to_string(camera.value);
-}
-
 double ExifFocalLengthPx(const ImageInfo& info) {
   double f = 0;
   if (info.focal_length_mm > 0 && info.focal_plane_px_per_mm > 0) {

@@ -9,6 +9,8 @@
 namespace benthic {
 namespace {
 
+constexpr double kMinResidualSigmaPx = 0.1;  // the floor of the residuals' deviation (covariance)
+
 class Problem {
  public:
   Problem(MapState& state, const BundleOptions& options) : state_(state), options_(options) {
@@ -27,6 +29,10 @@ class Problem {
     const double weight = options_.scale_sigma_px > 0
                               ? 1 / std::max(1.0, state_.KeypointScale(e) / options_.scale_sigma_px)
                               : 1.0;
+    if (options_.self_calibrated.count(state_.Input().images.at(image).camera_id)) {
+      AddSelfCalibrated(image, slot, rig, observed, weight, point);
+      return;
+    }
     // Held blocks enter as constants of the residual where they can: automatic differentiation
     // carries a derivative for every number of every block, held or not.
     if (!options_.refine_intrinsics && (!options_.refine_rig || slot.sensor == 0)) {
@@ -82,7 +88,39 @@ class Problem {
       }
     }
     for (const CameraId c : cameras_) SetIntrinsics(c);
+    for (auto& [c, block] : free_) SetSelfCalibrated(c, block);
     for (const RigId r : rigs_) SetRig(r);
+  }
+
+  // The self-calibrated cameras' parameters back into the state.
+  void StoreSelfCalibrated() {
+    for (const auto& [c, block] : free_) SetFromSelfCalibrationBlock(block, state_.intrinsics.at(c));
+  }
+
+  // The self-calibrated parameters' standard deviations (BundleReport::self_calibration_std).
+  void Covariances(BundleReport& report) {
+    ceres::Problem::EvaluateOptions plain;
+    plain.apply_loss_function = false;
+    double cost = 0;
+    problem_->Evaluate(plain, &cost, nullptr, nullptr, nullptr);
+    const double dof = std::max(1, problem_->NumResiduals() - problem_->NumParameters());
+    // The residuals' variance, at least (0.1 px)^2: keypoints are never located better, and on
+    // noise-free input a weak constraint would otherwise look like a strong one.
+    const double variance = std::max(kMinResidualSigmaPx * kMinResidualSigmaPx, 2 * cost / dof);
+    for (auto& [c, block] : free_) {
+      ceres::Covariance::Options o;
+      o.algorithm_type = ceres::SPARSE_QR;
+      o.num_threads = std::max(1, options_.threads);
+      ceres::Covariance covariance(o);
+      const std::vector<std::pair<const double*, const double*>> blocks{{block.data(), block.data()}};
+      if (!covariance.Compute(blocks, problem_.get())) continue;
+      double matrix[kSelfCalibrationSize * kSelfCalibrationSize];
+      if (!covariance.GetCovarianceBlock(block.data(), block.data(), matrix)) continue;
+      std::array<double, kSelfCalibrationSize>& sigma = report.self_calibration_std[c];
+      for (int i = 0; i < kSelfCalibrationSize; ++i) {
+        sigma[i] = std::sqrt(std::max(0.0, matrix[i * kSelfCalibrationSize + i] * variance));
+      }
+    }
   }
 
   BundleReport Solve(int variable_frames) {
@@ -128,6 +166,50 @@ class Problem {
       held.insert(f);
     }
     return held;
+  }
+
+  // An observation of a self-calibrated camera: its free parameters are a block of their own.
+  void AddSelfCalibrated(ImageId image, const ImageSlot& slot, Rigid3d& rig,
+                         const Eigen::Vector2d& observed, double weight, MapPoint& point) {
+    const CameraId c = state_.Input().images.at(image).camera_id;
+    const std::array<double, kIntrinsicsSize>& k = state_.intrinsics.at(c);
+    auto [entry, added] = free_.try_emplace(c);
+    if (added) entry->second = SelfCalibrationBlock(k);
+    double* free = entry->second.data();
+    if (slot.sensor == 0 || !options_.refine_rig) {
+      const Rigid3d sensor = state_.SensorFromRig(image);
+      problem_->AddResidualBlock(
+          new ceres::AutoDiffCostFunction<SelfCalibratedReprojection, 2, kSelfCalibrationSize, 4,
+                                          3, 3>(new SelfCalibratedReprojection(
+              k, sensor.rotation, sensor.translation, observed, weight)),
+          loss_.get(), free, rig.rotation.coeffs().data(), rig.translation.data(),
+          point.xyz.data());
+    } else {
+      const RigId rig_id = state_.Input().frames.at(slot.frame_id).rig_id;
+      Rigid3d& sensor = state_.right_from_left.at(rig_id);
+      problem_->AddResidualBlock(
+          new ceres::AutoDiffCostFunction<SelfCalibratedRigReprojection, 2, kSelfCalibrationSize,
+                                          4, 3, 4, 3, 3>(
+              new SelfCalibratedRigReprojection(k, observed, weight)),
+          loss_.get(), free, sensor.rotation.coeffs().data(), sensor.translation.data(),
+          rig.rotation.coeffs().data(), rig.translation.data(), point.xyz.data());
+      rigs_.insert(rig_id);
+    }
+    frames_.insert(slot.frame_id);
+    ++residuals_;
+  }
+
+  // The focal length moves; the principal point and k1, k2 as the options say (k1, k2 only in a
+  // model that has them).
+  void SetSelfCalibrated(CameraId c, std::array<double, kSelfCalibrationSize>& block) {
+    std::vector<int> fixed;
+    if (!options_.self_principal_point) fixed.insert(fixed.end(), {kCx, kCy});
+    if (!options_.self_distortion || state_.Input().cameras.at(c).params.size() < 8) {
+      fixed.insert(fixed.end(), {kK1, kK2});
+    }
+    if (!fixed.empty()) {
+      problem_->SetManifold(block.data(), new ceres::SubsetManifold(kSelfCalibrationSize, fixed));
+    }
   }
 
   void SetIntrinsics(CameraId c) {
@@ -183,6 +265,7 @@ class Problem {
   std::unique_ptr<ceres::LossFunction> loss_;
   std::set<FrameId> frames_;
   std::set<CameraId> cameras_;
+  std::map<CameraId, std::array<double, kSelfCalibrationSize>> free_;  // self-calibrated
   std::set<RigId> rigs_;
   int residuals_ = 0;
 };
@@ -207,6 +290,8 @@ BundleReport BundleAdjust(MapState& state, const std::set<FrameId>& variable,
   if (points == 0) return {};
   problem.SetVariables(variable);
   BundleReport report = problem.Solve(static_cast<int>(variable.size()));
+  problem.StoreSelfCalibrated();
+  if (options.covariance) problem.Covariances(report);
   report.points = points;
   return report;
 }

@@ -2,6 +2,7 @@
 
 #include "benthic/camera/rig.h"
 #include "benthic/core/error.h"
+#include "benthic/core/intrinsics_source.h"
 
 namespace benthic {
 namespace {
@@ -87,6 +88,7 @@ SfmInput ReadSfmInput(const Database& db, bool stereo, const CorrespondenceOptio
   input.stereo = stereo;
   for (const CameraRow& row : db.ReadCameras()) {
     input.cameras.emplace(row.camera_id, FromCameraRow(row, db.Path()));
+    if (IntrinsicsAreGuessed(db, row)) input.guessed.insert(row.camera_id);
   }
   for (const ImageRow& row : db.ReadImages()) {
     const auto keypoints = db.ReadKeypoints(row.image_id);

@@ -18,4 +18,19 @@ void SetFromIntrinsicsBlock(const std::array<double, kIntrinsicsSize>& block, Ca
   std::copy(block.begin(), block.begin() + camera.params.size(), camera.params.begin());
 }
 
+std::array<double, kSelfCalibrationSize> SelfCalibrationBlock(
+    const std::array<double, kIntrinsicsSize>& k) {
+  return {k[0], k[2], k[3], k[4], k[5]};
+}
+
+void SetFromSelfCalibrationBlock(const std::array<double, kSelfCalibrationSize>& block,
+                                 std::array<double, kIntrinsicsSize>& k) {
+  k[1] = block[kFocal] * (k[1] / k[0]);
+  k[0] = block[kFocal];
+  k[2] = block[kCx];
+  k[3] = block[kCy];
+  k[4] = block[kK1];
+  k[5] = block[kK2];
+}
+
 }  // namespace benthic

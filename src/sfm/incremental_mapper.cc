@@ -203,9 +203,10 @@ class Mapper {
       : input_(input), tracks_(tracks), o_(o), sink_(sink) {}
 
   // One model grown from the free frames; nullopt when no start is possible.
-  std::optional<Reconstruction> Grow(std::set<FrameId>& free, double* best_angle_deg) {
+  std::optional<MapperModel> Grow(std::set<FrameId>& free, double* best_angle_deg) {
     MapState state(input_, tracks_);
     times_ = {};
+    stage_ = {};
     const bool started = input_.stereo ? StartStereo(state, free, o_)
                                        : StartMono(state, free, o_, best_angle_deg);
     if (!started) return std::nullopt;
@@ -247,7 +248,7 @@ class Mapper {
                   times_.local, mean(times_.local_iterations, times_.local_count), times_.global,
                   times_.global_count, mean(times_.global_iterations, times_.global_count));
     for (const auto& [f, pose] : state.rig_from_world) free.erase(f);
-    return ToReconstruction(state);
+    return MapperModel{ToReconstruction(state), {}, ReportIntrinsics(state, o_)};
   }
 
  private:
@@ -279,16 +280,29 @@ class Mapper {
     for (std::size_t i = 0; i < ranked.size() && static_cast<int>(i) < o_.local_frames; ++i) {
       variable.insert(ranked[i].second);
     }
-    const BundleReport r = BundleAdjust(state, variable, Bundle(o_.interim_tolerance));
+    const BundleReport r = BundleAdjust(state, variable, Bundle(state, o_.interim_tolerance));
     times_.local_iterations += r.iterations;
     ++times_.local_count;
     FilterPoints(state, o_.triangulation, variable);
   }
 
-  // The bundle adjustment options, ending at `tolerance`.
-  BundleOptions Bundle(double tolerance) const {
+  // The bundle adjustment options, ending at `tolerance`, with the guessed cameras'
+  // parameters that move at this point of the model's growth (logged when they change).
+  BundleOptions Bundle(const MapState& state, double tolerance) {
     BundleOptions bundle = o_.bundle;
     bundle.function_tolerance = tolerance;
+    SetSelfCalibrationStage(state, o_, bundle);
+    if (!bundle.self_calibrated.empty() && !stage_.focal) {
+      spdlog::info("sfm: self-calibration: the focal length of {} guessed camera(s) moves from "
+                   "now on ({} frames)", bundle.self_calibrated.size(), state.rig_from_world.size());
+    }
+    if (!bundle.self_calibrated.empty() && bundle.self_distortion && !stage_.distortion) {
+      spdlog::info("sfm: self-calibration: k1, k2{} move from now on ({} points)",
+                   bundle.self_principal_point ? " and the principal point" : "",
+                   state.NumPoints());
+    }
+    stage_.focal = stage_.focal || !bundle.self_calibrated.empty();
+    stage_.distortion = stage_.distortion || (stage_.focal && bundle.self_distortion);
     return bundle;
   }
 
@@ -298,7 +312,7 @@ class Mapper {
     StepTimer timer(times_.global);
     std::set<FrameId> all;
     for (const auto& [f, pose] : state.rig_from_world) all.insert(f);
-    const BundleReport r = BundleAdjust(state, all, Bundle(tolerance));
+    const BundleReport r = BundleAdjust(state, all, Bundle(state, tolerance));
     times_.global_iterations += r.iterations;
     ++times_.global_count;
     const int removed = FilterPoints(state, o_.triangulation);
@@ -315,6 +329,9 @@ class Mapper {
   const MapperOptions& o_;
   ProgressSink& sink_;
   StepTimes times_;
+  struct {
+    bool focal = false, distortion = false;  // self-calibration's stages reached (logged)
+  } stage_;
 };
 
 }  // namespace
@@ -324,13 +341,14 @@ std::vector<MapperModel> RunMapper(const SfmInput& input, const Tracks& tracks,
   std::set<FrameId> free;
   for (const auto& [id, frame] : input.frames) free.insert(id);
   Mapper mapper(input, tracks, options, progress);
-  std::vector<Reconstruction> models;
+  std::vector<MapperModel> models;
   double best_angle_deg = 0;
   std::size_t largest_dropped = 0;
   for (int m = 0; m < options.max_models && free.size() >= 1; ++m) {
-    std::optional<Reconstruction> model = mapper.Grow(free, &best_angle_deg);
+    std::optional<MapperModel> model = mapper.Grow(free, &best_angle_deg);
     if (!model) break;
-    const std::size_t frames = input.stereo ? model->frames.size() : model->images.size();
+    const std::size_t frames =
+        input.stereo ? model->model.frames.size() : model->model.images.size();
     if (static_cast<int>(frames) >= options.min_model_frames) {
       models.push_back(std::move(*model));
     } else {
@@ -356,17 +374,14 @@ std::vector<MapperModel> RunMapper(const SfmInput& input, const Tracks& tracks,
                    "matches to another frame (see benthic-match's counts)");
   }
   std::stable_sort(models.begin(), models.end(), [](const auto& a, const auto& b) {
-    return a.images.size() > b.images.size();
+    return a.model.images.size() > b.model.images.size();
   });
-  std::vector<MapperModel> result;
-  for (Reconstruction& model : models) {
-    MapperModel m{std::move(model), {}};
+  for (MapperModel& m : models) {
     for (const auto& [id, frame] : input.frames) {
       if (!m.model.images.count(frame.sensors[0].image_id)) m.unregistered.push_back(id);
     }
-    result.push_back(std::move(m));
   }
-  return result;
+  return models;
 }
 
 }  // namespace benthic

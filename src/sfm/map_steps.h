@@ -36,4 +36,13 @@ bool RegisterFrame(MapState& state, FrameId frame, const RegistrationOptions& op
 BundleReport BundleAdjust(MapState& state, const std::set<FrameId>& variable,
                           const BundleOptions& options);
 
+// self_calibration.cc
+// Which parameters of the guessed cameras move at this point of the model's growth: the focal
+// lengths from focal_min_frames frames, k1, k2 (and the principal points, when asked) from
+// distortion_min_points points (sfm/self_calibration.h).
+void SetSelfCalibrationStage(const MapState& state, const MapperOptions& o, BundleOptions& bundle);
+// After mapping: the self-calibrated cameras' values with their deviations, and the check of
+// the given calibrations (each on a copy of the model; the model is not changed). Logged.
+IntrinsicsReport ReportIntrinsics(const MapState& state, const MapperOptions& o);
+
 }  // namespace benthic

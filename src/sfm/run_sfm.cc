@@ -127,6 +127,27 @@ Reconstruction Import(const Database& db, const std::string& dir) {
   return model;
 }
 
+// statistics.json's self_calibration and calibration_check (docs/sfm.md).
+void AddIntrinsicsReport(const IntrinsicsReport& report, nlohmann::json& statistics) {
+  nlohmann::json self = nlohmann::json::array(), checks = nlohmann::json::array();
+  for (const SelfCalibrationResult& r : report.self_calibration) {
+    self.push_back({{"camera_id", r.camera_id.value}, {"initial_focal_px", r.initial_focal_px},
+                    {"focal_px", r.focal_px}, {"focal_std_px", r.focal_std_px}, {"cx", r.cx},
+                    {"cy", r.cy}, {"cx_std_px", r.cx_std_px}, {"cy_std_px", r.cy_std_px},
+                    {"k1", r.k1}, {"k2", r.k2}, {"k1_std", r.k1_std}, {"k2_std", r.k2_std},
+                    {"coverage", r.coverage}, {"covariance", r.covariance},
+                    {"unconstrained", r.unconstrained}});
+  }
+  for (const CalibrationCheckResult& r : report.checks) {
+    checks.push_back({{"camera_id", r.camera_id.value}, {"focal_px", r.focal_px},
+                      {"preferred_focal_px", r.preferred_focal_px},
+                      {"focal_change", r.focal_change}, {"error_px", r.error_px},
+                      {"preferred_error_px", r.preferred_error_px}, {"warn", r.warn}});
+  }
+  statistics["self_calibration"] = self;
+  statistics["calibration_check"] = checks;
+}
+
 std::vector<std::string> UnregisteredNames(const SfmInput& input, const MapperModel& model) {
   std::vector<std::string> names;
   for (const FrameId f : model.unregistered) {
@@ -144,6 +165,7 @@ std::vector<Reconstruction> Map(const SfmInput& input, const SfmOptions& o,
                tracks.elements.size());
   std::vector<MapperModel> found = RunMapper(input, tracks, o.mapper, tool.progress);
   summary.models = static_cast<int>(found.size());
+  summary.intrinsics = found.front().intrinsics;
   summary.unregistered = UnregisteredNames(input, found.front());
   if (found.size() > 1) {
     spdlog::warn("sfm: the matches fall into {} separate models; sparse/ holds the largest "
@@ -220,6 +242,9 @@ SfmSummary RunSfm(const SfmOptions& o, const ToolContext& tool) {
   } else {
     CheckMatchesAreCurrent(db);
     input = ReadSfmInput(db, summary.mode == "stereo", o.correspondences);
+    if (o.mapper.self_calibration.all) {
+      for (const auto& [id, camera] : input->cameras) input->guessed.insert(id);
+    }
     CheckInput(*input, db.Path());
     summary.input_frames = static_cast<int>(input->frames.size());
   }
@@ -238,6 +263,7 @@ SfmSummary RunSfm(const SfmOptions& o, const ToolContext& tool) {
     statistics["input_frames"] = summary.input_frames;
     statistics["models"] = summary.models;
     statistics["unregistered"] = summary.unregistered;
+    AddIntrinsicsReport(summary.intrinsics, statistics);
     WriteModels(project.Dir(), models, statistics.dump(2, ' ', false, nlohmann::json::error_handler_t::replace));
     const ModelStatistics& st = summary.statistics;
     return fmt::format("{} images, {} frames of {}, {} points, mean track length {:.2f}, mean "

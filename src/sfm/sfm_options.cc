@@ -59,13 +59,38 @@ void SfmOptions::Register(OptionRegistry& r) {
         "Levenberg-Marquardt iterations of each bundle adjustment")
       .AtLeast(1);
   r.Add("refine-intrinsics", &mapper.bundle.refine_intrinsics,
-        "adjust focal lengths and distortion in bundle adjustment, with a prior at the "
-        "calibration");
+        "cameras with a given calibration: adjust fx, fy and the distortion coefficients in "
+        "bundle adjustment, each held near the calibration by a Gaussian prior (--focal-prior, "
+        "--distortion-prior); the principal point stays. Guessed cameras are self-calibrated "
+        "without priors whatever this says");
   r.Add("focal-prior", &mapper.bundle.focal_prior,
-        "prior sigma of a focal length, as a fraction of it (--refine-intrinsics)")
+        "--refine-intrinsics: the prior's standard deviation of fx and fy, as a fraction of "
+        "the calibrated value (0.005: 0.5 %, 7 px at f = 1400 px)")
       .Positive();
   r.Add("distortion-prior", &mapper.bundle.distortion_prior,
-        "prior sigma of a distortion coefficient (--refine-intrinsics)")
+        "--refine-intrinsics: the prior's standard deviation of each distortion coefficient "
+        "(k1, k2, p1, p2, ...: OpenCV's, unitless, on normalised image coordinates)")
+      .Positive();
+  r.Add("self-calibrate", &mapper.self_calibration.all,
+        "self-calibrate every camera, the given calibrations only a start (what the "
+        "calibration check suggests when a calibration does not fit); cameras benthic-init "
+        "guessed (no calibration) are self-calibrated without it");
+  r.Add("refine-principal-point", &mapper.self_calibration.principal_point,
+        "self-calibration: also the principal point (with the distortion; often poorly "
+        "constrained, which the log and statistics.json then say)");
+  r.Add("self-calibration-frames", &mapper.self_calibration.focal_min_frames,
+        "self-calibration: the focal length moves once the model has this many frames")
+      .AtLeast(2);
+  r.Add("self-calibration-points", &mapper.self_calibration.distortion_min_points,
+        "self-calibration: k1 and k2 (and the principal point) move once the model has this "
+        "many points")
+      .AtLeast(0);
+  r.Add("check-calibration", &mapper.self_calibration.check,
+        "after mapping, compare each given calibration's focal length with the one the data "
+        "prefer (a bundle adjustment of a copy of the model with it free) and warn when they "
+        "differ by more than --check-tolerance");
+  r.Add("check-tolerance", &mapper.self_calibration.check_tolerance,
+        "--check-calibration: the relative focal length difference that warns (0.03: 3 %)")
       .Positive();
   r.Add("refine-rig", &mapper.bundle.refine_rig,
         "adjust the rig's right_from_left in bundle adjustment, with a prior at the calibration");

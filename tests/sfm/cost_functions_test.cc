@@ -165,6 +165,51 @@ TEST_F(HeldBlocks, FixedIntrinsicsResidualIsTheRigResidualWithConstantIntrinsics
                                                    point.data()}));
 }
 
+// A self-calibrated camera's residual is the rig residual with the intrinsics rebuilt from its
+// free parameters (fy = f * fy / fx); its derivative by f is the full one's by fx plus fy / fx
+// times that by fy, by cx, cy, k1, k2 the full one's.
+TEST_F(HeldBlocks, SelfCalibratedResidualIsTheRigResidual) {
+  std::array<double, kSelfCalibrationSize> free = SelfCalibrationBlock(k);
+  const ceres::AutoDiffCostFunction<SelfCalibratedRigReprojection, 2, kSelfCalibrationSize, 4, 3,
+                                    4, 3, 3>
+      rig(new SelfCalibratedRigReprojection(k, observed));
+  const Evaluation full = Full();
+  const Evaluation self = Evaluate(rig, {free.data(), sensor_q.coeffs().data(), sensor_t.data(),
+                                         rig_q.coeffs().data(), rig_t.data(), point.data()});
+  EXPECT_NEAR(self.residual[0], full.residual[0], 1e-9);
+  EXPECT_NEAR(self.residual[1], full.residual[1], 1e-9);
+  for (std::size_t b = 1; b < full.jacobians.size(); ++b) {
+    for (std::size_t i = 0; i < full.jacobians[b].size(); ++i) {
+      EXPECT_NEAR(self.jacobians[b][i], full.jacobians[b][i], 1e-9 * std::max(1.0, std::abs(full.jacobians[b][i])));
+    }
+  }
+  const double aspect = k[1] / k[0];
+  for (int r = 0; r < 2; ++r) {
+    const double* j = full.jacobians[0].data() + r * kIntrinsicsSize;
+    const double* s = self.jacobians[0].data() + r * kSelfCalibrationSize;
+    EXPECT_NEAR(s[kFocal], j[0] + aspect * j[1], 1e-9);
+    EXPECT_NEAR(s[kCx], j[2], 1e-9);
+    EXPECT_NEAR(s[kCy], j[3], 1e-9);
+    EXPECT_NEAR(s[kK1], j[4], 1e-9 * std::max(1.0, std::abs(j[4])));
+    EXPECT_NEAR(s[kK2], j[5], 1e-9 * std::max(1.0, std::abs(j[5])));
+  }
+  // With the sensor held, the same residual and derivatives for the free block.
+  const ceres::AutoDiffCostFunction<SelfCalibratedReprojection, 2, kSelfCalibrationSize, 4, 3, 3>
+      held(new SelfCalibratedReprojection(k, sensor_q, sensor_t, observed));
+  const Evaluation h =
+      Evaluate(held, {free.data(), rig_q.coeffs().data(), rig_t.data(), point.data()});
+  EXPECT_NEAR(h.residual[0], full.residual[0], 1e-9);
+  for (int i = 0; i < 2 * kSelfCalibrationSize; ++i) {
+    EXPECT_NEAR(h.jacobians[0][i], self.jacobians[0][i], 1e-9 * std::max(1.0, std::abs(self.jacobians[0][i])));
+  }
+  // And the block round-trips.
+  std::array<double, kIntrinsicsSize> back = k;
+  back[0] = back[1] = 1;
+  back[1] = aspect;
+  SetFromSelfCalibrationBlock(free, back);
+  for (int i = 0; i < kIntrinsicsSize; ++i) EXPECT_NEAR(back[i], k[i], 1e-12 * std::abs(k[i]));
+}
+
 // A weight multiplies the residual and every Jacobian entry, in each of the rig residuals.
 TEST_F(HeldBlocks, WeightScalesTheResidualAndItsJacobians) {
   constexpr double w = 0.125;

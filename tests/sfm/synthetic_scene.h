@@ -25,6 +25,11 @@ struct SceneSpec {
   bool pure_rotation = false;    // mono: every frame at the same centre, turning
   std::vector<int> gap_after;    // no matches across these frame boundaries (separate models)
   bool relative_poses = true;    // the pairs carry their true relative pose (else none)
+  // Camera tilts (radians, about x and y, varying from frame to frame). Without them every
+  // camera looks straight down, and the focal length cannot be told from the scene's depth
+  // (scaling f and every z alike gives the same images): self-calibration needs them.
+  double tilt_rad = 0;
+  bool tangential = true;        // the cameras' p1, p2 (else 0): they too tell f from depth
 };
 
 inline Camera TestCamera(CameraId id) {
@@ -51,6 +56,9 @@ inline SyntheticScene MakeScene(const SceneSpec& spec) {
   in.cameras[CameraId(1)] = TestCamera(CameraId(1));
   in.cameras[CameraId(2)] = TestCamera(CameraId(2));
   in.cameras[CameraId(2)].params[0] = 705;
+  if (!spec.tangential) {
+    for (auto& [id, camera] : in.cameras) camera.params[6] = camera.params[7] = 0;
+  }
   const Rigid3d right_from_left(Eigen::Quaterniond(Eigen::AngleAxisd(0.01, Eigen::Vector3d::UnitY())),
                                 Eigen::Vector3d(-spec.baseline_m, 0.002, 0.001));
   if (spec.stereo) in.right_from_left[RigId(1)] = right_from_left;
@@ -66,7 +74,10 @@ inline SyntheticScene MakeScene(const SceneSpec& spec) {
       centre = Eigen::Vector3d(0, 0, spec.altitude_m);
       turn = Eigen::AngleAxisd(0.02 * f, Eigen::Vector3d::UnitY()).toRotationMatrix();
     } else {
-      turn = Eigen::AngleAxisd(0.01 * std::cos(f), Eigen::Vector3d::UnitZ()).toRotationMatrix();
+      turn = (Eigen::AngleAxisd(0.01 * std::cos(f), Eigen::Vector3d::UnitZ()) *
+              Eigen::AngleAxisd(spec.tilt_rad * std::sin(1.3 * f + 0.4), Eigen::Vector3d::UnitX()) *
+              Eigen::AngleAxisd(spec.tilt_rad * std::cos(0.9 * f), Eigen::Vector3d::UnitY()))
+                 .toRotationMatrix();
     }
     const Eigen::Matrix3d R = turn * down;
     const Rigid3d rig_from_world(Eigen::Quaterniond(R), -(R * centre));

@@ -4,25 +4,14 @@
 // distortion, whose focal length comes from the image's EXIF tags when they give one, else
 // COLMAP's guess, 1.2 x the larger image side. Either is a guess: benthic-sfm refines it
 // (self-calibration, docs/sfm.md). The project records where each camera's intrinsics came from
-// in benthic_meta (`intrinsics.<camera_id>`: calibration, exif or default).
+// in benthic_meta (core/intrinsics_source.h).
 #include <string>
 
 #include "benthic/camera/camera.h"
+#include "benthic/core/intrinsics_source.h"
 #include "benthic/image/image_probe.h"
 
 namespace benthic {
-
-enum class IntrinsicsSource {
-  kCalibration,  // a calibration file: trusted (benthic-sfm holds it, or refines it with priors)
-  kExif,         // a guess from the EXIF focal length
-  kDefault,      // a guess: 1.2 x the larger image side
-};
-
-// "calibration", "exif" or "default": the value of benthic_meta's intrinsics.<camera_id>.
-const char* IntrinsicsSourceName(IntrinsicsSource source);
-
-// The key of a camera's entry in benthic_meta: "intrinsics.<camera_id>".
-std::string IntrinsicsMetaKey(CameraId camera);
 
 // The EXIF focal length in pixels, 0 when the tags give none or an implausible one (outside
 // 0.1 to 10 times the larger image side). From the lens's focal length times the focal plane's

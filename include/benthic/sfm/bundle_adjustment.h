@@ -4,7 +4,15 @@
 // (Cauchy) reprojection error. Intrinsics and right_from_left are held as calibrated unless
 // asked for, and then a Gaussian prior keeps them near the calibration. The Schur complement
 // solver eliminates the points: sparse Schur, or iterative Schur with a Schur-Jacobi
-// preconditioner for large problems.
+// preconditioner for large problems. Self-calibrated cameras' intrinsics move without a prior
+// (sfm/self_calibration.h).
+#include <array>
+#include <map>
+#include <set>
+
+#include "benthic/core/ids.h"
+#include "benthic/sfm/cost_functions.h"
+
 namespace benthic {
 
 struct BundleOptions {
@@ -23,6 +31,12 @@ struct BundleOptions {
   // found at a coarse scale is located less well (0: every observation weighs the same).
   // docs/sfm.md says why the default is 1.
   double scale_sigma_px = 1;
+  // Self-calibration: these cameras' focal lengths move freely (fy / fx held), and with the
+  // flags their k1, k2 (when their model has them) and principal points; no prior.
+  std::set<CameraId> self_calibrated;
+  bool self_distortion = false;
+  bool self_principal_point = false;
+  bool covariance = false;  // the self-calibrated parameters' standard deviations
 };
 
 struct BundleReport {
@@ -32,6 +46,11 @@ struct BundleReport {
   double initial_cost = 0, final_cost = 0;  // Ceres's (robust) cost, priors included
   int iterations = 0;
   bool converged = false;
+  // With covariance: each self-calibrated camera's standard deviations (f cx cy k1 k2; 0 for a
+  // parameter held), from the covariance scaled by the residuals' variance (at least
+  // (0.1 px)^2); a camera is missing
+  // when the covariance is singular (a free parameter the data do not constrain).
+  std::map<CameraId, std::array<double, kSelfCalibrationSize>> self_calibration_std;
 };
 
 }  // namespace benthic

@@ -9,6 +9,7 @@
 // sensor, and the rig calibration is not used.
 #include <map>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -50,6 +51,7 @@ struct SfmPair {
 struct SfmInput {
   bool stereo = false;
   std::map<CameraId, Camera> cameras;
+  std::set<CameraId> guessed;  // cameras whose intrinsics are guesses: self-calibrated
   std::map<ImageId, SfmImage> images;
   std::map<FrameId, SfmFrame> frames;
   std::map<RigId, Rigid3d> right_from_left;  // stereo: each rig's calibration
@@ -61,7 +63,7 @@ struct CorrespondenceOptions {
 };
 
 // Reads the input of `mode` ("stereo" or "mono") from a project database. Images without
-// keypoints are left out. BadInput naming the database when stereo is asked of a project
+// keypoints are left out. A camera is guessed when core/intrinsics_source.h says so. BadInput naming the database when stereo is asked of a project
 // without rigs.
 SfmInput ReadSfmInput(const Database& db, bool stereo, const CorrespondenceOptions& options);
 

@@ -9,7 +9,10 @@
 //   RigReprojection: a 2D point of a rig's sensor; the camera is
 //     cam_from_world = sensor_from_rig * rig_from_world
 //   Reprojection: the same with sensor_from_rig the identity (the left camera, or mono)
-// Both return (projected - observed) in pixels, times a weight: 1 / the observation's standard
+//   SelfCalibratedReprojection, SelfCalibratedRigReprojection: the same for a self-calibrated
+//     camera, whose free parameters are a block of kSelfCalibrationSize numbers (f cx cy k1 k2;
+//     fy = f * the camera's fy / fx, which stays), the camera's other coefficients constants
+// All return (projected - observed) in pixels, times a weight: 1 / the observation's standard
 // deviation in pixels (bundle adjustment's BundleOptions::scale_sigma_px; 1 by default).
 #include <array>
 #include <vector>
@@ -26,6 +29,16 @@ inline constexpr int kIntrinsicsSize = 12;
 // A camera's parameters padded to the FULL_OPENCV block, and back.
 std::array<double, kIntrinsicsSize> IntrinsicsBlock(const Camera& camera);
 void SetFromIntrinsicsBlock(const std::array<double, kIntrinsicsSize>& block, Camera& camera);
+
+// A self-calibrated camera's free parameters, in this order (docs/sfm.md, "Self-calibration").
+inline constexpr int kSelfCalibrationSize = 5;  // f cx cy k1 k2
+enum SelfCalibrationParameter { kFocal = 0, kCx = 1, kCy = 2, kK1 = 3, kK2 = 4 };
+
+// The free parameters of an intrinsics block (f = fx), and back (fy = f * the block's fy / fx).
+std::array<double, kSelfCalibrationSize> SelfCalibrationBlock(
+    const std::array<double, kIntrinsicsSize>& intrinsics);
+void SetFromSelfCalibrationBlock(const std::array<double, kSelfCalibrationSize>& block,
+                                 std::array<double, kIntrinsicsSize>& intrinsics);
 
 // OpenCV's rational distortion model, as camera.h's ImageFromCamera, for any scalar type.
 // The intrinsics may be a constant (double) block while the point is differentiated.
@@ -139,6 +152,70 @@ struct FixedIntrinsicsRigReprojection {
                   const T* point, T* residual) const {
     const Eigen::Matrix<T, 2, 1> uv =
         RigPixel(intrinsics.data(), sensor_q, sensor_t, rig_q, rig_t, point);
+    residual[0] = T(weight) * (uv.x() - T(observed.x()));
+    residual[1] = T(weight) * (uv.y() - T(observed.y()));
+    return true;
+  }
+
+  std::array<double, kIntrinsicsSize> intrinsics;
+  Eigen::Vector2d observed;
+  double weight;
+};
+
+// The intrinsics of a self-calibrated camera: `base` (its intrinsics when the adjustment
+// started) with f, cx, cy, k1, k2 taken from `free`.
+template <typename T>
+void SelfCalibratedIntrinsics(const std::array<double, kIntrinsicsSize>& base, const T* free,
+                              T* k) {
+  for (int i = 0; i < kIntrinsicsSize; ++i) k[i] = T(base[i]);
+  k[0] = free[kFocal];
+  k[1] = free[kFocal] * (base[1] / base[0]);
+  k[2] = free[kCx];
+  k[3] = free[kCy];
+  k[4] = free[kK1];
+  k[5] = free[kK2];
+}
+
+// FixedCameraReprojection with the camera's free parameters as a block: a self-calibrated
+// camera whose sensor_from_rig is held (mono, the left camera, the right one while the rig is).
+struct SelfCalibratedReprojection {
+  SelfCalibratedReprojection(const std::array<double, kIntrinsicsSize>& intrinsics,
+                             const Eigen::Quaterniond& sensor_q, const Eigen::Vector3d& sensor_t,
+                             const Eigen::Vector2d& observed, double weight = 1)
+      : intrinsics(intrinsics), sensor_q(sensor_q.coeffs()), sensor_t(sensor_t),
+        observed(observed), weight(weight) {}
+
+  template <typename T>
+  bool operator()(const T* free, const T* rig_q, const T* rig_t, const T* point,
+                  T* residual) const {
+    T k[kIntrinsicsSize];
+    SelfCalibratedIntrinsics(intrinsics, free, k);
+    const Eigen::Matrix<T, 2, 1> uv =
+        RigPixel(k, sensor_q.data(), sensor_t.data(), rig_q, rig_t, point);
+    residual[0] = T(weight) * (uv.x() - T(observed.x()));
+    residual[1] = T(weight) * (uv.y() - T(observed.y()));
+    return true;
+  }
+
+  std::array<double, kIntrinsicsSize> intrinsics;
+  Eigen::Vector4d sensor_q;  // x y z w
+  Eigen::Vector3d sensor_t;
+  Eigen::Vector2d observed;
+  double weight;
+};
+
+// The same for a right image while right_from_left moves too (--refine-rig).
+struct SelfCalibratedRigReprojection {
+  SelfCalibratedRigReprojection(const std::array<double, kIntrinsicsSize>& intrinsics,
+                                const Eigen::Vector2d& observed, double weight = 1)
+      : intrinsics(intrinsics), observed(observed), weight(weight) {}
+
+  template <typename T>
+  bool operator()(const T* free, const T* sensor_q, const T* sensor_t, const T* rig_q,
+                  const T* rig_t, const T* point, T* residual) const {
+    T k[kIntrinsicsSize];
+    SelfCalibratedIntrinsics(intrinsics, free, k);
+    const Eigen::Matrix<T, 2, 1> uv = RigPixel(k, sensor_q, sensor_t, rig_q, rig_t, point);
     residual[0] = T(weight) * (uv.x() - T(observed.x()));
     residual[1] = T(weight) * (uv.y() - T(observed.y()));
     return true;

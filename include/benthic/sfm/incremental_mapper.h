@@ -22,6 +22,7 @@
 #include "benthic/sfm/bundle_adjustment.h"
 #include "benthic/sfm/correspondences.h"
 #include "benthic/model/reconstruction.h"
+#include "benthic/sfm/self_calibration.h"
 #include "benthic/sfm/tracks.h"
 #include "benthic/sfm/triangulation.h"
 
@@ -51,11 +52,13 @@ struct MapperOptions {
   int max_attempts = 3;              // registration attempts of a frame
   int max_models = 20;               // models started before giving up on the rest
   int min_model_frames = 2;          // smaller models are dropped
+  SelfCalibrationOptions self_calibration;  // guessed cameras, and the check of given ones
 };
 
 struct MapperModel {
   Reconstruction model;
   std::vector<FrameId> unregistered;  // frames of the input not in this model
+  IntrinsicsReport intrinsics;        // self-calibration and the calibration check
 };
 
 // Every model found, the largest first. BadInput when no start can be found (too few matches;

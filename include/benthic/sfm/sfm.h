@@ -9,7 +9,9 @@
 //      (sfm/correspondences.h); tracks by union-find over every pair's matches (sfm/tracks.h)
 //   3. incremental mapping (sfm/incremental_mapper.h): a start, then frame after frame by PnP,
 //      triangulation (sfm/triangulation.h) and bundle adjustment with Ceres
-//      (sfm/bundle_adjustment.h, sfm/cost_functions.h)
+//      (sfm/bundle_adjustment.h, sfm/cost_functions.h), which self-calibrates guessed cameras
+//      in stages; then the self-calibration's degeneracy check and the check of the given
+//      calibrations against the data (sfm/self_calibration.h)
 //   4. the largest model goes to <project>/sparse/ in COLMAP's text format with benthic's rig
 //      file (model/colmap_model.h, model/rig_file.h), with its figures in sparse/statistics.json
 //      (sfm/model_statistics.h); with --all-models the others go to sparse/models/<n>/
@@ -47,6 +49,7 @@ struct SfmSummary {
   int input_frames = 0;
   int models = 0;
   std::vector<std::string> unregistered;  // the left (or only) image of each frame left out
+  IntrinsicsReport intrinsics;  // of the largest model: self-calibration, the calibration check
 };
 
 SfmSummary RunSfm(const SfmOptions& options, const ToolContext& context);
