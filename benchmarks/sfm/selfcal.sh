@@ -4,14 +4,17 @@
 #   benchmarks/sfm/selfcal.sh            (about 15 minutes on 2 cores from nothing; results in
 #                                         build/benchmarks/selfcal/, the table on stdout)
 #   SFM_ONLY=1 benchmarks/sfm/selfcal.sh (reuses the matched projects of an earlier run)
+#   NO_BUILD=1 ...                        (runs the tools already built)
 #
-# Two benthic-synth surveys (tank and transect, highend rig, --scale 0.5 --frames 20, seed 7),
+# Two benthic-synth surveys (highend rig, --scale 0.5, seed 7: the tank with 20 frames, matched
+# --pairs exhaustive, and the transect with 60, matched --pairs retrieval --retrieval-k 12: its
+# lawnmower path at 20 frames leaves too little overlap for any model, benthic's or colmap's),
 # mono mode on the left images alone, each made into three projects that differ only in the
 # camera benthic-init is given: (a) the true calibration (gt/true_calibration.yaml's left
 # camera), (b) none (benthic-init's guess: f = 1.2 x the larger side, no distortion) and (c) the
 # true camera with its focal length 25 % short and no distortion (a calibration made in air,
 # used under water). Each is colour-corrected, gets SIFT features (--contrast-threshold 0.02)
-# and is matched (--mono --pairs exhaustive). Then on each database: benthic-sfm (which
+# and is matched (--mono). Then on each database: benthic-sfm (which
 # self-calibrates (b) and checks the given calibration of (a) and (c)), on (c) also
 # benthic-sfm --self-calibrate, and colmap mapper (CPU, 2 threads; it self-calibrates every
 # camera: focal length and distortion). bench_sfm --mono gives the camera-centre RMSE after a
@@ -19,7 +22,7 @@
 # "check" is what benthic-sfm's calibration check said (statistics.json).
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
-"$root/tools/build.sh" benthic-tools bench_sfm >/dev/null
+[[ ${NO_BUILD:-0} == 1 ]] || "$root/tools/build.sh" benthic-tools bench_sfm >/dev/null
 bin="$root/build/tools"
 bench="$root/build/benchmarks/bench_sfm"
 out="$root/build/benchmarks/selfcal"
@@ -52,14 +55,14 @@ with open(sys.argv[2], "w") as f:
 PY
 }
 
-prepare() {  # PROJECT SURVEY [CALIBRATION]
-  local p=$1 s=$2 cal=${3:-}
+prepare() {  # PROJECT SURVEY PAIRS CALIBRATION ('' for none)
+  local p=$1 s=$2 pairs=$3 cal=$4
   if [[ ${SFM_ONLY:-0} == 1 && -f "$p/database.db" ]]; then return; fi
   rm -rf "$p"
   "$bin/benthic-init" --project "$p" --images "$s/left" ${cal:+--calibration "$cal"} "${quiet[@]}"
   "$bin/benthic-colour" --project "$p" --threads $threads "${quiet[@]}"
   "$bin/benthic-features" --project "$p" --threads $threads --contrast-threshold 0.02 "${quiet[@]}"
-  "$bin/benthic-match" --project "$p" --threads $threads --mono --pairs exhaustive "${quiet[@]}"
+  "$bin/benthic-match" --project "$p" --threads $threads --mono $pairs "${quiet[@]}"
 }
 
 colmap_mapper() {  # PROJECT DIR: colmap's largest model, as text, in DIR/best; prints its time
@@ -95,8 +98,10 @@ except OSError:
     print(""); sys.exit()
 out = []
 for c in s.get("calibration_check", []):
-    out.append("%s f %.1f prefers %.1f (%+.1f %%)" % ("WARNS" if c["warn"] else "ok", c["focal_px"],
-               c["preferred_focal_px"], 100 * c["focal_change"]))
+    out.append("%s: f %.1f, the data's %.1f +- %.1f (%+.1f %%)" % (
+        "WARNS" if c["warn"] else "ok" if c["conclusive"] else "inconclusive", c["focal_px"],
+        c["preferred_focal_px"], c["preferred_focal_std_px"] or float("inf"),
+        100 * c["focal_change"]))
 for c in s.get("self_calibration", []):
     out.append("self-calibrated f %.1f +- %.2f, k1 %.4f k2 %.4f%s" % (c["focal_px"],
                c["focal_std_px"], c["k1"], c["k2"],
@@ -116,18 +121,20 @@ row() {  # LABEL SPARSE SURVEY TRUE_F SECONDS
 echo
 echo "| survey, camera given, run | cameras | trajectory (m) | rigid RMSE (mm) | rigid / trajectory | similarity RMSE (mm) | similarity scale | focal px (error) | wall (s) | benthic-sfm's check |"
 echo "|---|---|---|---|---|---|---|---|---|---|"
+declare -A frames=([tank]=20 [transect]=60)
+declare -A pairs=([tank]="--pairs exhaustive" [transect]="--pairs retrieval --retrieval-k 12")
 for scene in tank transect; do
   s="$out/$scene"
-  [[ -d "$s" ]] || "$bin/benthic-synth" --scene $scene --rig highend --scale 0.5 --frames 20 \
-    --out "$s" "${quiet[@]}"
+  [[ -d "$s" ]] || "$bin/benthic-synth" --scene $scene --rig highend --scale 0.5 \
+    --frames "${frames[$scene]}" --out "$s" "${quiet[@]}"
   calibrations "$s"
   true_f=$(awk '/K1:/ { k = 1 } k && /data:/ { gsub(/[\[,]/, " "); print $2; exit }' "$s/gt/true_calibration.yaml")
   for case in true none focal-25; do
     p="$out/$scene-$case"
     case $case in
-      true) prepare "$p" "$s" "$s/gt/true_calibration.yaml" ;;
-      none) prepare "$p" "$s" ;;
-      focal-25) prepare "$p" "$s" "$s/focal-25.yaml" ;;
+      true) prepare "$p" "$s" "${pairs[$scene]}" "$s/gt/true_calibration.yaml" ;;
+      none) prepare "$p" "$s" "${pairs[$scene]}" "" ;;
+      focal-25) prepare "$p" "$s" "${pairs[$scene]}" "$s/focal-25.yaml" ;;
     esac
     t=$(seconds "$p.sfm.log" "$bin/benthic-sfm" --project "$p" --force --progress none)
     row "$scene, $case, benthic-sfm" "$p/sparse" "$s" "$true_f" "$t"

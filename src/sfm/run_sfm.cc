@@ -2,6 +2,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <optional>
 
@@ -141,6 +142,10 @@ void AddIntrinsicsReport(const IntrinsicsReport& report, nlohmann::json& statist
   for (const CalibrationCheckResult& r : report.checks) {
     checks.push_back({{"camera_id", r.camera_id.value}, {"focal_px", r.focal_px},
                       {"preferred_focal_px", r.preferred_focal_px},
+                      {"preferred_focal_std_px", std::isfinite(r.preferred_focal_std_px)
+                                                     ? nlohmann::json(r.preferred_focal_std_px)
+                                                     : nlohmann::json(nullptr)},
+                      {"conclusive", r.conclusive},
                       {"focal_change", r.focal_change}, {"error_px", r.error_px},
                       {"preferred_error_px", r.preferred_error_px}, {"warn", r.warn}});
   }

@@ -2,6 +2,7 @@
 // (sfm/self_calibration.h).
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "benthic/core/logging.h"
 #include "map_steps.h"
@@ -155,12 +156,17 @@ std::vector<CalibrationCheckResult> CheckCalibrations(
   for (const auto& [c, name] : cameras) {
     if (!state.Input().guessed.count(c)) bundle.self_calibrated.insert(c);
   }
-  if (bundle.self_calibrated.empty()) return {};
+  // A model too small for self-calibration cannot check a focal length either.
+  if (bundle.self_calibrated.empty() ||
+      static_cast<int>(state.rig_from_world.size()) < o.self_calibration.focal_min_frames) {
+    return {};
+  }
+  bundle.covariance = true;
   double kept = 1;
   MapState copy = Subsampled(state, kCheckPoints, &kept);
   std::map<CameraId, double> before;
   for (const CameraId c : bundle.self_calibrated) before[c] = MeanError(copy, c);
-  BundleAdjust(copy, AllFrames(copy), bundle);
+  const BundleReport report = BundleAdjust(copy, AllFrames(copy), bundle);
   std::vector<CalibrationCheckResult> results;
   for (const CameraId c : bundle.self_calibrated) {
     CalibrationCheckResult r;
@@ -170,9 +176,19 @@ std::vector<CalibrationCheckResult> CheckCalibrations(
     r.focal_change = r.preferred_focal_px / r.focal_px - 1;
     r.error_px = before.at(c);
     r.preferred_error_px = MeanError(copy, c);
-    r.warn = std::abs(r.focal_change) > o.self_calibration.check_tolerance;
+    const auto sigma = report.self_calibration_std.find(c);
+    r.preferred_focal_std_px = sigma == report.self_calibration_std.end()
+                                   ? std::numeric_limits<double>::infinity()
+                                   : sigma->second[kFocal] * std::sqrt(kept);
+    // Conclusive when the data fix the focal length to a third of the tolerance (3 sigma).
+    r.conclusive = 3 * r.preferred_focal_std_px < o.self_calibration.check_tolerance * r.focal_px;
+    r.warn = r.conclusive && std::abs(r.focal_change) > o.self_calibration.check_tolerance;
     const std::string& name = cameras.at(c);
-    if (r.warn) {
+    if (!r.conclusive) {
+      spdlog::info("sfm: camera {} ({}...): the data do not constrain the focal length well "
+                   "enough to check the calibration's ({:.1f} px; theirs {:.1f} +- {:.1f} px)",
+                   c.value, name, r.focal_px, r.preferred_focal_px, r.preferred_focal_std_px);
+    } else if (r.warn) {
       spdlog::warn("sfm: camera {} ({}...): the data prefer a focal length of {:.1f} px, {:.1f} "
                    "% {} the calibration's {:.1f} px (mean reprojection error {:.3f} px with it, "
                    "{:.3f} px with the data's): the calibration does not fit these images (one "

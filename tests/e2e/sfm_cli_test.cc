@@ -1,9 +1,12 @@
 // benthic-sfm on a small synthetic survey, as a user runs it: stereo and mono models against the
 // ground-truth poses, the real colmap reading the model, import of colmap's own model, bad input.
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 #include <signal.h>
 
 #include <cmath>
+#include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <string>
 #include <utility>
@@ -187,6 +190,65 @@ TEST_F(SfmCli, MonoModelIsNearTheTruthAfterASimilarity) {
   const std::string statistics = ReadTextFile(m + "/sparse/statistics.json");
   EXPECT_NE(statistics.find("\"mode\": \"mono\""), std::string::npos) << statistics;
   EXPECT_EQ(statistics.find("baseline"), std::string::npos) << statistics;  // no rig in mono
+  // The true calibration passes the calibration check, in both modes.
+  for (const std::string& model : {s, m}) {
+    const nlohmann::json checks =
+        nlohmann::json::parse(ReadTextFile(model + "/sparse/statistics.json"))["calibration_check"];
+    ASSERT_EQ(checks.size(), 2u) << model;  // the left and right cameras
+    for (const auto& check : checks) EXPECT_FALSE(check["warn"].get<bool>()) << check.dump();
+  }
+}
+
+// Sets a camera's parameters in the database (OPENCV: fx fy cx cy k1 k2 p1 p2).
+void SetCameraParams(const std::string& project, int camera, const std::vector<double>& params) {
+  std::string hex;
+  for (const double value : params) {
+    unsigned char bytes[sizeof(double)];
+    std::memcpy(bytes, &value, sizeof bytes);
+    for (const unsigned char b : bytes) {
+      char digits[3];
+      std::snprintf(digits, sizeof digits, "%02X", b);
+      hex += digits;
+    }
+  }
+  Database::Open(DatabasePathOf(project))
+      .Execute("UPDATE cameras SET params = X'" + hex + "' WHERE camera_id = " +
+               std::to_string(camera));
+}
+
+TEST_F(SfmCli, GuessedCamerasAreSelfCalibratedAndAWrongCalibrationIsCaught) {
+  const StereoRig truth = ReadStereoCalibration({survey_ + "/gt/true_calibration.yaml"}, "m");
+  const double f = truth.left.Fx(), w = truth.left.width, h = truth.left.height;
+  // A calibration made in air (25 % short, no distortion) is warned about, naming the camera.
+  const std::string air = Copy(mono_, "air");
+  for (const int camera : {1, 2}) SetCameraParams(air, camera, {0.75 * f, 0.75 * f, w / 2, h / 2, 0, 0, 0, 0});
+  CommandResult r = RunCommand(Stage("benthic-sfm", air, "--mode mono"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("camera 1 (left/"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("--self-calibrate"), std::string::npos) << r.err;
+  nlohmann::json statistics = nlohmann::json::parse(ReadTextFile(air + "/sparse/statistics.json"));
+  ASSERT_EQ(statistics["calibration_check"].size(), 2u);
+  for (const auto& check : statistics["calibration_check"]) {
+    EXPECT_TRUE(check["warn"].get<bool>()) << check.dump();
+    EXPECT_GT(check["focal_change"].get<double>(), 0.1) << check.dump();
+  }
+  // The same cameras marked as guesses (benthic-init's mark) are self-calibrated: the focal
+  // length within 2 % of the truth (measured ...), the model as near the truth as with it.
+  for (const int camera : {1, 2}) {
+    Database::Open(DatabasePathOf(air)).SetMeta("intrinsics." + std::to_string(camera), "default");
+  }
+  r = RunCommand(Stage("benthic-sfm", air, "--mode mono --force"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  statistics = nlohmann::json::parse(ReadTextFile(air + "/sparse/statistics.json"));
+  EXPECT_TRUE(statistics["calibration_check"].empty());
+  ASSERT_EQ(statistics["self_calibration"].size(), 2u);
+  for (const auto& camera : statistics["self_calibration"]) {
+    EXPECT_NEAR(camera["focal_px"].get<double>() / f, 1, 0.02) << camera.dump();
+    EXPECT_DOUBLE_EQ(camera["initial_focal_px"].get<double>(), 0.75 * f);
+  }
+  const Accuracy a = Compare(air + "/sparse", survey_);
+  EXPECT_GE(a.cameras, 22u);
+  EXPECT_LT(a.sim_rmse, 0.01) << a.sim_rmse;
 }
 
 TEST_F(SfmCli, ExistingModelIsKeptUnlessForcedAndRunsRepeat) {
@@ -307,7 +369,10 @@ TEST_F(SfmCli, BadInputIsRefusedAndNothingWritten) {
            {"--global-growth", "0.5"},
            {"--interim-tolerance", "0"},
            {"--interim-tolerance", "nan"},
-           {"--ba-scale-sigma", "-1"}}) {
+           {"--ba-scale-sigma", "-1"},
+           {"--self-calibration-frames", "1"},
+           {"--self-calibration-points", "-1"},
+           {"--check-tolerance", "0"}}) {
     r = RunCommand(Stage("benthic-sfm", none, option + " " + value));
     EXPECT_EQ(r.exit_code, 2) << option << " " << value;
     EXPECT_NE(r.err.find(option), std::string::npos) << r.err;

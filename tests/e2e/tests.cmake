@@ -17,7 +17,7 @@ add_dependencies(test_e2e_match_cli benthic-synth benthic-init benthic-colour be
 benthic_test(e2e eval_cli DEPS benthic::eval benthic::image nlohmann_json::nlohmann_json opencv_core
              opencv_imgcodecs)
 add_dependencies(test_e2e_eval_cli benthic-eval benthic-synth)
-benthic_test(e2e sfm_cli DEPS benthic::sfm benthic::eval benthic::image)
+benthic_test(e2e sfm_cli DEPS benthic::sfm benthic::eval benthic::image nlohmann_json::nlohmann_json)
 add_dependencies(test_e2e_sfm_cli benthic-synth benthic-init benthic-colour benthic-features
                  benthic-match benthic-sfm)
 benthic_test(e2e mvs_cli DEPS benthic::mvs benthic::image benthic::geometry nlohmann_json::nlohmann_json)

@@ -1,7 +1,8 @@
 // Self-calibration and the calibration check on exact, noise-free correspondences: a guessed
 // camera's focal length and k1, k2 come out exact; a survey whose cameras all look straight down
 // (scaling f and every depth alike gives the same images) is reported as not constraining the
-// focal length; the check warns for a focal length 25 % short and not for the true one.
+// focal length, and its calibration as not checkable; the check warns for a focal length 25 %
+// short and not for the true one.
 #include <gtest/gtest.h>
 
 #include "benthic/sfm/incremental_mapper.h"
@@ -72,6 +73,17 @@ TEST(SelfCalibration, CamerasLookingStraightDownLeaveTheFocalLengthUnconstrained
   EXPECT_EQ(unconstrained.front(), "focal");
 }
 
+TEST(CalibrationCheck, CamerasLookingStraightDownCannotCheckAFocalLength) {
+  SceneSpec spec = MonoSpec(0);
+  spec.tangential = false;
+  auto scene = MakeScene(spec);
+  Misstate(scene.input, 0.9, false);  // given, not guessed: checked
+  const auto models = RunMapper(scene.input, BuildTracks(scene.input), MapperOptions{});
+  ASSERT_EQ(models[0].intrinsics.checks.size(), 1u);
+  EXPECT_FALSE(models[0].intrinsics.checks[0].conclusive);
+  EXPECT_FALSE(models[0].intrinsics.checks[0].warn);  // 10 % off, but the data cannot tell
+}
+
 TEST(SelfCalibration, PrincipalPointOnRequest) {
   auto scene = MakeScene(MonoSpec(0.2));
   const Camera truth = scene.input.cameras.at(CameraId(1));
@@ -101,6 +113,7 @@ TEST(CalibrationCheck, WarnsForAFocalLength25PercentShortAndNotForTheTruth) {
     ASSERT_EQ(models[0].intrinsics.checks.size(), 1u);
     const CalibrationCheckResult& check = models[0].intrinsics.checks[0];
     EXPECT_EQ(check.camera_id, CameraId(1));
+    EXPECT_TRUE(check.conclusive);
     EXPECT_FALSE(check.warn);
     EXPECT_NEAR(check.preferred_focal_px, f, 1e-6 * f);
     EXPECT_NEAR(check.error_px, 0, 1e-6);
@@ -113,6 +126,7 @@ TEST(CalibrationCheck, WarnsForAFocalLength25PercentShortAndNotForTheTruth) {
   ASSERT_EQ(models.size(), 1u);
   ASSERT_EQ(models[0].intrinsics.checks.size(), 1u);
   const CalibrationCheckResult& check = models[0].intrinsics.checks[0];
+  EXPECT_TRUE(check.conclusive);
   EXPECT_TRUE(check.warn);
   EXPECT_DOUBLE_EQ(check.focal_px, 0.75 * f);
   EXPECT_GT(check.focal_change, 0.03);  // the data want it longer
