@@ -180,11 +180,14 @@ std::vector<CalibrationCheckResult> CheckCalibrations(
     r.preferred_focal_std_px = sigma == report.self_calibration_std.end()
                                    ? std::numeric_limits<double>::infinity()
                                    : sigma->second[kFocal] * std::sqrt(kept);
-    // Conclusive when the data fix the focal length to a third of the tolerance (3 sigma).
-    r.conclusive = 3 * r.preferred_focal_std_px < o.self_calibration.check_tolerance * r.focal_px;
-    r.warn = r.conclusive && std::abs(r.focal_change) > o.self_calibration.check_tolerance;
+    // A warning needs a difference above the tolerance and above 3 sigma; the check is
+    // conclusive when the data would find one as small as the tolerance.
+    const double tolerance_px = o.self_calibration.check_tolerance * r.focal_px;
+    const double difference_px = std::abs(r.preferred_focal_px - r.focal_px);
+    r.conclusive = 3 * r.preferred_focal_std_px < tolerance_px;
+    r.warn = difference_px > tolerance_px && difference_px > 3 * r.preferred_focal_std_px;
     const std::string& name = cameras.at(c);
-    if (!r.conclusive) {
+    if (!r.warn && !r.conclusive) {
       spdlog::info("sfm: camera {} ({}...): the data do not constrain the focal length well "
                    "enough to check the calibration's ({:.1f} px; theirs {:.1f} +- {:.1f} px)",
                    c.value, name, r.focal_px, r.preferred_focal_px, r.preferred_focal_std_px);

@@ -61,7 +61,7 @@ TEST(SelfCalibration, GuessedCameraComesOutExact) {
 
 TEST(SelfCalibration, CamerasLookingStraightDownLeaveTheFocalLengthUnconstrained) {
   SceneSpec spec = MonoSpec(0);
-  spec.tangential = false;  // p1, p2 held at a non-zero truth would tell f from depth
+  spec.distorted = false;  // p1, p2 held at a non-zero truth would tell f from depth
   auto scene = MakeScene(spec);
   Misstate(scene.input, 0.9, false);
   scene.input.guessed = {CameraId(1)};
@@ -75,7 +75,7 @@ TEST(SelfCalibration, CamerasLookingStraightDownLeaveTheFocalLengthUnconstrained
 
 TEST(CalibrationCheck, CamerasLookingStraightDownCannotCheckAFocalLength) {
   SceneSpec spec = MonoSpec(0);
-  spec.tangential = false;
+  spec.distorted = false;  // held distortion would tell f from depth
   auto scene = MakeScene(spec);
   Misstate(scene.input, 0.9, false);  // given, not guessed: checked
   const auto models = RunMapper(scene.input, BuildTracks(scene.input), MapperOptions{});

@@ -2,6 +2,7 @@
 // Noise-free correspondences of a stereo survey, for the mapper's exact tests: a rugged strip
 // of points, a rig flying along x looking down, each point's projection a keypoint in every
 // image that sees it, and matches (stereo, and left-left across nearby frames) from the truth.
+#include <algorithm>
 #include <random>
 
 #include "benthic/sfm/correspondences.h"
@@ -29,7 +30,8 @@ struct SceneSpec {
   // camera looks straight down, and the focal length cannot be told from the scene's depth
   // (scaling f and every z alike gives the same images): self-calibration needs them.
   double tilt_rad = 0;
-  bool tangential = true;        // the cameras' p1, p2 (else 0): they too tell f from depth
+  bool distorted = true;         // the cameras' distortion (else none): held distortion tells
+                                 // f from depth even without tilts
 };
 
 inline Camera TestCamera(CameraId id) {
@@ -56,8 +58,8 @@ inline SyntheticScene MakeScene(const SceneSpec& spec) {
   in.cameras[CameraId(1)] = TestCamera(CameraId(1));
   in.cameras[CameraId(2)] = TestCamera(CameraId(2));
   in.cameras[CameraId(2)].params[0] = 705;
-  if (!spec.tangential) {
-    for (auto& [id, camera] : in.cameras) camera.params[6] = camera.params[7] = 0;
+  if (!spec.distorted) {
+    for (auto& [id, camera] : in.cameras) std::fill(camera.params.begin() + 4, camera.params.end(), 0.0);
   }
   const Rigid3d right_from_left(Eigen::Quaterniond(Eigen::AngleAxisd(0.01, Eigen::Vector3d::UnitY())),
                                 Eigen::Vector3d(-spec.baseline_m, 0.002, 0.001));

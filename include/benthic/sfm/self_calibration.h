@@ -13,9 +13,9 @@
 //
 // A camera with a given calibration is checked instead: a bundle adjustment of a copy of the
 // model with that camera's focal length free (everything else as mapped) gives the focal length
-// the data prefers, its standard deviation and the reprojection error with it; when the data fix
-// it to a third of `check_tolerance` (3 sigma) and it differs from the calibration's by more
-// than that tolerance, a warning names the camera (e.g. an in-air calibration used
+// the data prefers, its standard deviation and the reprojection error with it; when it differs
+// from the calibration's by more than `check_tolerance` and by more than 3 standard
+// deviations, a warning names the camera (e.g. an in-air calibration used
 // under water, whose focal length is about a quarter short).
 #include <string>
 #include <vector>
@@ -59,7 +59,8 @@ struct CalibrationCheckResult {
   double focal_change = 0;            // preferred / given - 1
   double error_px = 0;                // mean reprojection error with the calibration
   double preferred_error_px = 0;      // with the preferred focal length
-  bool warn = false;                  // conclusive and |focal_change| > check_tolerance
+  bool warn = false;                  // |focal_change| > check_tolerance, and the difference
+                                      // above 3 x preferred_focal_std_px
 };
 
 struct IntrinsicsReport {
