@@ -103,8 +103,9 @@ for c in s.get("calibration_check", []):
         c["preferred_focal_px"], c["preferred_focal_std_px"] or float("inf"),
         100 * c["focal_change"]))
 for c in s.get("self_calibration", []):
-    out.append("self-calibrated f %.1f +- %.2f, k1 %.4f k2 %.4f%s" % (c["focal_px"],
-               c["focal_std_px"], c["k1"], c["k2"],
+    out.append("self-calibrated f %.1f %s, k1 %.4f k2 %.4f%s" % (c["focal_px"],
+               "+- %.2f" % c["focal_std_px"] if c["covariance"] else "(covariance singular)",
+               c["k1"], c["k2"],
                "" if not c["unconstrained"] else ", unconstrained: " + " ".join(c["unconstrained"])))
 print("; ".join(out))
 PY

@@ -128,9 +128,10 @@ std::vector<SelfCalibrationResult> SelfCalibrate(const MapState& state, const Ma
     r.unconstrained = Unconstrained(r, bundle, o.self_calibration);
     spdlog::info("sfm: camera {} ({}...) self-calibrated: f {:.2f} px (+- {:.2f}; guessed "
                  "{:.1f}), principal point {:.2f}, {:.2f}, k1 {:.5f} (+- {:.5f}), k2 {:.5f} "
-                 "(+- {:.5f}); observations cover {:.0f} % of the image", c.value, name,
+                 "(+- {:.5f}){}; observations cover {:.0f} % of the image", c.value, name,
                  r.focal_px, r.focal_std_px, r.initial_focal_px, r.cx, r.cy, r.k1, r.k1_std,
-                 r.k2, r.k2_std, 100 * r.coverage);
+                 r.k2, r.k2_std, r.covariance ? "" : " (no deviations: the covariance is singular)",
+                 100 * r.coverage);
     if (!r.unconstrained.empty()) {
       std::string list;
       for (const std::string& p : r.unconstrained) list += (list.empty() ? "" : ", ") + p;

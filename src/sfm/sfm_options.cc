@@ -88,7 +88,7 @@ void SfmOptions::Register(OptionRegistry& r) {
   r.Add("check-calibration", &mapper.self_calibration.check,
         "after mapping, compare each given calibration's focal length with the one the data "
         "prefer (a bundle adjustment of a copy of the model with it free) and warn when they "
-        "differ by more than --check-tolerance");
+        "differ by more than --check-tolerance and by more than 3 standard deviations");
   r.Add("check-tolerance", &mapper.self_calibration.check_tolerance,
         "--check-calibration: the relative focal length difference that warns (0.03: 3 %)")
       .Positive();

@@ -59,6 +59,30 @@ TEST(SelfCalibration, GuessedCameraComesOutExact) {
   EXPECT_TRUE(models[0].intrinsics.checks.empty());  // a guessed camera is not checked
 }
 
+TEST(SelfCalibration, StereoRigWithGuessedCamerasComesOutExact) {
+  SceneSpec spec;
+  spec.tilt_rad = 0.2;
+  spec.points = 1500;
+  auto scene = MakeScene(spec);
+  const SfmInput truth = scene.input;
+  for (const CameraId c : {CameraId(1), CameraId(2)}) {
+    Camera& camera = scene.input.cameras.at(c);
+    camera.params[0] *= 1.1;
+    camera.params[1] *= 1.1;
+    camera.params[4] = camera.params[5] = 0;
+    scene.input.guessed.insert(c);
+  }
+  const auto models = RunMapper(scene.input, BuildTracks(scene.input), MapperOptions{});
+  ASSERT_EQ(models.size(), 1u);
+  EXPECT_EQ(models[0].model.frames.size(), 8u);
+  ASSERT_EQ(models[0].intrinsics.self_calibration.size(), 2u);
+  for (const CameraId c : {CameraId(1), CameraId(2)}) {  // each camera its own
+    const Camera& refined = models[0].model.cameras.at(c);
+    EXPECT_NEAR(refined.Fx() / truth.cameras.at(c).Fx(), 1, 1e-7) << c.value;
+    EXPECT_NEAR(refined.params[4], truth.cameras.at(c).params[4], 1e-6) << c.value;
+  }
+}
+
 TEST(SelfCalibration, CamerasLookingStraightDownLeaveTheFocalLengthUnconstrained) {
   SceneSpec spec = MonoSpec(0);
   spec.distorted = false;  // p1, p2 held at a non-zero truth would tell f from depth

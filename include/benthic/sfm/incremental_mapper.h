@@ -12,6 +12,8 @@
 //   3. a global bundle adjustment whenever the model has grown by a fraction, and at the end,
 //      each followed by filtering and re-triangulation
 //   4. when frames remain that the model cannot reach, a new model starts from them
+//   5. each model's guessed cameras (self-calibrated in the adjustments above, in stages) get
+//      their deviations, and its given calibrations are checked (sfm/self_calibration.h)
 // Registration uses PnP rather than aligning the frame's own stereo points to the model: the
 // reprojection error is what bundle adjustment minimises, and stereo depth errors grow with the
 // square of the range, so 3D-3D alignment would weight the worst-measured direction most.
