@@ -5,6 +5,7 @@
 #                                         build/benchmarks/selfcal/, the table on stdout)
 #   SFM_ONLY=1 benchmarks/sfm/selfcal.sh (reuses the matched projects of an earlier run)
 #   NO_BUILD=1 ...                        (runs the tools already built)
+#   NO_COLMAP=1 ...                       (benthic-sfm's rows only)
 #
 # Two benthic-synth surveys (highend rig, --scale 0.5, seed 7: the tank with 20 frames, matched
 # --pairs exhaustive, and the transect with 60, matched --pairs retrieval --retrieval-k 12: its
@@ -103,9 +104,9 @@ for c in s.get("calibration_check", []):
         c["preferred_focal_px"], c["preferred_focal_std_px"] or float("inf"),
         100 * c["focal_change"]))
 for c in s.get("self_calibration", []):
-    out.append("self-calibrated f %.1f %s, k1 %.4f k2 %.4f%s" % (c["focal_px"],
+    out.append("self-calibrated f %.1f %s, k1 %.4f k2 %.4f p1 %.5f p2 %.5f%s" % (c["focal_px"],
                "+- %.2f" % c["focal_std_px"] if c["covariance"] else "(covariance singular)",
-               c["k1"], c["k2"],
+               c["k1"], c["k2"], c["p1"], c["p2"],
                "" if not c["unconstrained"] else ", unconstrained: " + " ".join(c["unconstrained"])))
 print("; ".join(out))
 PY
@@ -143,6 +144,7 @@ for scene in tank transect; do
       t=$(seconds "$p.selfcal.log" "$bin/benthic-sfm" --project "$p" --force --self-calibrate --progress none)
       row "$scene, $case, benthic-sfm --self-calibrate" "$p/sparse" "$s" "$true_f" "$t"
     fi
+    [[ ${NO_COLMAP:-0} == 1 ]] && continue
     t=$(colmap_mapper "$p" "$out/$scene-$case-colmap")
     row "$scene, $case, colmap mapper" "$out/$scene-$case-colmap/best" "$s" "$true_f" "$t"
   done

@@ -199,13 +199,13 @@ class Problem {
     ++residuals_;
   }
 
-  // The focal length moves; the principal point and k1, k2 as the options say (k1, k2 only in a
-  // model that has them).
+  // The focal length moves; the principal point and the distortion (k1, k2, p1, p2) as the
+  // options say (the distortion only in a model that has it).
   void SetSelfCalibrated(CameraId c, std::array<double, kSelfCalibrationSize>& block) {
     std::vector<int> fixed;
     if (!options_.self_principal_point) fixed.insert(fixed.end(), {kCx, kCy});
     if (!options_.self_distortion || state_.Input().cameras.at(c).params.size() < 8) {
-      fixed.insert(fixed.end(), {kK1, kK2});
+      fixed.insert(fixed.end(), {kK1, kK2, kP1, kP2});
     }
     if (!fixed.empty()) {
       problem_->SetManifold(block.data(), new ceres::SubsetManifold(kSelfCalibrationSize, fixed));

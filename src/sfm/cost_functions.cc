@@ -20,7 +20,7 @@ void SetFromIntrinsicsBlock(const std::array<double, kIntrinsicsSize>& block, Ca
 
 std::array<double, kSelfCalibrationSize> SelfCalibrationBlock(
     const std::array<double, kIntrinsicsSize>& k) {
-  return {k[0], k[2], k[3], k[4], k[5]};
+  return {k[0], k[2], k[3], k[4], k[5], k[6], k[7]};
 }
 
 void SetFromSelfCalibrationBlock(const std::array<double, kSelfCalibrationSize>& block,
@@ -31,6 +31,8 @@ void SetFromSelfCalibrationBlock(const std::array<double, kSelfCalibrationSize>&
   k[3] = block[kCy];
   k[4] = block[kK1];
   k[5] = block[kK2];
+  k[6] = block[kP1];
+  k[7] = block[kP2];
 }
 
 }  // namespace benthic

@@ -297,7 +297,7 @@ class Mapper {
                    "now on ({} frames)", bundle.self_calibrated.size(), state.rig_from_world.size());
     }
     if (!bundle.self_calibrated.empty() && bundle.self_distortion && !stage_.distortion) {
-      spdlog::info("sfm: self-calibration: k1, k2{} move from now on ({} points)",
+      spdlog::info("sfm: self-calibration: k1, k2, p1, p2{} move from now on ({} points)",
                    bundle.self_principal_point ? " and the principal point" : "",
                    state.NumPoints());
     }

@@ -136,6 +136,7 @@ void AddIntrinsicsReport(const IntrinsicsReport& report, nlohmann::json& statist
                     {"focal_px", r.focal_px}, {"focal_std_px", r.focal_std_px}, {"cx", r.cx},
                     {"cy", r.cy}, {"cx_std_px", r.cx_std_px}, {"cy_std_px", r.cy_std_px},
                     {"k1", r.k1}, {"k2", r.k2}, {"k1_std", r.k1_std}, {"k2_std", r.k2_std},
+                    {"p1", r.p1}, {"p2", r.p2}, {"p1_std", r.p1_std}, {"p2_std", r.p2_std},
                     {"coverage", r.coverage}, {"covariance", r.covariance},
                     {"unconstrained", r.unconstrained}});
   }

@@ -87,6 +87,8 @@ std::vector<std::string> Unconstrained(const SelfCalibrationResult& r, const Bun
   if (!r.covariance || r.focal_std_px > o.max_focal_std * r.focal_px) names.push_back("focal");
   if (distortion && (!r.covariance || r.k1_std > o.max_distortion_std)) names.push_back("k1");
   if (distortion && (!r.covariance || r.k2_std > o.max_distortion_std)) names.push_back("k2");
+  if (distortion && (!r.covariance || r.p1_std > o.max_distortion_std)) names.push_back("p1");
+  if (distortion && (!r.covariance || r.p2_std > o.max_distortion_std)) names.push_back("p2");
   if (centre && (!r.covariance || r.cx_std_px > o.max_principal_point_std_px)) names.push_back("cx");
   if (centre && (!r.covariance || r.cy_std_px > o.max_principal_point_std_px)) names.push_back("cy");
   return names;
@@ -113,6 +115,8 @@ std::vector<SelfCalibrationResult> SelfCalibrate(const MapState& state, const Ma
     r.cy = k[3];
     r.k1 = k[4];
     r.k2 = k[5];
+    r.p1 = k[6];
+    r.p2 = k[7];
     r.coverage = Coverage(state, c);
     const auto sigma = report.self_calibration_std.find(c);
     r.covariance = sigma != report.self_calibration_std.end();
@@ -124,13 +128,15 @@ std::vector<SelfCalibrationResult> SelfCalibrate(const MapState& state, const Ma
       r.cy_std_px = s(kCy);
       r.k1_std = s(kK1);
       r.k2_std = s(kK2);
+      r.p1_std = s(kP1);
+      r.p2_std = s(kP2);
     }
     r.unconstrained = Unconstrained(r, bundle, o.self_calibration);
     spdlog::info("sfm: camera {} ({}...) self-calibrated: f {:.2f} px (+- {:.2f}; guessed "
                  "{:.1f}), principal point {:.2f}, {:.2f}, k1 {:.5f} (+- {:.5f}), k2 {:.5f} "
-                 "(+- {:.5f}){}; observations cover {:.0f} % of the image", c.value, name,
-                 r.focal_px, r.focal_std_px, r.initial_focal_px, r.cx, r.cy, r.k1, r.k1_std,
-                 r.k2, r.k2_std, r.covariance ? "" : " (no deviations: the covariance is singular)",
+                 "(+- {:.5f}), p1 {:.6f}, p2 {:.6f}{}; observations cover {:.0f} % of the "
+                 "image", c.value, name, r.focal_px, r.focal_std_px, r.initial_focal_px, r.cx,
+                 r.cy, r.k1, r.k1_std, r.k2, r.k2_std, r.p1, r.p2, r.covariance ? "" : " (no deviations: the covariance is singular)",
                  100 * r.coverage);
     if (!r.unconstrained.empty()) {
       std::string list;

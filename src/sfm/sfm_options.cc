@@ -82,8 +82,8 @@ void SfmOptions::Register(OptionRegistry& r) {
         "self-calibration: the focal length moves once the model has this many frames")
       .AtLeast(2);
   r.Add("self-calibration-points", &mapper.self_calibration.distortion_min_points,
-        "self-calibration: k1 and k2 (and the principal point) move once the model has this "
-        "many points")
+        "self-calibration: k1, k2, p1, p2 (and the principal point) move once the model has "
+        "this many points")
       .AtLeast(0);
   r.Add("check-calibration", &mapper.self_calibration.check,
         "after mapping, compare each given calibration's focal length with the one the data "

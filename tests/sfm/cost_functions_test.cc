@@ -167,7 +167,7 @@ TEST_F(HeldBlocks, FixedIntrinsicsResidualIsTheRigResidualWithConstantIntrinsics
 
 // A self-calibrated camera's residual is the rig residual with the intrinsics rebuilt from its
 // free parameters (fy = f * fy / fx); its derivative by f is the full one's by fx plus fy / fx
-// times that by fy, by cx, cy, k1, k2 the full one's.
+// times that by fy, by cx, cy, k1, k2, p1, p2 the full one's.
 TEST_F(HeldBlocks, SelfCalibratedResidualIsTheRigResidual) {
   std::array<double, kSelfCalibrationSize> free = SelfCalibrationBlock(k);
   const ceres::AutoDiffCostFunction<SelfCalibratedRigReprojection, 2, kSelfCalibrationSize, 4, 3,
@@ -192,6 +192,8 @@ TEST_F(HeldBlocks, SelfCalibratedResidualIsTheRigResidual) {
     EXPECT_NEAR(s[kCy], j[3], 1e-9);
     EXPECT_NEAR(s[kK1], j[4], 1e-9 * std::max(1.0, std::abs(j[4])));
     EXPECT_NEAR(s[kK2], j[5], 1e-9 * std::max(1.0, std::abs(j[5])));
+    EXPECT_NEAR(s[kP1], j[6], 1e-9 * std::max(1.0, std::abs(j[6])));
+    EXPECT_NEAR(s[kP2], j[7], 1e-9 * std::max(1.0, std::abs(j[7])));
   }
   // With the sensor held, the same residual and derivatives for the free block.
   const ceres::AutoDiffCostFunction<SelfCalibratedReprojection, 2, kSelfCalibrationSize, 4, 3, 3>

@@ -5,6 +5,8 @@
 // short and not for the true one.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "benthic/sfm/incremental_mapper.h"
 #include "synthetic_scene.h"
 
@@ -24,13 +26,13 @@ SceneSpec MonoSpec(double tilt_rad) {
   return spec;
 }
 
-// The scene's camera 1 with its focal length times `factor` and, when `zero_distortion`, k1
-// and k2 at 0 (p1, p2 stay: self-calibration refines f, k1, k2).
+// The scene's camera 1 with its focal length times `factor` and, when `zero_distortion`, no
+// distortion (k1, k2, p1, p2 at 0).
 void Misstate(SfmInput& input, double factor, bool zero_distortion) {
   Camera& camera = input.cameras.at(CameraId(1));
   camera.params[0] *= factor;
   camera.params[1] *= factor;
-  if (zero_distortion) camera.params[4] = camera.params[5] = 0;
+  if (zero_distortion) std::fill(camera.params.begin() + 4, camera.params.end(), 0.0);
 }
 
 TEST(SelfCalibration, GuessedCameraComesOutExact) {
@@ -46,6 +48,8 @@ TEST(SelfCalibration, GuessedCameraComesOutExact) {
   EXPECT_NEAR(refined.Fy() / truth.Fy(), 1, 1e-7);  // fy / fx held from the guess
   EXPECT_NEAR(refined.params[4], truth.params[4], 1e-6);
   EXPECT_NEAR(refined.params[5], truth.params[5], 1e-5);
+  EXPECT_NEAR(refined.params[6], truth.params[6], 1e-7);
+  EXPECT_NEAR(refined.params[7], truth.params[7], 1e-7);
   EXPECT_EQ(refined.Cx(), truth.Cx());  // the principal point is held by default
   ASSERT_EQ(models[0].intrinsics.self_calibration.size(), 1u);
   const SelfCalibrationResult& r = models[0].intrinsics.self_calibration[0];
@@ -69,7 +73,7 @@ TEST(SelfCalibration, StereoRigWithGuessedCamerasComesOutExact) {
     Camera& camera = scene.input.cameras.at(c);
     camera.params[0] *= 1.1;
     camera.params[1] *= 1.1;
-    camera.params[4] = camera.params[5] = 0;
+    std::fill(camera.params.begin() + 4, camera.params.end(), 0.0);
     scene.input.guessed.insert(c);
   }
   const auto models = RunMapper(scene.input, BuildTracks(scene.input), MapperOptions{});
@@ -85,7 +89,7 @@ TEST(SelfCalibration, StereoRigWithGuessedCamerasComesOutExact) {
 
 TEST(SelfCalibration, CamerasLookingStraightDownLeaveTheFocalLengthUnconstrained) {
   SceneSpec spec = MonoSpec(0);
-  spec.distorted = false;  // p1, p2 held at a non-zero truth would tell f from depth
+  spec.distorted = false;
   auto scene = MakeScene(spec);
   Misstate(scene.input, 0.9, false);
   scene.input.guessed = {CameraId(1)};

@@ -32,7 +32,7 @@ struct BundleOptions {
   // docs/sfm.md says why the default is 1.
   double scale_sigma_px = 1;
   // Self-calibration: these cameras' focal lengths move freely (fy / fx held), and with the
-  // flags their k1, k2 (when their model has them) and principal points; no prior.
+  // flags their k1, k2, p1, p2 (when their model has them) and principal points; no prior.
   std::set<CameraId> self_calibrated;
   bool self_distortion = false;
   bool self_principal_point = false;
@@ -46,7 +46,7 @@ struct BundleReport {
   double initial_cost = 0, final_cost = 0;  // Ceres's (robust) cost, priors included
   int iterations = 0;
   bool converged = false;
-  // With covariance: each self-calibrated camera's standard deviations (f cx cy k1 k2; 0 for a
+  // With covariance: each self-calibrated camera's standard deviations (f cx cy k1 k2 p1 p2; 0 for a
   // parameter held), from the covariance scaled by the residuals' variance (at least
   // (0.1 px)^2); a camera is missing
   // when the covariance is singular (a free parameter the data do not constrain).

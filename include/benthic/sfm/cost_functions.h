@@ -10,7 +10,8 @@
 //     cam_from_world = sensor_from_rig * rig_from_world
 //   Reprojection: the same with sensor_from_rig the identity (the left camera, or mono)
 //   SelfCalibratedReprojection, SelfCalibratedRigReprojection: the same for a self-calibrated
-//     camera, whose free parameters are a block of kSelfCalibrationSize numbers (f cx cy k1 k2;
+//     camera, whose free parameters are a block of kSelfCalibrationSize numbers (f cx cy k1 k2
+//     p1 p2;
 //     fy = f * the camera's fy / fx, which stays), the camera's other coefficients constants
 // All return (projected - observed) in pixels, times a weight: 1 / the observation's standard
 // deviation in pixels (bundle adjustment's BundleOptions::scale_sigma_px; 1 by default).
@@ -31,8 +32,8 @@ std::array<double, kIntrinsicsSize> IntrinsicsBlock(const Camera& camera);
 void SetFromIntrinsicsBlock(const std::array<double, kIntrinsicsSize>& block, Camera& camera);
 
 // A self-calibrated camera's free parameters, in this order (docs/sfm.md, "Self-calibration").
-inline constexpr int kSelfCalibrationSize = 5;  // f cx cy k1 k2
-enum SelfCalibrationParameter { kFocal = 0, kCx = 1, kCy = 2, kK1 = 3, kK2 = 4 };
+inline constexpr int kSelfCalibrationSize = 7;  // f cx cy k1 k2 p1 p2
+enum SelfCalibrationParameter { kFocal = 0, kCx = 1, kCy = 2, kK1 = 3, kK2 = 4, kP1 = 5, kP2 = 6 };
 
 // The free parameters of an intrinsics block (f = fx), and back (fy = f * the block's fy / fx).
 std::array<double, kSelfCalibrationSize> SelfCalibrationBlock(
@@ -163,7 +164,7 @@ struct FixedIntrinsicsRigReprojection {
 };
 
 // The intrinsics of a self-calibrated camera: `base` (its intrinsics when the adjustment
-// started) with f, cx, cy, k1, k2 taken from `free`.
+// started) with f, cx, cy, k1, k2, p1, p2 taken from `free`.
 template <typename T>
 void SelfCalibratedIntrinsics(const std::array<double, kIntrinsicsSize>& base, const T* free,
                               T* k) {
@@ -174,6 +175,8 @@ void SelfCalibratedIntrinsics(const std::array<double, kIntrinsicsSize>& base, c
   k[3] = free[kCy];
   k[4] = free[kK1];
   k[5] = free[kK2];
+  k[6] = free[kP1];
+  k[7] = free[kP2];
 }
 
 // FixedCameraReprojection with the camera's free parameters as a block: a self-calibrated

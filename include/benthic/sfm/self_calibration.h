@@ -5,7 +5,7 @@
 // A camera whose intrinsics are a guess (core/intrinsics_source.h; every camera with
 // --self-calibrate) is calibrated by bundle adjustment itself, without a prior, in stages as
 // the model grows: the focal length once the model has `focal_min_frames` frames (two views
-// hardly constrain it), k1 and k2 once it has `distortion_min_points` points, and the
+// hardly constrain it), k1, k2, p1, p2 once it has `distortion_min_points` points, and the
 // principal point with them when asked. After mapping, each such camera's parameters get a
 // standard deviation from the covariance of a bundle adjustment of the model, and a parameter
 // whose deviation is above its limit is reported as not constrained by the data (the log and
@@ -27,10 +27,10 @@ namespace benthic {
 struct SelfCalibrationOptions {
   bool all = false;                   // --self-calibrate: every camera, calibrated or not
   int focal_min_frames = 3;           // the focal length moves once the model has this many frames
-  int distortion_min_points = 500;    // k1, k2 move once the model has this many points
+  int distortion_min_points = 500;    // k1, k2, p1, p2 move once the model has this many points
   bool principal_point = false;       // also the principal point (with the distortion)
   double max_focal_std = 0.01;        // relative standard deviation above which f is unconstrained
-  double max_distortion_std = 0.02;   // standard deviation above which k1 or k2 is
+  double max_distortion_std = 0.02;   // standard deviation above which k1, k2, p1 or p2 is
   double max_principal_point_std_px = 2;  // standard deviation (px) above which cx or cy is
   int covariance_points = 3000;       // points in the covariance's adjustment (spread evenly)
   bool check = true;                  // check the given calibrations against the data
@@ -44,9 +44,10 @@ struct SelfCalibrationResult {
   double focal_px = 0, focal_std_px = 0;
   double cx = 0, cy = 0, cx_std_px = 0, cy_std_px = 0;  // std 0: held
   double k1 = 0, k2 = 0, k1_std = 0, k2_std = 0;        // std 0: held
+  double p1 = 0, p2 = 0, p1_std = 0, p2_std = 0;
   double coverage = 0;                // fraction of a 10 x 10 grid of image cells observed
   bool covariance = false;            // false: the covariance is singular (nothing constrained)
-  std::vector<std::string> unconstrained;  // "focal", "k1", "k2", "cx", "cy"
+  std::vector<std::string> unconstrained;  // "focal", "k1", "k2", "p1", "p2", "cx", "cy"
 };
 
 // A given calibration against the data.
