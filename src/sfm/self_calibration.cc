@@ -12,7 +12,7 @@ namespace {
 
 constexpr int kCoverageCells = 10;   // the coverage grid's cells along each side
 constexpr int kCheckIterations = 25;  // the calibration check's adjustment: its iterations,
-constexpr int kCheckPoints = 500;     // and its points (a focal length to a fraction of 1 %)
+constexpr int kCheckPoints = 1000;    // and its points (a focal length to a fraction of 1 %)
 
 // A copy of the model with at most `max_points` of its points, spread evenly over the tracks;
 // `kept` is the fraction kept.
