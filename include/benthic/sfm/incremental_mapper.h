@@ -12,6 +12,8 @@
 //   3. a global bundle adjustment whenever the model has grown by a fraction, and at the end,
 //      each followed by filtering and re-triangulation
 //   4. when frames remain that the model cannot reach, a new model starts from them
+//   5. each model's guessed cameras (self-calibrated in the adjustments above, in stages) get
+//      their deviations, and its given calibrations are checked (sfm/self_calibration.h)
 // Registration uses PnP rather than aligning the frame's own stereo points to the model: the
 // reprojection error is what bundle adjustment minimises, and stereo depth errors grow with the
 // square of the range, so 3D-3D alignment would weight the worst-measured direction most.
@@ -22,6 +24,7 @@
 #include "benthic/sfm/bundle_adjustment.h"
 #include "benthic/sfm/correspondences.h"
 #include "benthic/model/reconstruction.h"
+#include "benthic/sfm/self_calibration.h"
 #include "benthic/sfm/tracks.h"
 #include "benthic/sfm/triangulation.h"
 
@@ -51,11 +54,13 @@ struct MapperOptions {
   int max_attempts = 3;              // registration attempts of a frame
   int max_models = 20;               // models started before giving up on the rest
   int min_model_frames = 2;          // smaller models are dropped
+  SelfCalibrationOptions self_calibration;  // guessed cameras, and the check of given ones
 };
 
 struct MapperModel {
   Reconstruction model;
   std::vector<FrameId> unregistered;  // frames of the input not in this model
+  IntrinsicsReport intrinsics;        // self-calibration and the calibration check
 };
 
 // Every model found, the largest first. BadInput when no start can be found (too few matches;
