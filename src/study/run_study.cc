@@ -86,13 +86,16 @@ std::vector<StudyRow> RunStudy(const Study& study, const ToolContext& context) {
       if (row.outcome == "failed") spdlog::error("study: {} failed: {}", row.name, row.reason);
       if (row.outcome == "not run") spdlog::warn("study: {} not run: {}", row.name, row.reason);
       survey_rows.push_back(row);
-      std::vector<StudyRow> so_far = rows;
-      so_far.insert(so_far.end(), survey_rows.begin(), survey_rows.end());
-      WriteStudyOutputs(study, so_far);
+      if (row.outcome == "ok" || row.outcome == "failed") {  // the table so far, as it stands
+        std::vector<StudyRow> so_far = rows;
+        so_far.insert(so_far.end(), survey_rows.begin(), survey_rows.end());
+        WriteStudyOutputs(study, so_far);
+      }
       progress.Advance();
     }
     rows.insert(rows.end(), survey_rows.begin(), survey_rows.end());
   }
+  WriteStudyOutputs(study, rows);
   return rows;
 }
 

@@ -4,6 +4,7 @@
 // a bad study file refused before anything runs.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <regex>
 #include <sstream>
@@ -81,10 +82,11 @@ TEST_F(StudyCli, RunsEveryRowAndReusesThemTheSecondTime) {
   EXPECT_EQ(rows[0][0], "high-end stereo");
   EXPECT_EQ(rows[1][0], "high-end mono");
   EXPECT_EQ(rows[2][0], "high-end OpenMVS");
-  // Stereo is metric (its scale held at 1); mono's scale is fitted. Both are close to the
-  // ground truth where they have a surface (measured: stereo median 3.4 mm, mono 2.9 mm).
-  EXPECT_EQ(rows[0][12], "1.00000");
-  EXPECT_NE(rows[1][12], "1.00000");
+  // Stereo is metric: its Scale (the camera centres' similarity, with the scale held) is 1
+  // within 0.5 % (measured 1.00085); mono's is ICP's fitted one, arbitrary. Both are close to
+  // the ground truth where they have a surface (measured: stereo median 3.4 mm, mono 2.9 mm).
+  EXPECT_NEAR(std::stod(rows[0][12]), 1.0, 0.005);
+  EXPECT_GT(std::abs(std::stod(rows[1][12]) - 1.0), 0.05);
   for (int i : {0, 1}) EXPECT_LT(std::stod(rows[i][4]), 0.01) << rows[i][0] << " median";
   EXPECT_EQ(rows[2][1], "-");
   EXPECT_NE(rows[2][13].find("not run: OpenMVS is not a Debian package"), std::string::npos);

@@ -96,7 +96,8 @@ struct StudyRow {
 
 // Runs every row in turn (going on past a row that fails) and returns them in table order
 // (survey by survey, the systems in the file's order), writing the outputs
-// (WriteStudyOutputs) after each row, so that a study stopped part-way has the table so far.
+// (WriteStudyOutputs) after each row that ran (so that a study stopped part-way has the table
+// so far) and at the end.
 // Holds the study folder's lock (core/project_lock.h) throughout. Before any row runs,
 // BadInput when benthic-synth refuses a survey's options or two rows would share a folder.
 // `context` carries the common options; its project is ignored.
