@@ -7,6 +7,7 @@
 #include <set>
 
 #include "benthic/core/error.h"
+#include "benthic/run/yaml_file.h"
 #include "benthic/core/logging.h"
 #include "benthic/core/project_lock.h"
 #include "benthic/geometry/ply.h"
@@ -16,22 +17,9 @@ namespace benthic {
 namespace {
 namespace fs = std::filesystem;
 
-std::string At(const std::string& path, const YAML::Node& node) {
-  return path + ":" + std::to_string(node.Mark().line + 1);
-}
-
-// A path of the batch file, relative to its folder unless absolute.
-std::string Resolve(const std::string& batch, const std::string& value) {
-  const fs::path p(value);
-  return p.is_absolute() ? value : (fs::path(batch).parent_path() / p).lexically_normal().string();
-}
-
-std::string Scalar(const std::string& path, const YAML::Node& key, const YAML::Node& value) {
-  if (!value.IsScalar()) {
-    throw BadInput(At(path, value) + ": '" + key.as<std::string>() + "' must be a single value");
-  }
-  return value.as<std::string>();
-}
+using yaml_file::At;
+using yaml_file::Resolve;
+using yaml_file::Scalar;
 
 BatchDive ReadDive(const std::string& path, const YAML::Node& node) {
   if (!node.IsMap()) throw BadInput(At(path, node) + ": a dive must be a mapping of keys");

@@ -5,28 +5,16 @@
 #include <set>
 
 #include "benthic/core/error.h"
+#include "benthic/run/yaml_file.h"
 #include "benthic/study/study.h"
 
 namespace benthic {
 namespace {
 namespace fs = std::filesystem;
 
-std::string At(const std::string& path, const YAML::Node& node) {
-  return path + ":" + std::to_string(node.Mark().line + 1);
-}
-
-// A path of the study file, relative to its folder unless absolute.
-std::string Resolve(const std::string& file, const std::string& value) {
-  const fs::path p(value);
-  return p.is_absolute() ? value : (fs::path(file).parent_path() / p).lexically_normal().string();
-}
-
-std::string Scalar(const std::string& path, const YAML::Node& key, const YAML::Node& value) {
-  if (!value.IsScalar()) {
-    throw BadInput(At(path, value) + ": '" + key.as<std::string>() + "' must be a single value");
-  }
-  return value.as<std::string>();
-}
+using yaml_file::At;
+using yaml_file::Resolve;
+using yaml_file::Scalar;
 
 template <typename T>
 T Number(const std::string& path, const YAML::Node& key, const YAML::Node& value) {
