@@ -49,20 +49,10 @@ BatchDive ReadDive(const std::string& path, const YAML::Node& node) {
   return dive;
 }
 
-YAML::Node LoadBatch(const std::string& path) {
-  try {
-    return YAML::LoadFile(path);
-  } catch (const YAML::BadFile&) {
-    throw BadInput(path + ": cannot read the batch file (does it exist?)");
-  } catch (const YAML::Exception& e) {
-    throw BadInput(path + ": not valid YAML: " + e.what());
-  }
-}
-
 }  // namespace
 
 Batch ReadBatch(const std::string& path) {
-  const YAML::Node root = LoadBatch(path);
+  const YAML::Node root = yaml_file::Load(path, "the batch file");
   if (!root.IsMap()) throw BadInput(path + ": a batch file must be a mapping with a 'dives' list");
   Batch batch;
   for (const auto& item : root) {

@@ -155,16 +155,6 @@ StudyEvaluation ReadEvaluation(const std::string& path, const YAML::Node& node) 
   return e;
 }
 
-YAML::Node LoadStudy(const std::string& path) {
-  try {
-    return YAML::LoadFile(path);
-  } catch (const YAML::BadFile&) {
-    throw BadInput(path + ": cannot read the study file (does it exist?)");
-  } catch (const YAML::Exception& e) {
-    throw BadInput(path + ": not valid YAML: " + e.what());
-  }
-}
-
 template <typename T>
 void CheckNames(const std::string& path, const std::vector<T>& items, const char* what) {
   std::set<std::string> names;
@@ -234,7 +224,7 @@ void StudyOptions::Check() const {
 }
 
 Study ReadStudy(const std::string& path, const StudyOptions& overrides) {
-  const YAML::Node root = LoadStudy(path);
+  const YAML::Node root = yaml_file::Load(path, "the study file");
   if (!root.IsMap()) {
     throw BadInput(path + ": a study file must be a mapping with 'surveys' and 'systems'");
   }

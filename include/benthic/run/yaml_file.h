@@ -10,6 +10,18 @@
 
 namespace benthic::yaml_file {
 
+// The file's YAML; BadInput naming it when it cannot be read (`what`: "the batch file") or is
+// not YAML.
+inline YAML::Node Load(const std::string& path, const std::string& what) {
+  try {
+    return YAML::LoadFile(path);
+  } catch (const YAML::BadFile&) {
+    throw BadInput(path + ": cannot read " + what + " (does it exist?)");
+  } catch (const YAML::Exception& e) {
+    throw BadInput(path + ": not valid YAML: " + e.what());
+  }
+}
+
 // "FILE:LINE" of `node` in the file `path`.
 inline std::string At(const std::string& path, const YAML::Node& node) {
   return path + ":" + std::to_string(node.Mark().line + 1);
