@@ -130,6 +130,15 @@ std::string KeepLargestModel(const std::string& work, const std::string& model) 
   return "";
 }
 
+// "colmap registered N of M images": the model's images against the list COLMAP was given.
+std::string ColmapRegistered(const std::string& work, const std::string& model) {
+  std::size_t listed = 0;
+  for (const char c : ReadText((fs::path(work) / "images.txt").string())) listed += c == '\n';
+  const std::size_t registered =
+      ReadColmapImagesText((fs::path(model) / "images.txt").string(), ColmapPoints2D::kSkip).size();
+  return fmt::format("colmap registered {} of {} images", registered, listed);
+}
+
 // COLMAP's half of the row, unless the model in `model` was made by the same commands.
 std::string RunColmap(const std::string& colmap, const std::string& project,
                       const std::string& work, const std::string& model,
@@ -185,6 +194,9 @@ StudyRow RunColmapRow(const Study& study, const StudySystem& system, const Surve
     return row;
   }
   RunImportPipeline(study, system, survey, model, true, row, context);
+  // A row that fails after COLMAP's half (eval finding no overlap with a model of a few
+  // images) says how much of the survey COLMAP registered, which is the cause.
+  if (row.outcome == "failed") row.reason = ColmapRegistered(work.string(), model) + "; " + row.reason;
   return row;
 }
 
