@@ -18,6 +18,8 @@ packages=(
   python3-imath
   # the real COLMAP client (CPU build), used by tests and benchmarks as a peer
   colmap
+  # clang and its libFuzzer runtime: the fuzz targets (benchmarks/fuzz/run.sh)
+  clang-14 libclang-rt-14-dev
   # a real browser: tests/e2e/run_cli_test.cc loads benthic-run's report in headless Chromium
   chromium
 )

@@ -14,6 +14,9 @@
 namespace benthic {
 namespace {
 
+// The most values a calibration matrix node may declare (3 x 3 = 9; D up to 14).
+constexpr double kMaxMatrixValues = 16;
+
 // The longest baseline benthic takes for a stereo rig: anything longer is a wrong unit or value.
 constexpr double kMaxBaselineM = 100.0;
 
@@ -34,6 +37,11 @@ class CalibrationFiles {
       }
       if (!storages_.back().isOpened()) {
         throw BadInput(path + ": not a readable OpenCV YAML/XML calibration file");
+      }
+      // Keys are looked up in the top level, which OpenCV asserts is a mapping.
+      if (!storages_.back().root().isMap()) {
+        throw BadInput(path + ": not an OpenCV calibration file: its top level is not a "
+                       "mapping of keys (K1, D1, ..., image_width)");
       }
       paths_.push_back(path);
     }
@@ -99,6 +107,21 @@ std::vector<double> Numbers(const CalibrationFiles::Found& f) {
         values.push_back(static_cast<double>(item));
       }
     } else {
+      // An !!opencv-matrix declares its size before its data, and OpenCV allocates what it
+      // declares: a calibration's matrices have at most 14 values (D with the tilt terms).
+      if (f.node.isMap()) {
+        if (!f.node["rows"].isInt() || !f.node["cols"].isInt()) {
+          throw BadInput(Where(f) + ": a matrix's 'rows' and 'cols' must be whole numbers");
+        }
+        const double rows = static_cast<int>(f.node["rows"]);
+        const double cols = static_cast<int>(f.node["cols"]);
+        if (rows < 0 || cols < 0 || rows * cols > kMaxMatrixValues) {
+          throw BadInput(Where(f) + " declares a " + std::to_string(static_cast<long long>(rows)) +
+                         " x " + std::to_string(static_cast<long long>(cols)) +
+                         " matrix; a calibration's matrices have at most " +
+                         std::to_string(kMaxMatrixValues) + " values");
+        }
+      }
       cv::Mat m;
       f.node >> m;
       if (m.empty()) throw BadInput(Where(f) + " is not a matrix or a list of numbers");

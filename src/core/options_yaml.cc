@@ -3,6 +3,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <cstdint>
 #include <filesystem>
 #include <map>
 #include <optional>
@@ -30,6 +31,45 @@ std::string Where(const std::string& file, const std::string& section, const std
   return file + ": key '" + key + "'" + (section.empty() ? "" : " of section '" + section + "'");
 }
 
+// True when `text` is well-formed UTF-8 (no overlong forms, surrogates or code points beyond
+// U+10FFFF). A YAML file is Unicode text: a value with other bytes would not survive
+// --dump-config or the run record.
+bool IsUtf8(const std::string& text) {
+  const auto* p = reinterpret_cast<const unsigned char*>(text.data());
+  const auto* end = p + text.size();
+  while (p < end) {
+    const unsigned char c = *p;
+    int length = 0;
+    std::uint32_t code = 0;
+    if (c < 0x80) {
+      ++p;
+      continue;
+    } else if ((c & 0xE0) == 0xC0) {
+      length = 2;
+      code = c & 0x1F;
+    } else if ((c & 0xF0) == 0xE0) {
+      length = 3;
+      code = c & 0x0F;
+    } else if ((c & 0xF8) == 0xF0) {
+      length = 4;
+      code = c & 0x07;
+    } else {
+      return false;
+    }
+    if (end - p < length) return false;
+    for (int i = 1; i < length; ++i) {
+      if ((p[i] & 0xC0) != 0x80) return false;
+      code = (code << 6) | (p[i] & 0x3F);
+    }
+    constexpr std::uint32_t kSmallest[] = {0, 0, 0x80, 0x800, 0x10000};
+    if (code < kSmallest[length] || code > 0x10FFFF || (code >= 0xD800 && code <= 0xDFFF)) {
+      return false;
+    }
+    p += length;
+  }
+  return true;
+}
+
 // Sets the field behind `spec` from a YAML node; throws BadInput saying `where`.
 void SetFromYaml(const OptionSpec& spec, const YAML::Node& node, const std::string& where) {
   const auto fail = [&] {
@@ -37,20 +77,28 @@ void SetFromYaml(const OptionSpec& spec, const YAML::Node& node, const std::stri
     value << node;
     throw BadInput(where + " must be " + TypeName(spec.target) + ", got '" + value.str() + "'");
   };
+  const auto fail_text = [&] {
+    throw BadInput(where + " is not UTF-8 text (a YAML file holds Unicode text; save it as "
+                   "UTF-8)");
+  };
   try {
     std::visit(Overloaded{[&](bool* v) { *v = node.as<bool>(); },
                           [&](int* v) { *v = node.as<int>(); },
                           [&](double* v) { *v = node.as<double>(); },
                           [&](std::string* v) {
                             if (!node.IsScalar()) fail();
-                            *v = node.as<std::string>();
+                            std::string value = node.as<std::string>();
+                            if (!IsUtf8(value)) fail_text();
+                            *v = std::move(value);
                           },
                           [&](std::vector<std::string>* v) {
-                            if (node.IsScalar()) {
-                              *v = {node.as<std::string>()};
-                            } else {
-                              *v = node.as<std::vector<std::string>>();
+                            std::vector<std::string> value =
+                                node.IsScalar() ? std::vector<std::string>{node.as<std::string>()}
+                                                : node.as<std::vector<std::string>>();
+                            for (const std::string& item : value) {
+                              if (!IsUtf8(item)) fail_text();
                             }
+                            *v = std::move(value);
                           }},
                spec.target);
   } catch (const YAML::Exception&) {
@@ -105,11 +153,17 @@ void ApplyKey(const OptionRegistry& registry, const std::string& path, const std
 }
 
 // yaml-cpp keeps a key given twice in a mapping (and the lookup takes the first): refused, so
-// that a file never means two things.
+// that a file never means two things. So is a key that is not a name (empty, a list or a
+// mapping, which YAML allows after '?'): every key is a scalar after this.
 void CheckNoKeyTwice(const YAML::Node& mapping, const std::string& path,
                      const std::string& section) {
   std::set<std::string> seen;
   for (const auto& item : mapping) {
+    if (!item.first.IsScalar()) {
+      throw BadInput(path + ": line " + std::to_string(item.first.Mark().line + 1) +
+                     ": a key that is not an option name (empty, a list or a mapping)" +
+                     (section.empty() ? "" : " in section '" + section + "'"));
+    }
     const std::string key = item.first.as<std::string>();
     if (!seen.insert(key).second) {
       throw BadInput(path + ": key '" + key + "' is given twice" +

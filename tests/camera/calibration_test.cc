@@ -486,5 +486,39 @@ TEST(ReadStereoCalibration, TheDocumentedExampleInConfigsReads) {
   EXPECT_DOUBLE_EQ(rig.BaselineM(), 0.12);
 }
 
+// A YAML file whose top level is a list, not a mapping (found by fuzz/calibration_fuzz.cc: an
+// OpenCV assertion escaped as a raw cv::Exception): BadInput naming the file.
+TEST(ReadStereoCalibration, TopLevelThatIsNotAMappingIsBadInput) {
+  ScratchDir dir;
+  WriteTextFile(dir / "list.yml", "%YAML:1.0\n---\n- 1\n- 2\n");
+  for (const auto& read : std::vector<std::function<void()>>{
+           [&] { ReadStereoCalibration({dir / "list.yml"}, "m"); },
+           [&] { ReadCameraCalibration({dir / "list.yml"}); }}) {
+    const std::string message = testing::BadInputMessage(read);
+    EXPECT_NE(message.find(dir / "list.yml"), std::string::npos) << message;
+    EXPECT_NE(message.find("top level is not a mapping"), std::string::npos) << message;
+  }
+}
+
+// A matrix that declares a size OpenCV would allocate before reading its data (found by
+// fuzz/calibration_fuzz.cc: "rows: M23" asked for 48 GB): BadInput naming the file and key.
+TEST(ReadStereoCalibration, MatrixDeclaringAHugeOrNonNumericSizeIsBadInput) {
+  ScratchDir dir;
+  const std::string data = "   dt: d\n   data: [ 700, 0, 320, 0, 700, 240, 0, 0, 1 ]\n";
+  const std::pair<std::string, std::string> cases[] = {
+      {"rows: M23\n   cols: 3\n", "'rows' and 'cols' must be whole numbers"},
+      {"rows: 100000\n   cols: 100000\n", "declares a 100000 x 100000 matrix"},
+      {"rows: -3\n   cols: 3\n", "declares a -3 x 3 matrix"}};
+  for (const auto& [size, why] : cases) {
+    WriteTextFile(dir / "huge.yml",
+                  "%YAML:1.0\n---\nimage_width: 640\nimage_height: 480\n"
+                  "D1: [ 0, 0, 0, 0 ]\nK1: !!opencv-matrix\n   " + size + data);
+    const std::string message =
+        testing::BadInputMessage([&] { ReadCameraCalibration({dir / "huge.yml"}); });
+    EXPECT_NE(message.find(dir / "huge.yml: key 'K1'"), std::string::npos) << size << message;
+    EXPECT_NE(message.find(why), std::string::npos) << size << message;
+  }
+}
+
 }  // namespace
 }  // namespace benthic

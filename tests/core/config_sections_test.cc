@@ -201,5 +201,40 @@ TEST(ConfigSectionNames, HoldsEveryStage) {
   }
 }
 
+// A value with bytes that are not UTF-8 (found by fuzz/config_fuzz.cc: --dump-config then read
+// back another value) is refused naming the file and key; UTF-8 text of any script is kept.
+TEST(ConfigSections, AValueThatIsNotUtf8IsRefusedNamingTheKey) {
+  ScratchDir dir;
+  Fixture f;
+  WriteTextFile(dir / "bad.yaml", "name: \"dive \xff\xfe 3\"\n");
+  const std::string message = SectionMessage(f.registry, dir / "bad.yaml");
+  EXPECT_NE(message.find(dir / "bad.yaml"), std::string::npos) << message;
+  EXPECT_NE(message.find("key 'name'"), std::string::npos) << message;
+  EXPECT_NE(message.find("not UTF-8"), std::string::npos) << message;
+  EXPECT_EQ(f.options.name, "plain");  // nothing of the bad value applied
+
+  for (const char* overlong : {"\xc0\xaf", "\xed\xa0\x80", "\xf4\x90\x80\x80", "\xe2\x82"}) {
+    WriteTextFile(dir / "overlong.yaml", std::string("name: \"") + overlong + "\"\n");
+    EXPECT_NE(SectionMessage(f.registry, dir / "overlong.yaml").find("not UTF-8"),
+              std::string::npos) << overlong;
+  }
+  WriteTextFile(dir / "good.yaml", "name: \"récif \xe2\x80\x94 \xf0\x9f\x90\x9f\"\n");
+  f.registry.ApplyYamlFile(dir / "good.yaml", "sfm");
+  EXPECT_EQ(f.options.name, "récif \xe2\x80\x94 \xf0\x9f\x90\x9f");
+}
+
+// A key that is not a name (found by fuzz/config_fuzz.cc: "? :" made yaml-cpp's own exception
+// escape): BadInput naming the file and line, at the top level and in the stage's section.
+TEST(ConfigSections, AKeyThatIsNotANameIsRefusedNamingTheLine) {
+  ScratchDir dir;
+  for (const char* text : {"threads: 2\n? :\n", "? [a, b]\n: 1\n", "sfm:\n  ? {x: 1}\n  : 2\n"}) {
+    Fixture f;
+    WriteTextFile(dir / "key.yaml", text);
+    const std::string message = SectionMessage(f.registry, dir / "key.yaml");
+    EXPECT_NE(message.find(dir / "key.yaml: line "), std::string::npos) << text << message;
+    EXPECT_NE(message.find("not an option name"), std::string::npos) << text << message;
+  }
+}
+
 }  // namespace
 }  // namespace benthic
