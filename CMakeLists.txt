@@ -12,10 +12,12 @@ endif()
 
 option(BENTHIC_BUILD_TESTS "Build the test suite" ON)
 option(BENTHIC_WERROR "Treat warnings as errors" OFF)
+option(BENTHIC_BUILD_BENCHMARKS "Build the benchmark harnesses (benchmarks/)" ON)
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(BenthicDependencies)
 include(BenthicModule)
+include(BenthicSanitizers)
 
 configure_file(include/benthic/core/version.h.in
                "${CMAKE_CURRENT_BINARY_DIR}/generated/benthic/core/version.h" @ONLY)
@@ -42,9 +44,12 @@ add_subdirectory(src/report)
 add_subdirectory(src/study)
 benthic_write_layers()
 add_subdirectory(tools)
-add_subdirectory(benchmarks)
+if(BENTHIC_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)
+endif()
 
 if(BENTHIC_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+add_subdirectory(fuzz)
