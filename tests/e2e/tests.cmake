@@ -37,3 +37,7 @@ benthic_test(e2e study_cli DEPS benthic::core)
 add_dependencies(test_e2e_study_cli benthic-run benthic-study benthic-report benthic-synth
                  benthic-init benthic-colour benthic-features benthic-match benthic-sfm
                  benthic-mvs benthic-mesh benthic-eval)
+benthic_test(e2e full_disk DEPS benthic::core)
+add_dependencies(test_e2e_full_disk benthic-synth benthic-init benthic-colour benthic-features
+                 benthic-match benthic-sfm benthic-mvs benthic-mesh benthic-texture benthic-eval)
+set_tests_properties(e2e/full_disk PROPERTIES ENVIRONMENT OMP_WAIT_POLICY=passive)

@@ -2,6 +2,7 @@
 
 #include <fcntl.h>
 #include <sys/mount.h>
+#include <sys/statvfs.h>
 #include <sys/resource.h>
 #include <signal.h>
 #include <spawn.h>
@@ -170,6 +171,19 @@ SmallFilesystem::SmallFilesystem(const std::string& dir, long long bytes) : dir_
 
 bool SmallFilesystem::MakeReadOnly() {
   return mounted_ && ::mount("tmpfs", dir_.c_str(), "tmpfs", MS_REMOUNT | MS_RDONLY, nullptr) == 0;
+}
+
+bool SmallFilesystem::Resize(long long bytes) {
+  const std::string options = "size=" + std::to_string(bytes);
+  return mounted_ &&
+         ::mount("tmpfs", dir_.c_str(), "tmpfs", MS_REMOUNT, options.c_str()) == 0;
+}
+
+long long SmallFilesystem::UsedBytes() const {
+  struct statvfs info {};
+  if (!mounted_ || ::statvfs(dir_.c_str(), &info) != 0) return -1;
+  return static_cast<long long>(info.f_blocks - info.f_bfree) *
+         static_cast<long long>(info.f_frsize);
 }
 
 void SmallFilesystem::Unmount() {

@@ -94,6 +94,11 @@ class SmallFilesystem {
   bool Mounted() const { return mounted_; }
   // Remounts it read-only (a read-only project); false when that fails.
   bool MakeReadOnly();
+  // Remounts it with room for `bytes` in all (what it holds stays); false when that fails,
+  // e.g. below what it already holds.
+  bool Resize(long long bytes);
+  // The bytes its files take now (whole pages, as the size counts them).
+  long long UsedBytes() const;
   void Unmount();
 
  private:
