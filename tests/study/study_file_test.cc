@@ -89,6 +89,10 @@ TEST(StudyFile, BadFilesAreNamedWithTheirLine) {
       {surveys + "systems:\n  - name: x\n    peer: colmap\n    scale-bars: true\n",
        "'scale-bars' is for benthic's systems"},
       {surveys + "systems:\n  - name: x\n    scale-bars: yes please\n", "'scale-bars' is 'yes please'"},
+      {surveys + systems + "evaluation:\n  clip: 0.1\n  clip: 0.2\n",
+       "s.yaml:8: 'clip' is given twice here"},
+      {surveys + systems + "systems:\n  - name: mono\n", "s.yaml:6: 'systems' is given twice"},
+      {surveys + systems + "? [a, b]\n: 1\n", "s.yaml:6: a key that is not a name"},
   };
   for (const Case& c : cases) {
     SCOPED_TRACE(c.text);
