@@ -78,6 +78,13 @@ Eigen::Vector3f ColourOf(double error, double clip) {
   return std::isnan(error) ? Eigen::Vector3f::Constant(0.5f) : ErrorColour(error, clip);
 }
 
+// `v` as an int within [low, high] (NaN gives `low`).
+int ClampedPixel(double v, int low, int high) {
+  if (!(v >= low)) return low;
+  if (v > high) return high;
+  return static_cast<int>(v);
+}
+
 void DrawTriangle(Canvas& canvas, std::vector<float>& depth, const View& view, const Model& m,
                   const Eigen::Vector3i& f, const std::vector<double>& errors, double clip) {
   const Eigen::Vector3d& a = m.vertices[f[0]], &b = m.vertices[f[1]], &c = m.vertices[f[2]];
@@ -86,10 +93,14 @@ void DrawTriangle(Canvas& canvas, std::vector<float>& depth, const View& view, c
   const Eigen::Vector2d pa = view.Pixel(a), pb = view.Pixel(b), pc = view.Pixel(c);
   const double area = (pb - pa).x() * (pc - pa).y() - (pb - pa).y() * (pc - pa).x();
   if (std::abs(area) < 1e-12) return;
-  const int x0 = std::max(0, static_cast<int>(std::floor(std::min({pa.x(), pb.x(), pc.x()}))));
-  const int x1 = std::min(view.x_end - 1, static_cast<int>(std::ceil(std::max({pa.x(), pb.x(), pc.x()}))));
-  const int y0 = std::max(view.y_begin, static_cast<int>(std::floor(std::min({pa.y(), pb.y(), pc.y()}))));
-  const int y1 = std::min(view.y_end - 1, static_cast<int>(std::ceil(std::max({pa.y(), pb.y(), pc.y()}))));
+  // Clamped before the conversion: a vertex far outside the view (1e9 m away) has a pixel
+  // coordinate no int holds.
+  const int x0 = ClampedPixel(std::floor(std::min({pa.x(), pb.x(), pc.x()})), 0, view.x_end);
+  const int x1 = ClampedPixel(std::ceil(std::max({pa.x(), pb.x(), pc.x()})), -1, view.x_end - 1);
+  const int y0 =
+      ClampedPixel(std::floor(std::min({pa.y(), pb.y(), pc.y()})), view.y_begin, view.y_end);
+  const int y1 =
+      ClampedPixel(std::ceil(std::max({pa.y(), pb.y(), pc.y()})), view.y_begin - 1, view.y_end - 1);
   for (int y = y0; y <= y1; ++y) {
     for (int x = x0; x <= x1; ++x) {
       const Eigen::Vector2d p(x + 0.5, y + 0.5);
@@ -116,6 +127,11 @@ void DrawPoints(Canvas& canvas, std::vector<float>& depth, const View& view, con
   const int radius = std::max(1, canvas.raster.width / 400);
   for (std::size_t i = 0; i < m.vertices.size(); ++i) {
     const Eigen::Vector2d p = view.Pixel(m.vertices[i]);
+    // Far outside the view (or not finite): nothing to draw, and no int holds its pixel.
+    if (!(p.x() > -radius - 1 && p.x() < view.x_end + radius + 1 &&
+          p.y() > view.y_begin - radius - 1 && p.y() < view.y_end + radius + 1)) {
+      continue;
+    }
     for (int dy = -radius; dy <= radius; ++dy) {
       for (int dx = -radius; dx <= radius; ++dx) {
         const int x = static_cast<int>(p.x()) + dx, y = static_cast<int>(p.y()) + dy;

@@ -123,7 +123,10 @@ void ReadVisibility(const std::string& path, PointCloud& cloud) {
       throw BadInput(path + ": lists more image indices than benthic can hold (2^32)");
     }
     cloud.view_indices.resize(first + n);
-    std::memcpy(cloud.view_indices.data() + first, data.data() + pos, std::size_t{4} * n);
+    // A point seen by no image copies nothing (and the vector may have no storage yet).
+    if (n > 0) {
+      std::memcpy(cloud.view_indices.data() + first, data.data() + pos, std::size_t{4} * n);
+    }
     pos += std::size_t{4} * n;
     cloud.view_offsets.push_back(static_cast<std::uint32_t>(cloud.view_indices.size()));
   }

@@ -4,6 +4,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <type_traits>
 
 #include "benthic/core/error.h"
 #include "benthic/core/atomic_file.h"
@@ -76,19 +77,42 @@ std::vector<std::string> TextureRow(const ReportInputs& in) {
               std::to_string(textures) + " texture images (PNG)"};
 }
 
+// `m[key]`, or null when `m` is not an object or has no such key (a const json's operator[]
+// on a missing key is undefined behaviour).
+const nlohmann::json& Member(const nlohmann::json& m, const char* key) {
+  static const nlohmann::json kNone;
+  if (!m.is_object()) return kNone;
+  const auto it = m.find(key);
+  return it == m.end() ? kNone : *it;
+}
+
+// `m[key]` as `fallback`'s type, or `fallback` when it is absent or of another type.
+template <typename T>
+T ValueOr(const nlohmann::json& m, const char* key, T fallback) {
+  const nlohmann::json& v = Member(m, key);
+  if constexpr (std::is_same_v<T, std::string>) {
+    return v.is_string() ? v.get<std::string>() : fallback;
+  } else {
+    return v.is_number() ? v.get<T>() : fallback;
+  }
+}
+
 // A few figures of metrics.json that table.md does not hold.
 std::string EvalLines(const nlohmann::json& m) {
-  std::string html = "<ul>\n<li>model " + Escape(m["model"].value("path", "?")) + " (" +
-                     Escape(m["model"].value("kind", "?")) + ") against " +
-                     Escape(m["gt"].value("path", "?")) + "</li>\n";
-  if (m["poses"].is_object()) {
+  const std::string unknown = "?";
+  std::string html = "<ul>\n<li>model " + Escape(ValueOr(Member(m, "model"), "path", unknown)) +
+                     " (" + Escape(ValueOr(Member(m, "model"), "kind", unknown)) + ") against " +
+                     Escape(ValueOr(Member(m, "gt"), "path", unknown)) + "</li>\n";
+  const nlohmann::json& poses = Member(m, "poses");
+  if (poses.is_object()) {
     html += "<li>camera positions after alignment: mean error " +
-            Num(m["poses"]["position_m"].value("mean", 0.0), 4) + " m over " +
-            std::to_string(m["poses"].value("cameras", 0)) + " cameras</li>\n";
+            Num(ValueOr(Member(poses, "position_m"), "mean", 0.0), 4) + " m over " +
+            std::to_string(ValueOr(poses, "cameras", 0)) + " cameras</li>\n";
   }
-  if (m["gt_visible"].is_object()) {
+  const nlohmann::json& visible = Member(m, "gt_visible");
+  if (visible.is_object()) {
     html += "<li>ground truth seen by the survey's cameras: " +
-            Num(100 * m["gt_visible"].value("kept_share", 0.0), 3) + " % of its samples</li>\n";
+            Num(100 * ValueOr(visible, "kept_share", 0.0), 3) + " % of its samples</li>\n";
   }
   return html + "</ul>\n";
 }

@@ -47,7 +47,7 @@ std::vector<HistogramSeries> Histograms(const std::vector<StudyRow>& rows) {
   for (const StudyRow& row : rows) {
     if (row.metrics.empty() || !fs::is_regular_file(row.metrics)) continue;
     const nlohmann::json j = nlohmann::json::parse(ReadText(row.metrics), nullptr, false);
-    if (!j.is_object() || !j.contains("histogram")) continue;
+    if (!j.is_object() || !j.contains("histogram") || !j["histogram"].is_object()) continue;
     series.push_back({row.name, j["histogram"].value("percent", std::vector<double>{})});
   }
   return series;

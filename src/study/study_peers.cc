@@ -196,7 +196,9 @@ StudyRow RunColmapRow(const Study& study, const StudySystem& system, const Surve
   RunImportPipeline(study, system, survey, model, true, row, context);
   // A row that fails after COLMAP's half (eval finding no overlap with a model of a few
   // images) says how much of the survey COLMAP registered, which is the cause.
-  if (row.outcome == "failed") row.reason = ColmapRegistered(work.string(), model) + "; " + row.reason;
+  if (row.outcome == "failed") {
+    row.reason = ColmapRegistered(work.string(), model) + "; " + row.reason;
+  }
   return row;
 }
 

@@ -110,6 +110,24 @@ TEST(PointCloud, BadVisibilityFilesAreRefusedNamingTheFile) {
   EXPECT_THAT(BadInputMessage([&] { ReadVisibility(dir / "none.vis", same); }), HasSubstr("none.vis"));
 }
 
+// A point that no image sees, first in the file (the sanitizer build caught a copy of nothing
+// into a vector without storage): read back as it was written.
+TEST(PointCloud, VisibilityOfPointsSeenByNoImageRoundTrips) {
+  ScratchDir dir;
+  PointCloud c;
+  c.positions.resize(3);
+  const std::uint32_t views[] = {4, 7};
+  c.AddViews({});
+  c.AddViews(views);
+  c.AddViews({});
+  WriteVisibility(dir / "v.vis", c);
+  PointCloud back;
+  back.positions.resize(3);
+  ReadVisibility(dir / "v.vis", back);
+  EXPECT_EQ(back.view_offsets, (std::vector<std::uint32_t>{0, 0, 2, 2}));
+  EXPECT_EQ(back.view_indices, (std::vector<std::uint32_t>{4, 7}));
+}
+
 TEST(PointCloud, BadCloudsAreRefusedNamingTheFile) {
   ScratchDir dir;
   WriteTextFile(dir / "nan.ply", "ply\nformat ascii 1.0\nelement vertex 2\nproperty float x\n"
