@@ -175,6 +175,12 @@ std::size_t ParseHeader(const std::string& data, const std::string& path, PlyDat
     } else if (key == "property") {
       if (ply.elements.empty()) throw BadInput(path + ": PLY property before any element");
       ply.elements.back().properties.push_back(ParseProperty(words, line, path));
+    } else if (!key.empty() && key != "ply" && key != "obj_info") {
+      // The PLY header's words are ply, format, comment, obj_info, element, property and
+      // end_header; anything else is a damaged header, not something to skip.
+      if (!line.empty() && line.back() == '\r') line.pop_back();
+      throw BadInput(path + ": bad PLY header line '" + line + "' (not format, comment, "
+                     "obj_info, element or property)");
     }
   }
   if (!has_format) throw BadInput(path + ": the PLY header has no format line");
@@ -202,6 +208,9 @@ void ReadElement(PlyElement& e, BodyReader& body, PlyFormat format, const char* 
                    std::to_string(body.Remaining()) + " bytes follow (truncated, or a wrong "
                    "count)");
   }
+  // Rows without properties hold nothing: the count stands as declared, and nothing is read
+  // (a header claiming 1e12 such rows kept the reader looping).
+  if (e.properties.empty()) return;
   for (PlyProperty& p : e.properties) {
     if (!p.IsList()) p.values.reserve(e.count);
     else p.list_sizes.reserve(e.count);

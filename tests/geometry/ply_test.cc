@@ -201,6 +201,19 @@ TEST(Ply, TheHeaderMustDescribeTheFileExactly) {
   EXPECT_THAT(ReadPly(dir / "ok.ply").Find("vertex")->Find("x")->values, ElementsAre(1.5));
 }
 
+// An element without properties holds nothing whatever its count (found by fuzz/ply_fuzz.cc:
+// a header claiming 1e12 such rows kept the reader looping for minutes); obj_info lines are
+// part of the format.
+TEST(Ply, AnElementWithoutPropertiesIsReadAtOnce) {
+  ScratchDir dir;
+  WriteTextFile(dir / "empty.ply", "ply\nformat binary_little_endian 1.0\nobj_info scanner 2\n"
+                                   "element marker 999999999992\nelement vertex 1\n"
+                                   "property uchar x\nend_header\n" + std::string(1, '\x07'));
+  const PlyData ply = ReadPly(dir / "empty.ply");
+  EXPECT_EQ(ply.Find("marker")->count, 999999999992u);
+  EXPECT_THAT(ply.Find("vertex")->Find("x")->values, ElementsAre(7));
+}
+
 TEST(Ply, BadFilesAreRefusedNamingTheFile) {
   ScratchDir dir;
   const std::string head = "ply\nformat binary_little_endian 1.0\nelement vertex 2\nproperty float x\n";
@@ -217,6 +230,9 @@ TEST(Ply, BadFilesAreRefusedNamingTheFile) {
       {"ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nend_header\nabc\n", "not a number"},
       {"ply\nformat ascii 1.0\nelement face 1\nproperty list uchar int vertex_indices\n"
        "end_header\n-3 1 2 3\n", "bad item count"},
+      // A word the PLY header does not have (found by fuzz/ply_fuzz.cc, a damaged header).
+      {"ply\nformat ascii 1.0\nelement vertex 1\nproprety float x\nend_header\n1\n",
+       "bad PLY header line 'proprety float x'"},
   };
   int n = 0;
   for (const auto& [text, message] : cases) {
