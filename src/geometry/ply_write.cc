@@ -140,6 +140,7 @@ void CheckColumns(const PlyElement& e) {
 
 void WriteElement(const PlyElement& e, BodyWriter& body) {
   CheckColumns(e);
+  if (e.properties.empty()) return;  // its rows hold nothing, however many the header declares
   std::vector<std::size_t> next(e.properties.size(), 0);  // the next item of each list
   for (std::size_t i = 0; i < e.count; ++i) {
     for (std::size_t k = 0; k < e.properties.size(); ++k) {

@@ -212,6 +212,15 @@ TEST(Ply, AnElementWithoutPropertiesIsReadAtOnce) {
   const PlyData ply = ReadPly(dir / "empty.ply");
   EXPECT_EQ(ply.Find("marker")->count, 999999999992u);
   EXPECT_THAT(ply.Find("vertex")->Find("x")->values, ElementsAre(7));
+  // Written back (in both encodings) at once too, and read back the same.
+  for (const PlyFormat format : {PlyFormat::kAscii, PlyFormat::kBinaryLittleEndian}) {
+    PlyData copy = ply;
+    copy.format = format;
+    WritePly(dir / "copy.ply", copy);
+    const PlyData back = ReadPly(dir / "copy.ply");
+    EXPECT_EQ(back.Find("marker")->count, 999999999992u);
+    EXPECT_THAT(back.Find("vertex")->Find("x")->values, ElementsAre(7));
+  }
 }
 
 TEST(Ply, BadFilesAreRefusedNamingTheFile) {
