@@ -9,7 +9,6 @@
 
 #include <filesystem>
 #include <string>
-#include <vector>
 
 #include "benthic/core/database.h"
 #include "benthic/core/project.h"
