@@ -15,6 +15,8 @@ find_package(CLI11 CONFIG REQUIRED)
 find_package(spdlog CONFIG REQUIRED)
 find_package(nlohmann_json 3.11 CONFIG REQUIRED)
 find_package(yaml-cpp CONFIG REQUIRED)
+# Header-only: Boost.PropertyTree's XML parser checks calibration files before OpenCV reads them.
+find_package(Boost 1.74 REQUIRED)
 find_package(embree 3 CONFIG REQUIRED)
 find_package(Open3D CONFIG REQUIRED)
 if(Open3D_VERSION VERSION_LESS 0.16)

@@ -12,7 +12,7 @@ packages=(
   # libraries named in docs/architecture.md
   libopencv-dev libceres-dev libeigen3-dev libcgal-dev libopenmesh-dev libflann-dev
   libopenimageio-dev openimageio-tools libsqlite3-dev sqlite3 libtbb-dev libcli11-dev
-  libspdlog-dev nlohmann-json3-dev libyaml-cpp-dev libgtest-dev libgmock-dev libbenchmark-dev
+  libspdlog-dev nlohmann-json3-dev libyaml-cpp-dev libboost-dev libgtest-dev libgmock-dev libbenchmark-dev
   libembree-dev libopen3d-dev libmaxflow-dev
   # Imath's CMake config (pulled in by OpenImageIO) names its Python bindings
   python3-imath

@@ -1,12 +1,19 @@
 #include "benthic/camera/calibration.h"
 
 #include <algorithm>
+#include <boost/property_tree/ptree.hpp>
+#include <boost/property_tree/xml_parser.hpp>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <opencv2/calib3d.hpp>
 #include <opencv2/core.hpp>
 #include <optional>
 #include <spdlog/spdlog.h>
+#include <sstream>
+#include <yaml-cpp/yaml.h>
 
 #include "benthic/core/atomic_file.h"
 #include "benthic/core/error.h"
@@ -20,6 +27,71 @@ constexpr double kMaxMatrixValues = 16;
 // The longest baseline benthic takes for a stereo rig: anything longer is a wrong unit or value.
 constexpr double kMaxBaselineM = 100.0;
 
+// The largest calibration file read: OpenCV's own are a few kilobytes.
+constexpr std::uintmax_t kMaxCalibrationBytes = 16u << 20;
+// The deepest XML a calibration file may nest (OpenCV's: opencv_storage, a matrix, its data).
+constexpr int kMaxXmlDepth = 64;
+
+// OpenCV 4.6's YAML and XML parsers crash (a null read, or std::length_error) on some malformed
+// files: control bytes, an XML declaration cut short, a file ending at a key's colon (found by
+// fuzz/calibration_fuzz.cc). So a calibration file reaches OpenCV only once it is text and a
+// well-formed document by a robust parser: yaml-cpp for YAML and JSON (OpenCV's "%YAML:1.0"
+// header reads as an unknown directive), Boost.PropertyTree for XML. Each says where it is wrong.
+void CheckWellFormed(const std::string& path) {
+  std::error_code error;
+  const std::uintmax_t bytes = std::filesystem::file_size(path, error);
+  if (!error && bytes > kMaxCalibrationBytes) {
+    throw BadInput(path + ": " + std::to_string(bytes >> 20) + " MB is not a calibration file "
+                   "(OpenCV's YAML or XML text, a few kilobytes)");
+  }
+  std::ifstream in(path, std::ios::binary);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (in.bad()) throw BadInput(path + ": cannot read the calibration file");
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    if ((c < 0x20 && c != '\t' && c != '\n' && c != '\r') || c == 0x7f) {
+      char code[8];
+      std::snprintf(code, sizeof code, "0x%02x", c);
+      throw BadInput(path + ": byte " + std::to_string(i) + " is " + code + ", a control "
+                     "character: a calibration file is YAML or XML text (is this the right "
+                     "file?)");
+    }
+  }
+  // OpenCV tells the formats apart by how the file starts, after a UTF-8 byte order mark:
+  // "%YAML", "{" (JSON, which yaml-cpp reads too) or "<?xml".
+  const std::string body = text.rfind("\xEF\xBB\xBF", 0) == 0 ? text.substr(3) : text;
+  try {
+    if (body.rfind("<", 0) == 0) {
+      // PropertyTree's parser recurses per element: bound the nesting first (roughly: opening
+      // tags less closing ones; OpenCV's files nest three deep).
+      int depth = 0;
+      for (std::size_t i = 0; i + 1 < body.size(); ++i) {
+        if (body[i] == '<' && body[i + 1] != '/' && body[i + 1] != '?' && body[i + 1] != '!') {
+          if (++depth > kMaxXmlDepth) {
+            throw BadInput(path + ": XML nested more than " + std::to_string(kMaxXmlDepth) +
+                           " elements deep is not a calibration file");
+          }
+        } else if ((body[i] == '<' && body[i + 1] == '/') || (body[i] == '/' && body[i + 1] == '>')) {
+          --depth;
+        }
+      }
+      std::istringstream stream(body);
+      boost::property_tree::ptree tree;
+      boost::property_tree::read_xml(stream, tree);
+    } else {
+      YAML::LoadAll(body);
+    }
+  } catch (const boost::property_tree::xml_parser_error& e) {
+    throw BadInput(path + ": line " + std::to_string(e.line()) + ": not well-formed XML (" +
+                   e.message() + ")");
+  } catch (const YAML::Exception& e) {
+    const std::string where = e.mark.is_null() ? "" : ": line " + std::to_string(e.mark.line + 1) +
+                                                         ", column " +
+                                                         std::to_string(e.mark.column + 1);
+    throw BadInput(path + where + ": not well-formed YAML (" + e.msg + ")");
+  }
+}
+
 // The calibration files, opened once; a key is looked up in all of them.
 class CalibrationFiles {
  public:
@@ -29,9 +101,12 @@ class CalibrationFiles {
       if (!std::filesystem::is_regular_file(path)) {
         throw BadInput(path + ": no such calibration file");
       }
+      CheckWellFormed(path);
       try {
         storages_.emplace_back(path, cv::FileStorage::READ);
-      } catch (const cv::Exception&) {
+      } catch (const std::exception&) {
+        // cv::Exception for what the parser recognises as wrong; OpenCV 4.6's YAML parser also
+        // lets std::length_error out of some malformed files (the calibration fuzzer's).
         throw BadInput(path + ": not a readable OpenCV YAML/XML calibration file (the parser "
                        "stopped; check the syntax, e.g. with a YAML linter)");
       }

@@ -520,5 +520,48 @@ TEST(ReadStereoCalibration, MatrixDeclaringAHugeOrNonNumericSizeIsBadInput) {
   }
 }
 
+// Files that crashed OpenCV 4.6's parsers (found by fuzz/calibration_fuzz.cc): one ending at a
+// key's colon (std::length_error out of the YAML parser), an XML declaration cut short and one
+// holding NUL bytes (null reads in the XML parser). Each is refused before OpenCV reads it,
+// BadInput naming the file and where it is wrong.
+TEST(ReadStereoCalibration, FilesThatCrashedOpenCvsParsersAreBadInput) {
+  ScratchDir dir;
+  const std::pair<std::string, std::string> cases[] = {
+      {"%YAML:1.0\n   t:d\n   :", "cut.yml: line 3, column 4: not well-formed YAML"},
+      {"<?xml version=", "cut.yml: line 1: not well-formed XML"},
+      {std::string("<?xml v=\0\0\0\"_'d\"Y\n", 18), "cut.yml: byte 8 is 0x00, a control character"}};
+  for (const auto& [text, why] : cases) {
+    WriteTextFile(dir / "cut.yml", text);
+    for (const auto& read : std::vector<std::function<void()>>{
+             [&] { ReadStereoCalibration({dir / "cut.yml"}, "m"); },
+             [&] { ReadCameraCalibration({dir / "cut.yml"}); }}) {
+      const std::string message = testing::BadInputMessage(read);
+      EXPECT_NE(message.find(dir / why), std::string::npos) << message;
+    }
+  }
+}
+
+// The check before OpenCV refuses no file OpenCV writes: a rig written by OpenCV as YAML, XML
+// and JSON reads back to the same values (its sample's files: OpenCvSampleResult above).
+TEST(ReadStereoCalibration, FilesOpenCvWritesPassTheSyntaxCheck) {
+  ScratchDir dir;
+  const cv::Matx33d k(700, 0, 319.5, 0, 710, 239.5, 0, 0, 1);
+  const cv::Matx<double, 1, 5> d(0.01, -0.02, 0, 0, 0.001);
+  const cv::Matx33d r = cv::Matx33d::eye();
+  const cv::Vec3d t(-0.12, 0, 0);
+  for (const std::string ext : {".yml", ".xml", ".json"}) {
+    {
+      cv::FileStorage fs(dir / ("rig" + ext), cv::FileStorage::WRITE);
+      fs << "image_width" << 640 << "image_height" << 480 << "K1" << cv::Mat(k) << "D1"
+         << cv::Mat(d) << "K2" << cv::Mat(k) << "D2" << cv::Mat(d) << "R" << cv::Mat(r) << "T"
+         << cv::Mat(t);
+    }
+    const StereoRig rig = ReadStereoCalibration({dir / ("rig" + ext)}, "m");
+    EXPECT_EQ(rig.left.width, 640) << ext;
+    EXPECT_DOUBLE_EQ(rig.right.Fy(), 710.0) << ext;
+    EXPECT_NEAR(rig.BaselineM(), 0.12, 1e-12) << ext;
+  }
+}
+
 }  // namespace
 }  // namespace benthic
