@@ -13,6 +13,7 @@
 #include <optional>
 #include <spdlog/spdlog.h>
 #include <sstream>
+#include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
 #include "benthic/core/atomic_file.h"
@@ -32,11 +33,32 @@ constexpr std::uintmax_t kMaxCalibrationBytes = 16u << 20;
 // The deepest XML a calibration file may nest (OpenCV's: opencv_storage, a matrix, its data).
 constexpr int kMaxXmlDepth = 64;
 
+// The most YAML documents a calibration file may hold (OpenCV writes one).
+constexpr int kMaxYamlDocuments = 16;
+
+// yaml-cpp's parser events, ignored: only whether the text parses matters.
+class IgnoreEvents : public YAML::EventHandler {
+ public:
+  void OnDocumentStart(const YAML::Mark&) override {}
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                const std::string&) override {}
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override {}
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                  YAML::EmitterStyle::value) override {}
+  void OnMapEnd() override {}
+};
+
 // OpenCV 4.6's YAML and XML parsers crash (a null read, or std::length_error) on some malformed
 // files: control bytes, an XML declaration cut short, a file ending at a key's colon (found by
 // fuzz/calibration_fuzz.cc). So a calibration file reaches OpenCV only once it is text and a
 // well-formed document by a robust parser: yaml-cpp for YAML and JSON (OpenCV's "%YAML:1.0"
 // header reads as an unknown directive), Boost.PropertyTree for XML. Each says where it is wrong.
+// (It checks the syntax only; the values are OpenCV's to read and ours to check, below.)
 void CheckWellFormed(const std::string& path) {
   std::error_code error;
   const std::uintmax_t bytes = std::filesystem::file_size(path, error);
@@ -79,7 +101,17 @@ void CheckWellFormed(const std::string& path) {
       boost::property_tree::ptree tree;
       boost::property_tree::read_xml(stream, tree);
     } else {
-      YAML::LoadAll(body);
+      // Document by document: yaml-cpp 0.7's LoadAll loops for ever on some text (",?x v=\"5"),
+      // an endless run of empty documents.
+      std::istringstream stream(body);
+      YAML::Parser parser(stream);
+      IgnoreEvents ignore;
+      for (int documents = 0; parser.HandleNextDocument(ignore);) {
+        if (++documents > kMaxYamlDocuments) {
+          throw BadInput(path + ": not well-formed YAML (more than " +
+                         std::to_string(kMaxYamlDocuments) + " documents)");
+        }
+      }
     }
   } catch (const boost::property_tree::xml_parser_error& e) {
     throw BadInput(path + ": line " + std::to_string(e.line()) + ": not well-formed XML (" +

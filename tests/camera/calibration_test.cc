@@ -522,14 +522,16 @@ TEST(ReadStereoCalibration, MatrixDeclaringAHugeOrNonNumericSizeIsBadInput) {
 
 // Files that crashed OpenCV 4.6's parsers (found by fuzz/calibration_fuzz.cc): one ending at a
 // key's colon (std::length_error out of the YAML parser), an XML declaration cut short and one
-// holding NUL bytes (null reads in the XML parser). Each is refused before OpenCV reads it,
+// holding NUL bytes (null reads in the XML parser); and one that hung the check itself. Each is refused before OpenCV reads it,
 // BadInput naming the file and where it is wrong.
 TEST(ReadStereoCalibration, FilesThatCrashedOpenCvsParsersAreBadInput) {
   ScratchDir dir;
   const std::pair<std::string, std::string> cases[] = {
       {"%YAML:1.0\n   t:d\n   :", "cut.yml: line 3, column 4: not well-formed YAML"},
       {"<?xml version=", "cut.yml: line 1: not well-formed XML"},
-      {std::string("<?xml v=\0\0\0\"_'d\"Y\n", 18), "cut.yml: byte 8 is 0x00, a control character"}};
+      {std::string("<?xml v=\0\0\0\"_'d\"Y\n", 18), "cut.yml: byte 8 is 0x00, a control character"},
+      // Not OpenCV's: yaml-cpp 0.7's LoadAll looped for ever on it (the fuzzer's timeout).
+      {",?xml v=\"5 type_id=\"YA", "cut.yml: not well-formed YAML (more than 16 documents)"}};
   for (const auto& [text, why] : cases) {
     WriteTextFile(dir / "cut.yml", text);
     for (const auto& read : std::vector<std::function<void()>>{
