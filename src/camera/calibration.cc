@@ -1,23 +1,16 @@
 #include "benthic/camera/calibration.h"
 
 #include <algorithm>
-#include <boost/property_tree/ptree.hpp>
-#include <boost/property_tree/xml_parser.hpp>
 #include <cmath>
-#include <cstdio>
 #include <filesystem>
-#include <fstream>
-#include <iterator>
 #include <opencv2/calib3d.hpp>
 #include <opencv2/core.hpp>
 #include <optional>
 #include <spdlog/spdlog.h>
-#include <sstream>
-#include <yaml-cpp/eventhandler.h>
-#include <yaml-cpp/yaml.h>
 
 #include "benthic/core/atomic_file.h"
 #include "benthic/core/error.h"
+#include "calibration_document.h"
 
 namespace benthic {
 namespace {
@@ -28,102 +21,6 @@ constexpr double kMaxMatrixValues = 16;
 // The longest baseline benthic takes for a stereo rig: anything longer is a wrong unit or value.
 constexpr double kMaxBaselineM = 100.0;
 
-// The largest calibration file read: OpenCV's own are a few kilobytes.
-constexpr std::uintmax_t kMaxCalibrationBytes = 16u << 20;
-// The deepest XML a calibration file may nest (OpenCV's: opencv_storage, a matrix, its data).
-constexpr int kMaxXmlDepth = 64;
-
-// The most YAML documents a calibration file may hold (OpenCV writes one).
-constexpr int kMaxYamlDocuments = 16;
-
-// yaml-cpp's parser events, ignored: only whether the text parses matters.
-class IgnoreEvents : public YAML::EventHandler {
- public:
-  void OnDocumentStart(const YAML::Mark&) override {}
-  void OnDocumentEnd() override {}
-  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
-  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
-  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t,
-                const std::string&) override {}
-  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
-                       YAML::EmitterStyle::value) override {}
-  void OnSequenceEnd() override {}
-  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
-                  YAML::EmitterStyle::value) override {}
-  void OnMapEnd() override {}
-};
-
-// OpenCV 4.6's YAML and XML parsers crash (a null read, or std::length_error) on some malformed
-// files: control bytes, an XML declaration cut short, a file ending at a key's colon (found by
-// fuzz/calibration_fuzz.cc). So a calibration file reaches OpenCV only once it is text and a
-// well-formed document by a robust parser: yaml-cpp for YAML and JSON (OpenCV's "%YAML:1.0"
-// header reads as an unknown directive), Boost.PropertyTree for XML. Each says where it is wrong.
-// (It checks the syntax only; the values are OpenCV's to read and ours to check, below.)
-void CheckWellFormed(const std::string& path) {
-  std::error_code error;
-  const std::uintmax_t bytes = std::filesystem::file_size(path, error);
-  if (!error && bytes > kMaxCalibrationBytes) {
-    throw BadInput(path + ": " + std::to_string(bytes >> 20) + " MB is not a calibration file "
-                   "(OpenCV's YAML or XML text, a few kilobytes)");
-  }
-  std::ifstream in(path, std::ios::binary);
-  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (in.bad()) throw BadInput(path + ": cannot read the calibration file");
-  for (std::size_t i = 0; i < text.size(); ++i) {
-    const auto c = static_cast<unsigned char>(text[i]);
-    if ((c < 0x20 && c != '\t' && c != '\n' && c != '\r') || c == 0x7f) {
-      char code[8];
-      std::snprintf(code, sizeof code, "0x%02x", c);
-      throw BadInput(path + ": byte " + std::to_string(i) + " is " + code + ", a control "
-                     "character: a calibration file is YAML or XML text (is this the right "
-                     "file?)");
-    }
-  }
-  // OpenCV tells the formats apart by how the file starts, after a UTF-8 byte order mark:
-  // "%YAML", "{" (JSON, which yaml-cpp reads too) or "<?xml".
-  const std::string body = text.rfind("\xEF\xBB\xBF", 0) == 0 ? text.substr(3) : text;
-  try {
-    if (body.rfind("<", 0) == 0) {
-      // PropertyTree's parser recurses per element: bound the nesting first (roughly: opening
-      // tags less closing ones; OpenCV's files nest three deep).
-      int depth = 0;
-      for (std::size_t i = 0; i + 1 < body.size(); ++i) {
-        if (body[i] == '<' && body[i + 1] != '/' && body[i + 1] != '?' && body[i + 1] != '!') {
-          if (++depth > kMaxXmlDepth) {
-            throw BadInput(path + ": XML nested more than " + std::to_string(kMaxXmlDepth) +
-                           " elements deep is not a calibration file");
-          }
-        } else if ((body[i] == '<' && body[i + 1] == '/') || (body[i] == '/' && body[i + 1] == '>')) {
-          --depth;
-        }
-      }
-      std::istringstream stream(body);
-      boost::property_tree::ptree tree;
-      boost::property_tree::read_xml(stream, tree);
-    } else {
-      // Document by document: yaml-cpp 0.7's LoadAll loops for ever on some text (",?x v=\"5"),
-      // an endless run of empty documents.
-      std::istringstream stream(body);
-      YAML::Parser parser(stream);
-      IgnoreEvents ignore;
-      for (int documents = 0; parser.HandleNextDocument(ignore);) {
-        if (++documents > kMaxYamlDocuments) {
-          throw BadInput(path + ": not well-formed YAML (more than " +
-                         std::to_string(kMaxYamlDocuments) + " documents)");
-        }
-      }
-    }
-  } catch (const boost::property_tree::xml_parser_error& e) {
-    throw BadInput(path + ": line " + std::to_string(e.line()) + ": not well-formed XML (" +
-                   e.message() + ")");
-  } catch (const YAML::Exception& e) {
-    const std::string where = e.mark.is_null() ? "" : ": line " + std::to_string(e.mark.line + 1) +
-                                                         ", column " +
-                                                         std::to_string(e.mark.column + 1);
-    throw BadInput(path + where + ": not well-formed YAML (" + e.msg + ")");
-  }
-}
-
 // The calibration files, opened once; a key is looked up in all of them.
 class CalibrationFiles {
  public:
@@ -133,44 +30,28 @@ class CalibrationFiles {
       if (!std::filesystem::is_regular_file(path)) {
         throw BadInput(path + ": no such calibration file");
       }
-      CheckWellFormed(path);
-      try {
-        storages_.emplace_back(path, cv::FileStorage::READ);
-      } catch (const std::exception&) {
-        // cv::Exception for what the parser recognises as wrong; OpenCV 4.6's YAML parser also
-        // lets std::length_error out of some malformed files (the calibration fuzzer's).
-        throw BadInput(path + ": not a readable OpenCV YAML/XML calibration file (the parser "
-                       "stopped; check the syntax, e.g. with a YAML linter)");
-      }
-      if (!storages_.back().isOpened()) {
-        throw BadInput(path + ": not a readable OpenCV YAML/XML calibration file");
-      }
-      // Keys are looked up in the top level, which OpenCV asserts is a mapping.
-      if (!storages_.back().root().isMap()) {
-        throw BadInput(path + ": not an OpenCV calibration file: its top level is not a "
-                       "mapping of keys (K1, D1, ..., image_width)");
-      }
+      documents_.push_back(ReadCalibrationDocument(path));
       paths_.push_back(path);
     }
   }
 
   // The node for the first of `keys` found; throws when it is in two files.
   struct Found {
-    cv::FileNode node;
+    CalibrationNode node;
     std::string file;
     std::string key;
   };
   std::optional<Found> Find(const std::vector<std::string>& keys) const {
     std::optional<Found> found;
     for (const auto& key : keys) {
-      for (std::size_t i = 0; i < storages_.size(); ++i) {
-        cv::FileNode node = storages_[i][key];
-        if (node.empty()) continue;
+      for (std::size_t i = 0; i < documents_.size(); ++i) {
+        const CalibrationNode* node = documents_[i].Member(key);
+        if (node == nullptr || node->kind == CalibrationNode::Kind::kNull) continue;
         if (found) {
           throw BadInput(paths_[i] + ": key '" + key + "' is also given in " + found->file +
                          " as '" + found->key + "'; give each value once");
         }
-        found = Found{node, paths_[i], key};
+        found = Found{*node, paths_[i], key};
       }
     }
     return found;
@@ -194,50 +75,56 @@ class CalibrationFiles {
 
  private:
   std::vector<std::string> paths_;
-  std::vector<cv::FileStorage> storages_;
+  std::vector<CalibrationNode> documents_;
 };
 
 std::string Where(const CalibrationFiles::Found& f) { return f.file + ": key '" + f.key + "'"; }
 
-// The numbers of a matrix node (!!opencv-matrix) or a plain sequence, checked finite.
+// The numbers of a matrix node (!!opencv-matrix: rows, cols, dt, data) or a plain sequence,
+// checked finite.
 std::vector<double> Numbers(const CalibrationFiles::Found& f) {
-  std::vector<double> values;
-  try {
-    if (f.node.isInt() || f.node.isReal()) {
-      values.push_back(static_cast<double>(f.node));
-    } else if (f.node.isString()) {
-      throw BadInput(Where(f) + " is text ('" + static_cast<std::string>(f.node) +
-                     "'), not a number");
-    } else if (f.node.isSeq()) {
-      for (const auto& item : f.node) {
-        if (!item.isReal() && !item.isInt()) throw BadInput(Where(f) + " holds a non-number");
-        values.push_back(static_cast<double>(item));
-      }
-    } else {
-      // An !!opencv-matrix declares its size before its data, and OpenCV allocates what it
-      // declares: a calibration's matrices have at most 14 values (D with the tilt terms).
-      if (f.node.isMap()) {
-        if (!f.node["rows"].isInt() || !f.node["cols"].isInt()) {
-          throw BadInput(Where(f) + ": a matrix's 'rows' and 'cols' must be whole numbers");
-        }
-        const double rows = static_cast<int>(f.node["rows"]);
-        const double cols = static_cast<int>(f.node["cols"]);
-        if (rows < 0 || cols < 0 || rows * cols > kMaxMatrixValues) {
-          throw BadInput(Where(f) + " declares a " + std::to_string(static_cast<long long>(rows)) +
-                         " x " + std::to_string(static_cast<long long>(cols)) +
-                         " matrix; a calibration's matrices have at most " +
-                         std::to_string(kMaxMatrixValues) + " values");
-        }
-      }
-      cv::Mat m;
-      f.node >> m;
-      if (m.empty()) throw BadInput(Where(f) + " is not a matrix or a list of numbers");
-      m.convertTo(m, CV_64F);
-      m = m.reshape(1, 1);
-      values.assign(m.begin<double>(), m.end<double>());
+  using Kind = CalibrationNode::Kind;
+  const auto list = [&](const CalibrationNode& node) {
+    std::vector<double> values;
+    if (node.kind == Kind::kNumber) return std::vector<double>{node.number};
+    if (node.kind != Kind::kSequence) {
+      throw BadInput(Where(f) + " is not a matrix or a list of numbers");
     }
-  } catch (const cv::Exception&) {
-    throw BadInput(Where(f) + " is not a matrix or a list of numbers");
+    for (const CalibrationNode& item : node.items) {
+      if (item.kind != Kind::kNumber) throw BadInput(Where(f) + " holds a non-number");
+      values.push_back(item.number);
+    }
+    return values;
+  };
+  std::vector<double> values;
+  if (f.node.kind == Kind::kText) {
+    throw BadInput(Where(f) + " is text ('" + f.node.text + "'), not a number");
+  }
+  if (f.node.kind == Kind::kMap) {
+    // A calibration's matrices have at most 14 values (D with the tilt terms).
+    const CalibrationNode* rows = f.node.Member("rows");
+    const CalibrationNode* cols = f.node.Member("cols");
+    const CalibrationNode* data = f.node.Member("data");
+    if (rows == nullptr || cols == nullptr || data == nullptr) {
+      throw BadInput(Where(f) + " is not a matrix (an opencv-matrix has rows, cols, dt and "
+                     "data) or a list of numbers");
+    }
+    if (rows->kind != Kind::kNumber || !rows->whole || cols->kind != Kind::kNumber ||
+        !cols->whole) {
+      throw BadInput(Where(f) + ": a matrix's 'rows' and 'cols' must be whole numbers");
+    }
+    if (rows->number < 0 || cols->number < 0 || rows->number * cols->number > kMaxMatrixValues) {
+      throw BadInput(Where(f) + " declares a " + rows->text + " x " + cols->text +
+                     " matrix; a calibration's matrices have at most " +
+                     std::to_string(static_cast<int>(kMaxMatrixValues)) + " values");
+    }
+    values = list(*data);
+    if (static_cast<double>(values.size()) != rows->number * cols->number) {
+      throw BadInput(Where(f) + " declares a " + rows->text + " x " + cols->text +
+                     " matrix but its data holds " + std::to_string(values.size()) + " values");
+    }
+  } else {
+    values = list(f.node);
   }
   for (const double v : values) {
     if (!std::isfinite(v)) throw BadInput(Where(f) + " holds a non-finite value (NaN or inf)");

@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "benthic/core/error.h"
+#include "oiio_read.h"
 #include "oiio_write.h"
 
 namespace benthic {
@@ -30,21 +31,10 @@ namespace {
 // decoded.
 std::unique_ptr<OIIO::ImageInput> OpenImage(const std::string& path,
                                             const ExpectedSize* expected) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) throw BadInput(path + ": no such image file");
-  auto in = OIIO::ImageInput::open(path);
-  if (!in) throw BadInput(path + ": not a readable image (" + OIIO::geterror() + ")");
+  auto in = OpenImageInput(path);
   if (expected) CheckImageSize(path, in->spec().width, in->spec().height, *expected);
   CheckDecodable(path, in->spec().width, in->spec().height, in->spec().nchannels, sizeof(float));
   return in;
-}
-
-void ReadAll(OIIO::ImageInput& in, const std::string& path, OIIO::TypeDesc type, void* pixels) {
-  const bool ok = in.read_image(0, 0, 0, in.spec().nchannels, type, pixels);
-  if (!ok || in.has_error()) {
-    throw BadInput(path + ": the image data is damaged or truncated (" + in.geterror() + ")");
-  }
-  in.close();
 }
 
 }  // namespace
@@ -55,7 +45,7 @@ GreyImage8 ReadGrey8(const std::string& path, const ExpectedSize* expected) {
   const int channels = spec.nchannels;
   const std::size_t n = static_cast<std::size_t>(spec.width) * spec.height;
   std::vector<unsigned char> all(n * channels);
-  ReadAll(*in, path, OIIO::TypeDesc::UINT8, all.data());
+  ReadAllPixels(*in, path, OIIO::TypeDesc::UINT8, all.data());
   GreyImage8 grey{spec.width, spec.height, {}};
   if (channels < 3) {
     grey.pixels.resize(n);
@@ -82,7 +72,7 @@ Image ReadImage(const std::string& path, const ExpectedSize* expected) {
   image.pixels_.resize(static_cast<std::size_t>(spec.width) * spec.height * spec.nchannels);
   // Integer pixels convert to float in [0, 1] (OpenImageIO's rule), so 16-bit data keeps its
   // precision.
-  ReadAll(*in, path, OIIO::TypeDesc::FLOAT, image.pixels_.data());
+  ReadAllPixels(*in, path, OIIO::TypeDesc::FLOAT, image.pixels_.data());
   return image;
 }
 

@@ -12,17 +12,12 @@
 
 #include "benthic/core/database.h"
 #include "benthic/core/error.h"
+#include "oiio_read.h"
 
 namespace benthic {
 namespace {
 
 constexpr double kMaxPixels = 2147483648.0;  // 2^31
-
-std::string LastError(const OIIO::ImageInput* in) {
-  std::string message = in ? in->geterror() : OIIO::geterror();
-  while (!message.empty() && (message.back() == '\n' || message.back() == ' ')) message.pop_back();
-  return message.empty() ? "unknown error" : message;
-}
 
 double GigaBytes(double bytes) { return bytes / (1024.0 * 1024 * 1024); }
 
@@ -64,12 +59,7 @@ bool HasImageExtension(const std::string& path) {
 }
 
 ImageInfo ProbeImage(const std::string& path, VerifyLevel level) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) throw BadInput(path + ": no such image file");
-  auto in = OIIO::ImageInput::open(path);
-  if (!in) {
-    throw BadInput(path + ": not a readable image (" + LastError(nullptr) + ")");
-  }
+  auto in = OpenImageInput(path);
   const OIIO::ImageSpec& spec = in->spec();
   ImageInfo info;
   info.width = spec.width;
@@ -86,15 +76,10 @@ ImageInfo ProbeImage(const std::string& path, VerifyLevel level) {
   if (level == VerifyLevel::kFull) {
     std::vector<unsigned char> pixels(static_cast<std::size_t>(spec.width) * spec.height *
                                       spec.nchannels);
-    const bool ok = in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::UINT8, pixels.data());
-    // Decoders report damaged data (e.g. libjpeg's "premature end of data") as errors even when
-    // they fill the rest of the image with grey, so any pending error fails the check.
-    if (!ok || in->has_error()) {
-      throw BadInput(path + ": the image data is damaged or truncated (" + LastError(in.get()) +
-                     ")");
-    }
+    ReadAllPixels(*in, path, OIIO::TypeDesc::UINT8, pixels.data());
+  } else {
+    in->close();
   }
-  in->close();
   return info;
 }
 

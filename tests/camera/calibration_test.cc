@@ -520,18 +520,19 @@ TEST(ReadStereoCalibration, MatrixDeclaringAHugeOrNonNumericSizeIsBadInput) {
   }
 }
 
-// Files that crashed OpenCV 4.6's parsers (found by fuzz/calibration_fuzz.cc): one ending at a
-// key's colon (std::length_error out of the YAML parser), an XML declaration cut short and one
-// holding NUL bytes (null reads in the XML parser); and one that hung the check itself. Each is refused before OpenCV reads it,
-// BadInput naming the file and where it is wrong.
+// Files that crashed OpenCV 4.6's parsers or hung them (found by fuzz/calibration_fuzz.cc): one
+// ending at a key's colon (std::length_error out of the YAML parser), an XML declaration cut short
+// and one holding NUL bytes (null reads in the XML parser), and well-formed YAML on which the
+// YAML parser loops for ever; one that hung yaml-cpp's LoadAll. benthic reads calibration files
+// without OpenCV's parser: each is BadInput naming the file and where it is wrong, or read.
 TEST(ReadStereoCalibration, FilesThatCrashedOpenCvsParsersAreBadInput) {
   ScratchDir dir;
   const std::pair<std::string, std::string> cases[] = {
       {"%YAML:1.0\n   t:d\n   :", "cut.yml: line 3, column 4: not well-formed YAML"},
       {"<?xml version=", "cut.yml: line 1: not well-formed XML"},
       {std::string("<?xml v=\0\0\0\"_'d\"Y\n", 18), "cut.yml: byte 8 is 0x00, a control character"},
-      // Not OpenCV's: yaml-cpp 0.7's LoadAll looped for ever on it (the fuzzer's timeout).
-      {",?xml v=\"5 type_id=\"YA", "cut.yml: not well-formed YAML (more than 16 documents)"}};
+      {",?xml v=\"5 type_id=\"YA", "cut.yml: holds more than one YAML document"},
+      {"%YAML:1.\n s:1\next-\n", "cut.yml: not an OpenCV calibration file: its top level is not a mapping"}};
   for (const auto& [text, why] : cases) {
     WriteTextFile(dir / "cut.yml", text);
     for (const auto& read : std::vector<std::function<void()>>{
@@ -543,9 +544,9 @@ TEST(ReadStereoCalibration, FilesThatCrashedOpenCvsParsersAreBadInput) {
   }
 }
 
-// The check before OpenCV refuses no file OpenCV writes: a rig written by OpenCV as YAML, XML
-// and JSON reads back to the same values (its sample's files: OpenCvSampleResult above).
-TEST(ReadStereoCalibration, FilesOpenCvWritesPassTheSyntaxCheck) {
+// benthic's reader takes what OpenCV writes: a rig written by OpenCV as YAML, XML and JSON reads
+// back to the same values (its sample's files: OpenCvSampleResult above).
+TEST(ReadStereoCalibration, FilesOpenCvWritesAreRead) {
   ScratchDir dir;
   const cv::Matx33d k(700, 0, 319.5, 0, 710, 239.5, 0, 0, 1);
   const cv::Matx<double, 1, 5> d(0.01, -0.02, 0, 0, 0.001);
@@ -563,6 +564,31 @@ TEST(ReadStereoCalibration, FilesOpenCvWritesPassTheSyntaxCheck) {
     EXPECT_DOUBLE_EQ(rig.right.Fy(), 710.0) << ext;
     EXPECT_NEAR(rig.BaselineM(), 0.12, 1e-12) << ext;
   }
+}
+
+// OpenCV's XML as people write it by hand: a list as text (image_size), a list of "_" items,
+// a matrix's data over several lines, a comment. And a matrix whose data does not hold rows x
+// cols values, which OpenCV's parser would have taken as a matrix of another size.
+TEST(ReadCameraCalibration, HandWrittenXml) {
+  ScratchDir dir;
+  WriteTextFile(dir / "cam.xml",
+                "<?xml version=\"1.0\"?>\n<opencv_storage>\n<!-- a hand-made file -->\n"
+                "<image_size>640 480</image_size>\n"
+                "<K type_id=\"opencv-matrix\"><rows>3</rows><cols>3</cols><dt>d</dt>\n"
+                "  <data>\n    700. 0. 320.\n    0. 700. 240.\n    0. 0. 1.</data></K>\n"
+                "<D><_>0.01</_><_>0</_><_>0</_><_>0</_><_>0</_></D>\n</opencv_storage>\n");
+  const Camera camera = ReadCameraCalibration({dir / "cam.xml"});
+  EXPECT_EQ(camera.width, 640);
+  EXPECT_EQ(camera.height, 480);
+  EXPECT_DOUBLE_EQ(camera.Fx(), 700.0);
+  EXPECT_DOUBLE_EQ(camera.Cx(), 320.5);
+  EXPECT_DOUBLE_EQ(camera.params[4], 0.01);
+  WriteTextFile(dir / "short.yml",
+                "%YAML:1.0\nimage_width: 640\nimage_height: 480\nD: [ 0, 0, 0, 0 ]\n"
+                "K: !!opencv-matrix\n   rows: 3\n   cols: 3\n   dt: d\n   data: [ 700, 0, 320 ]\n");
+  EXPECT_NE(testing::BadInputMessage([&] { ReadCameraCalibration({dir / "short.yml"}); })
+                .find(dir / "short.yml: key 'K' declares a 3 x 3 matrix but its data holds 3 values"),
+            std::string::npos);
 }
 
 }  // namespace

@@ -89,6 +89,24 @@ TEST(ProbeImage, TextFileNamedJpgNamesIt) {
   EXPECT_CONTAINS(BadInputMessage([&] { ProbeImage(path, VerifyLevel::kFull); }), path);
 }
 
+// A damaged run-length-encoded BMP whose header declares 553 million pixels a row: OpenImageIO
+// 2.4's BMP reader threw std::length_error out of ImageInput::open (found by
+// fuzz/image_probe_fuzz.cc). BadInput naming the file, from the probe and from the readers.
+TEST(ProbeImage, ReaderThatThrowsIsBadInput) {
+  ScratchDir dir;
+  const std::string path = dir / "rle.bmp";
+  const std::string bytes(
+      "\x42\x4d\xc6\x00\x00\x00\x00\x00\x00\x00\x36\x00\x00\x00\x28\x00"
+      "\x00\x00\x08\x00\x00\x21\x06\x00\x00\x00\x01\x00\x18\x00\x01\x00"
+      "\x00\x00\x00\x00\x00\x18\x00\x00\xff\xff\xff\x5d\xff\xff\xff\xff"
+      "\x46\x3f\x62\x5b\x54\x77",
+      54);
+  WriteTextFile(path, bytes);
+  EXPECT_CONTAINS(BadInputMessage([&] { ProbeImage(path); }), path + ": not a readable image");
+  EXPECT_CONTAINS(BadInputMessage([&] { ReadImage(path); }), path + ": not a readable image");
+  EXPECT_CONTAINS(BadInputMessage([&] { ReadGrey8(path); }), path + ": not a readable image");
+}
+
 TEST(ProbeImage, MissingFileNamesIt) {
   ScratchDir dir;
   const std::string path = dir / "absent.png";
