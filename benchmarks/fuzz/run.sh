@@ -57,19 +57,21 @@ done
 wait
 
 {
-  echo "| target | CPU s | executions | exec/s | corpus | crashes |"
-  echo "|---|---:|---:|---:|---:|---:|"
+  echo "| target | CPU s | executions | exec/s | corpus | crashes | slow inputs |"
+  echo "|---|---:|---:|---:|---:|---:|---:|"
   for t in "${targets[@]}"; do
     log="$build/logs/$t.log"
     read -r _ user sys < <(grep "^cpu" "$build/logs/$t.time") || { user=0; sys=0; }
     execs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo 0)
     rate=$(grep -o 'stat::average_exec_per_sec: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo 0)
     corpus=$(find "$build/corpus/$t" -type f | wc -l)
-    crashes=$(find "$build/crashes/$t" -type f | wc -l)
-    printf "| %s | %.0f | %s | %s | %s | %s |\n" "$t" "$(awk -v u="$user" -v s="$sys" "BEGIN{print u+s}")" \
-      "${execs:-0}" "${rate:-0}" "$corpus" "$crashes"
+    # libFuzzer's slow-unit-* files are inputs over 10 s, not findings: counted apart.
+    crashes=$(find "$build/crashes/$t" -type f ! -name 'slow-unit-*' | wc -l)
+    slow=$(find "$build/crashes/$t" -type f -name 'slow-unit-*' | wc -l)
+    printf "| %s | %.0f | %s | %s | %s | %s | %s |\n" "$t" "$(awk -v u="$user" -v s="$sys" "BEGIN{print u+s}")" \
+      "${execs:-0}" "${rate:-0}" "$corpus" "$crashes" "$slow"
   done
 } | tee "$build/summary.md"
-if find "$build/crashes" -type f | grep -q .; then
+if find "$build/crashes" -type f ! -name 'slow-unit-*' | grep -q .; then
   echo "crashes found: $build/crashes/ (each target's log in $build/logs/ has the report)"
 fi

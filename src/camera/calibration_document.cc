@@ -22,6 +22,8 @@ namespace {
 constexpr std::uintmax_t kMaxBytes = 16u << 20;
 // The deepest nesting read (OpenCV's files: a matrix in the top level, its data in it).
 constexpr int kMaxDepth = 32;
+// The most values read (OpenCV's files: a few dozen).
+constexpr long long kMaxValues = 100000;
 
 using Kind = CalibrationNode::Kind;
 
@@ -89,8 +91,19 @@ class IgnoreEvents : public YAML::EventHandler {
   void OnMapEnd() override {}
 };
 
-CalibrationNode FromYaml(const std::string& path, const YAML::Node& yaml, int depth) {
+// YAML's aliases repeat a node without repeating its text, so a few lines can stand for
+// billions of values: the values read are counted.
+void CountValue(const std::string& path, long long* values) {
+  if (++*values > kMaxValues) {
+    throw BadInput(path + ": holds more than " + std::to_string(kMaxValues) +
+                   " values (YAML aliases repeat them): not a calibration file");
+  }
+}
+
+CalibrationNode FromYaml(const std::string& path, const YAML::Node& yaml, int depth,
+                         long long* values) {
   CheckDepth(path, depth);
+  CountValue(path, values);
   CalibrationNode node;
   switch (yaml.Type()) {
     case YAML::NodeType::Scalar:
@@ -98,7 +111,9 @@ CalibrationNode FromYaml(const std::string& path, const YAML::Node& yaml, int de
       return Scalar(yaml.Scalar(), yaml.Tag() == "!");
     case YAML::NodeType::Sequence:
       node.kind = Kind::kSequence;
-      for (const YAML::Node& item : yaml) node.items.push_back(FromYaml(path, item, depth + 1));
+      for (const YAML::Node& item : yaml) {
+        node.items.push_back(FromYaml(path, item, depth + 1, values));
+      }
       return node;
     case YAML::NodeType::Map:
       // The tag (OpenCV's !!opencv-matrix) is not needed: a matrix is known by its members.
@@ -109,7 +124,7 @@ CalibrationNode FromYaml(const std::string& path, const YAML::Node& yaml, int de
                          ": a key that is not a name");
         }
         node.keys.push_back(member.first.Scalar());
-        node.items.push_back(FromYaml(path, member.second, depth + 1));
+        node.items.push_back(FromYaml(path, member.second, depth + 1, values));
       }
       return node;
     default:
@@ -129,7 +144,8 @@ CalibrationNode ReadYaml(const std::string& path, const std::string& text) {
     if (documents > 1) {
       throw BadInput(path + ": holds more than one YAML document; a calibration file holds one");
     }
-    return FromYaml(path, YAML::Load(text), 0);
+    long long values = 0;
+    return FromYaml(path, YAML::Load(text), 0, &values);
   } catch (const YAML::Exception& e) {
     const std::string where =
         e.mark.is_null() ? "" : ": line " + std::to_string(e.mark.line + 1) + ", column " +

@@ -27,7 +27,8 @@ struct CalibrationNode {
 // and white space) is "<" (the root element opencv_storage), else YAML or JSON (OpenCV wants
 // "%YAML" first; this takes YAML without it too). BadInput naming the file and where it is
 // wrong: a file over 16 MB, control bytes, a syntax error (with the line), more than one
-// document, nesting deeper than 32, a top level that is not a mapping of keys.
+// document, nesting deeper than 32, more than 100 000 values (through YAML's aliases), a top
+// level that is not a mapping of keys.
 CalibrationNode ReadCalibrationDocument(const std::string& path);
 
 }  // namespace benthic

@@ -591,5 +591,22 @@ TEST(ReadCameraCalibration, HandWrittenXml) {
             std::string::npos);
 }
 
+// YAML aliases that stand for 10^8 values in a few lines ("billion laughs"): refused once the
+// values read pass 100 000, before they fill the memory.
+TEST(ReadCameraCalibration, AliasesThatMultiplyValuesAreBadInput) {
+  ScratchDir dir;
+  std::string text = "%YAML:1.0\na0: &a0 [1, 1, 1, 1, 1, 1, 1, 1, 1, 1]\n";
+  for (int i = 1; i < 8; ++i) {
+    const std::string prev = "*a" + std::to_string(i - 1);
+    text += "a" + std::to_string(i) + ": &a" + std::to_string(i) + " [" + prev;
+    for (int j = 1; j < 10; ++j) text += ", " + prev;
+    text += "]\n";
+  }
+  WriteTextFile(dir / "laughs.yml", text);
+  EXPECT_NE(testing::BadInputMessage([&] { ReadCameraCalibration({dir / "laughs.yml"}); })
+                .find(dir / "laughs.yml: holds more than 100000 values"),
+            std::string::npos);
+}
+
 }  // namespace
 }  // namespace benthic
