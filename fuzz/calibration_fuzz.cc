@@ -1,4 +1,4 @@
-// Fuzz target: the calibration readers (OpenCV FileStorage YAML or XML, stereo and mono).
+// Fuzz target: the calibration readers (OpenCV's YAML or XML formats, stereo and mono).
 // Input: one byte of settings, then one or two files joined by the separator (OpenCV's sample
 // writes intrinsics.yml and extrinsics.yml). The byte: bit 0 XML (else YAML), bit 1 a second
 // file, bit 2 an image size to fall back on (benthic-init gives the first image's), bit 3 T in
