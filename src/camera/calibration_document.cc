@@ -198,16 +198,32 @@ CalibrationNode FromXml(const std::string& path, const boost::property_tree::ptr
 }
 
 CalibrationNode ReadXml(const std::string& path, const std::string& text) {
-  // PropertyTree's parser recurses per element: bound the nesting first (roughly: opening tags
-  // less closing ones).
+  // PropertyTree's parser recurses per element: bound the nesting first. A tag runs from "<" to
+  // its ">" outside quotes; "<name" opens an element unless the tag ends "/>", "</" closes one;
+  // "<?" and "<!" (declarations, comments) neither. Text never counts, so it cannot hide depth.
   int depth = 0;
-  for (std::size_t i = 0; i + 1 < text.size(); ++i) {
-    const char next = text[i + 1];
-    if (text[i] == '<' && next != '/' && next != '?' && next != '!') {
-      CheckDepth(path, ++depth);
-    } else if ((text[i] == '<' && next == '/') || (text[i] == '/' && next == '>')) {
-      --depth;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    if (text[i] != '<') continue;
+    const char kind = i + 1 < text.size() ? text[i + 1] : '\0';
+    char quote = 0;
+    std::size_t end = i + 1;
+    for (; end < text.size(); ++end) {
+      const char c = text[end];
+      if (quote != 0) {
+        if (c == quote) quote = 0;
+      } else if (c == '"' || c == '\'') {
+        quote = c;
+      } else if (c == '>') {
+        break;
+      }
     }
+    if (end >= text.size()) break;  // a tag without its end: the parser says where
+    if (kind == '/') {
+      --depth;
+    } else if (kind != '?' && kind != '!' && text[end - 1] != '/') {
+      CheckDepth(path, ++depth);
+    }
+    i = end;
   }
   boost::property_tree::ptree tree;
   try {

@@ -608,5 +608,17 @@ TEST(ReadCameraCalibration, AliasesThatMultiplyValuesAreBadInput) {
             std::string::npos);
 }
 
+// XML nested deeper than 32 elements is refused before the parser, which recurses per element,
+// sees it; text that looks like the end of a tag ("/>") does not hide the depth.
+TEST(ReadCameraCalibration, DeepXmlIsBadInput) {
+  ScratchDir dir;
+  std::string text = "<?xml version=\"1.0\"?>\n<opencv_storage>";
+  for (int i = 0; i < 1000000; ++i) text += "<a x=\">\">/>";  // 10 MB: would overflow the stack
+  WriteTextFile(dir / "deep.xml", text);
+  EXPECT_NE(testing::BadInputMessage([&] { ReadCameraCalibration({dir / "deep.xml"}); })
+                .find(dir / "deep.xml: nested more than 32 levels deep"),
+            std::string::npos);
+}
+
 }  // namespace
 }  // namespace benthic
