@@ -1,10 +1,14 @@
 #include "calibration_document.h"
 
+#include <algorithm>
 #include <boost/property_tree/ptree.hpp>
 #include <boost/property_tree/xml_parser.hpp>
+#include <cctype>
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -30,23 +34,17 @@ using Kind = CalibrationNode::Kind;
 // A plain scalar's number, as OpenCV's parsers read one: decimal, with YAML's .nan and .inf;
 // "nan", "0x10" or "1,5" are text.
 bool ParseNumber(const std::string& s, double* value, bool* whole) {
-  static const char* kNan[] = {".nan", ".NaN", ".NAN"};
-  static const char* kInf[] = {".inf", ".Inf", ".INF"};
   const std::size_t sign = (!s.empty() && (s[0] == '-' || s[0] == '+')) ? 1 : 0;
   const std::string unsigned_part = s.substr(sign);
-  for (const char* n : kNan) {
-    if (s == n) {
-      *value = std::numeric_limits<double>::quiet_NaN();
-      *whole = false;
-      return true;
-    }
-  }
-  for (const char* i : kInf) {
-    if (unsigned_part == i) {
-      *value = (s[0] == '-' ? -1 : 1) * std::numeric_limits<double>::infinity();
-      *whole = false;
-      return true;
-    }
+  // YAML's and OpenCV's .nan and .inf, in any case (OpenCV writes .Nan and .Inf), signed.
+  std::string lower = unsigned_part;
+  for (char& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (lower == ".nan" || lower == ".inf") {
+    *value = lower == ".nan" ? std::numeric_limits<double>::quiet_NaN()
+                             : std::numeric_limits<double>::infinity();
+    if (s[0] == '-') *value = -*value;
+    *whole = false;
+    return true;
   }
   if (unsigned_part.empty() ||
       unsigned_part.find_first_not_of("0123456789.eE+-") != std::string::npos ||
@@ -198,32 +196,47 @@ CalibrationNode FromXml(const std::string& path, const boost::property_tree::ptr
 }
 
 CalibrationNode ReadXml(const std::string& path, const std::string& text) {
-  // PropertyTree's parser recurses per element: bound the nesting first. A tag runs from "<" to
-  // its ">" outside quotes; "<name" opens an element unless the tag ends "/>", "</" closes one;
-  // "<?" and "<!" (declarations, comments) neither. Text never counts, so it cannot hide depth.
+  // PropertyTree's parser recurses per element: bound the nesting first, skipping what its
+  // parser skips as it does (a comment to "-->", CDATA to "]]>", a declaration to "?>",
+  // ignoring quotes), so that nothing hides an element from the count. In an element's tag,
+  // quotes are attribute values and may hold ">"; "</" closes an element, "/>" ends an empty one.
+  // A DOCTYPE (entities, which OpenCV never writes) is refused.
   int depth = 0;
-  for (std::size_t i = 0; i < text.size(); ++i) {
-    if (text[i] != '<') continue;
-    const char kind = i + 1 < text.size() ? text[i + 1] : '\0';
-    char quote = 0;
-    std::size_t end = i + 1;
-    for (; end < text.size(); ++end) {
-      const char c = text[end];
-      if (quote != 0) {
-        if (c == quote) quote = 0;
-      } else if (c == '"' || c == '\'') {
-        quote = c;
-      } else if (c == '>') {
-        break;
+  const auto skip_to = [&](std::size_t from, const char* end_mark) {
+    const std::size_t end = text.find(end_mark, from);
+    return end == std::string::npos ? text.size() : end + std::char_traits<char>::length(end_mark);
+  };
+  for (std::size_t i = text.find('<'); i < text.size(); i = text.find('<', i)) {
+    if (text.compare(i, 4, "<!--") == 0) {
+      i = skip_to(i + 4, "-->");
+    } else if (text.compare(i, 9, "<![CDATA[") == 0) {
+      i = skip_to(i + 9, "]]>");
+    } else if (text.compare(i, 2, "<?") == 0) {
+      i = skip_to(i + 2, "?>");
+    } else if (text.compare(i, 2, "<!") == 0) {
+      throw BadInput(path + ": an XML DOCTYPE or other <! declaration is not OpenCV's XML");
+    } else {
+      const bool closing = text.compare(i, 2, "</") == 0;
+      char quote = 0;
+      std::size_t end = i + 1;
+      for (; end < text.size(); ++end) {
+        const char c = text[end];
+        if (quote != 0) {
+          if (c == quote) quote = 0;
+        } else if (!closing && (c == '"' || c == '\'')) {
+          quote = c;
+        } else if (c == '>') {
+          break;
+        }
       }
+      if (end >= text.size()) break;  // a tag without its end: the parser says where
+      if (closing) {
+        depth = std::max(0, depth - 1);
+      } else if (text[end - 1] != '/') {
+        CheckDepth(path, ++depth);
+      }
+      i = end + 1;
     }
-    if (end >= text.size()) break;  // a tag without its end: the parser says where
-    if (kind == '/') {
-      --depth;
-    } else if (kind != '?' && kind != '!' && text[end - 1] != '/') {
-      CheckDepth(path, ++depth);
-    }
-    i = end;
   }
   boost::property_tree::ptree tree;
   try {
@@ -257,6 +270,9 @@ CalibrationNode ReadCalibrationDocument(const std::string& path) {
                    "(OpenCV's YAML, JSON or XML text, a few kilobytes)");
   }
   std::ifstream in(path, std::ios::binary);
+  if (!in.is_open()) {
+    throw BadInput(path + ": cannot open the calibration file (" + std::strerror(errno) + ")");
+  }
   std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   if (in.bad()) throw BadInput(path + ": cannot read the calibration file");
   for (std::size_t i = 0; i < text.size(); ++i) {

@@ -608,16 +608,43 @@ TEST(ReadCameraCalibration, AliasesThatMultiplyValuesAreBadInput) {
             std::string::npos);
 }
 
-// XML nested deeper than 32 elements is refused before the parser, which recurses per element,
-// sees it; text that looks like the end of a tag ("/>") does not hide the depth.
+// XML nested deeper than 32 elements is refused before PropertyTree's parser, which recurses per
+// element, sees it (a million levels would overflow the stack). Nothing hides the depth: text
+// that looks like a tag's end, a comment holding an apostrophe (which opened a "quote" in the
+// first version of the count) or holding closing tags; a DOCTYPE is refused.
 TEST(ReadCameraCalibration, DeepXmlIsBadInput) {
   ScratchDir dir;
-  std::string text = "<?xml version=\"1.0\"?>\n<opencv_storage>";
-  for (int i = 0; i < 1000000; ++i) text += "<a x=\">\">/>";  // 10 MB: would overflow the stack
-  WriteTextFile(dir / "deep.xml", text);
-  EXPECT_NE(testing::BadInputMessage([&] { ReadCameraCalibration({dir / "deep.xml"}); })
-                .find(dir / "deep.xml: nested more than 32 levels deep"),
-            std::string::npos);
+  std::string deep;
+  for (int i = 0; i < 1000000; ++i) deep += "<a x=\">\">/>";
+  const std::string head = "<?xml version=\"1.0\"?>\n<opencv_storage>";
+  const std::pair<std::string, std::string> cases[] = {
+      {head + deep, "nested more than 32 levels deep"},
+      {head + "<!-- the camera's -->" + deep, "nested more than 32 levels deep"},
+      {head + "<!-- > </a></a></a></a></a></a></a></a> -->" + deep,
+       "nested more than 32 levels deep"},
+      {"<?xml version=\"1.0\"?>\n<!DOCTYPE x [<!ENTITY e \"e\">]>\n<opencv_storage/>",
+       "an XML DOCTYPE or other <! declaration is not OpenCV's XML"}};
+  for (const auto& [text, why] : cases) {
+    WriteTextFile(dir / "deep.xml", text);
+    const std::string message =
+        testing::BadInputMessage([&] { ReadCameraCalibration({dir / "deep.xml"}); });
+    EXPECT_NE(message.find(dir / ("deep.xml: " + why)), std::string::npos) << message;
+  }
+}
+
+// OpenCV writes NaN and infinity as .Nan and .Inf and reads them in any case: they are numbers,
+// refused as non-finite, not text.
+TEST(ReadCameraCalibration, OpenCvsNanIsANonFiniteNumber) {
+  ScratchDir dir;
+  for (const std::string value : {".Nan", "-.Inf", ".NAN", "+.inf"}) {
+    WriteTextFile(dir / "nan.yml", "%YAML:1.0\nimage_width: 640\nimage_height: 480\n"
+                                   "K: [700, 0, 320, 0, 700, 240, 0, 0, 1]\nD: [" + value +
+                                       ", 0, 0, 0]\n");
+    const std::string message =
+        testing::BadInputMessage([&] { ReadCameraCalibration({dir / "nan.yml"}); });
+    EXPECT_NE(message.find("key 'D' holds a non-finite value"), std::string::npos)
+        << value << ": " << message;
+  }
 }
 
 }  // namespace
