@@ -121,6 +121,11 @@ CalibrationNode FromYaml(const std::string& path, const YAML::Node& yaml, int de
           throw BadInput(path + ": line " + std::to_string(member.first.Mark().line + 1) +
                          ": a key that is not a name");
         }
+        if (node.Member(member.first.Scalar()) != nullptr) {
+          throw BadInput(path + ": line " + std::to_string(member.first.Mark().line + 1) +
+                         ": key '" + member.first.Scalar() +
+                         "' is given twice; give each value once");
+        }
         node.keys.push_back(member.first.Scalar());
         node.items.push_back(FromYaml(path, member.second, depth + 1, values));
       }
@@ -176,6 +181,9 @@ CalibrationNode FromXml(const std::string& path, const boost::property_tree::ptr
     node.kind = all_items ? Kind::kSequence : Kind::kMap;
     for (const auto& [name, child] : element) {
       if (name == "<xmlattr>") continue;
+      if (!all_items && node.Member(name) != nullptr) {
+        throw BadInput(path + ": element <" + name + "> is given twice; give each value once");
+      }
       if (!all_items) node.keys.push_back(name);
       node.items.push_back(FromXml(path, child, depth + 1));
     }

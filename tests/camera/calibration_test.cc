@@ -647,5 +647,23 @@ TEST(ReadCameraCalibration, OpenCvsNanIsANonFiniteNumber) {
   }
 }
 
+// A key given twice in one file (a corrected K appended to a hand-edited file) is refused, as a
+// key given in two files is: reading either value would be silently wrong half the time.
+TEST(ReadCameraCalibration, KeyGivenTwiceInOneFileIsBadInput) {
+  ScratchDir dir;
+  const std::string k = "[700, 0, 320, 0, 700, 240, 0, 0, 1]";
+  WriteTextFile(dir / "twice.yml", "%YAML:1.0\nimage_width: 640\nimage_height: 480\nK: " + k +
+                                       "\nD: [0, 0, 0, 0]\nK: " + k + "\n");
+  EXPECT_NE(testing::BadInputMessage([&] { ReadCameraCalibration({dir / "twice.yml"}); })
+                .find(dir / "twice.yml: line 6: key 'K' is given twice"),
+            std::string::npos);
+  WriteTextFile(dir / "twice.xml",
+                "<?xml version=\"1.0\"?>\n<opencv_storage><image_width>640</image_width>"
+                "<image_width>641</image_width></opencv_storage>\n");
+  EXPECT_NE(testing::BadInputMessage([&] { ReadCameraCalibration({dir / "twice.xml"}); })
+                .find(dir / "twice.xml: element <image_width> is given twice"),
+            std::string::npos);
+}
+
 }  // namespace
 }  // namespace benthic
